@@ -1,0 +1,102 @@
+"""``mooring_ros`` command line: ``simulate`` (and the validation report helpers).
+
+    mooring_ros simulate CONFIG --duration S [--harmonic DOF AMPLITUDE PERIOD]...
+        [--motion MOTION.csv] [--mode dynamic|quasi-static] [--dt DT] [--output-dt DT]
+        --output OUT.csv
+
+CONFIG is a YAML path or the name of a shipped config (``ecn_conf1``, ``oc4_semisubmersible``...).
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from .core import config as cfgmod
+from .core.catenary import CatenaryError
+from .core.kinematics import DOFS
+from .core.system import MooringSystem, SolverDiverged, StabilityError
+from .io.motion import Harmonic, HarmonicMotion, MotionError, TimeSeriesMotion
+from .io.results import CsvSink, Progress, run
+
+
+def load_config(spec: str) -> cfgmod.MooringConfig:
+    p = Path(spec)
+    if p.suffix in (".yaml", ".yml") or p.exists():
+        return cfgmod.load(p)
+    return cfgmod.load(cfgmod.shipped_config(spec))
+
+
+def _harmonic(values: list[str]) -> Harmonic:
+    dof, amp, per = values
+    try:
+        return Harmonic(dof, float(amp), float(per))
+    except ValueError as exc:
+        if isinstance(exc, MotionError):
+            raise
+        raise MotionError(f"--harmonic: AMPLITUDE and PERIOD must be numbers, got "
+                          f"{amp!r} {per!r}") from None
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="mooring_ros",
+                                description="Lumped-mass mooring line simulator (mooring_ros).")
+    sub = p.add_subparsers(dest="command", required=True)
+    s = sub.add_parser("simulate", help="run a mooring system through prescribed platform motion")
+    s.add_argument("config", help="mooring YAML, or the name of a shipped config")
+    s.add_argument("--duration", type=float, required=True, help="simulated time, s")
+    s.add_argument("--harmonic", nargs=3, action="append", default=[],
+                   metavar=("DOF", "AMPLITUDE", "PERIOD"),
+                   help=f"add A sin(2 pi t / T) to DOF ({', '.join(DOFS)}); m or rad, s")
+    s.add_argument("--motion", help="CSV time series: time,x,y,z,roll,pitch,yaw")
+    s.add_argument("--mode", choices=cfgmod.MODES, help="override solver.mode")
+    s.add_argument("--integrator", choices=cfgmod.INTEGRATORS, help="override solver.integrator")
+    s.add_argument("--dt", type=float, help="internal solver time step, s (override solver.dt)")
+    s.add_argument("--output-dt", type=float, default=0.01,
+                   help="output interval for harmonic motion, s (default 0.01)")
+    s.add_argument("--output", required=True, help="results CSV")
+    s.add_argument("--quiet", action="store_true", help="no progress line")
+    return p
+
+
+def simulate(args: argparse.Namespace) -> int:
+    cfg = load_config(args.config)
+    changes = {k: v for k, v in (("mode", args.mode), ("integrator", args.integrator),
+                                 ("dt", args.dt)) if v is not None}
+    if changes:
+        cfg = cfg.with_solver(**changes)
+    if not (args.duration > 0.0):
+        raise MotionError(f"--duration: must be > 0, got {args.duration!r}")
+    if not (args.output_dt > 0.0):
+        raise MotionError(f"--output-dt: must be > 0, got {args.output_dt!r}")
+    if args.motion and args.harmonic:
+        raise MotionError("--motion and --harmonic: give one or the other")
+    if args.motion:
+        motion = TimeSeriesMotion.from_csv(args.motion)
+        times = motion.times(args.duration)
+    else:
+        motion = HarmonicMotion([_harmonic(h) for h in args.harmonic], cfg.initial_pose)
+        times = motion.times(args.duration, args.output_dt)
+    system = MooringSystem(cfg)
+    sink = CsvSink(args.output, system.names)
+    progress = Progress(f"simulate {cfg.name}", float(times[-1]), enabled=not args.quiet)
+    run(system, motion, times, [sink], progress)
+    if not args.quiet:
+        print(f"wrote {len(times)} rows to {args.output}", file=sys.stderr)
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        if args.command == "simulate":
+            return simulate(args)
+    except (cfgmod.ConfigError, MotionError, StabilityError, CatenaryError, SolverDiverged,
+            OSError) as exc:
+        print(f"mooring_ros: error: {exc}", file=sys.stderr)
+        return 2
+    return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

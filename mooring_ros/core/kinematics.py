@@ -1,0 +1,109 @@
+"""Rigid-body platform motion: pose, twist and the fairlead kinematics they imply.
+
+Pose: position of the platform reference point in the world frame (m) and the body-to-world
+orientation quaternion (x, y, z, w). Euler angles follow REP-103 roll-pitch-yaw about fixed
+x, y, z axes: R = Rz(yaw) Ry(pitch) Rx(roll). Twist: linear velocity of the reference point and
+angular velocity, both in world axes (m/s, rad/s).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+DOFS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+
+
+def quaternion_from_euler(roll: float, pitch: float, yaw: float) -> np.ndarray:
+    cr, sr = math.cos(roll / 2), math.sin(roll / 2)
+    cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
+    cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
+    return np.array([sr * cp * cy - cr * sp * sy,
+                     cr * sp * cy + sr * cp * sy,
+                     cr * cp * sy - sr * sp * cy,
+                     cr * cp * cy + sr * sp * sy])
+
+
+def rotation_matrix(q: np.ndarray) -> np.ndarray:
+    """Body-to-world rotation of a unit quaternion (x, y, z, w)."""
+    x, y, z, w = q / np.linalg.norm(q)
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+
+
+def euler_rates_to_omega(roll: float, pitch: float, yaw: float,
+                         rates: np.ndarray) -> np.ndarray:
+    """World-frame angular velocity from roll, pitch, yaw rates (fixed-axis RPY)."""
+    cy, sy = math.cos(yaw), math.sin(yaw)
+    cp, sp = math.cos(pitch), math.sin(pitch)
+    E = np.array([[cp * cy, -sy, 0.0], [cp * sy, cy, 0.0], [-sp, 0.0, 1.0]])
+    return E @ np.asarray(rates, dtype=float)
+
+
+@dataclass(frozen=True)
+class Pose:
+    position: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    orientation: np.ndarray = field(default_factory=lambda: np.array([0.0, 0.0, 0.0, 1.0]))
+
+    @staticmethod
+    def from_euler(x: float, y: float, z: float, roll: float = 0.0, pitch: float = 0.0,
+                   yaw: float = 0.0) -> "Pose":
+        return Pose(np.array([x, y, z], dtype=float), quaternion_from_euler(roll, pitch, yaw))
+
+    def rotation(self) -> np.ndarray:
+        return rotation_matrix(np.asarray(self.orientation, dtype=float))
+
+
+@dataclass(frozen=True)
+class Twist:
+    linear: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    angular: np.ndarray = field(default_factory=lambda: np.zeros(3))
+
+
+def check_motion(pose: Pose, twist: Twist) -> None:
+    """Reject non-finite or malformed motion with a message naming the field."""
+    for name, value, n in (("pose.position", pose.position, 3),
+                           ("pose.orientation", pose.orientation, 4),
+                           ("twist.linear", twist.linear, 3),
+                           ("twist.angular", twist.angular, 3)):
+        a = np.asarray(value, dtype=float)
+        if a.shape != (n,):
+            raise ValueError(f"{name}: expected {n} values, got shape {a.shape}")
+        if not np.all(np.isfinite(a)):
+            raise ValueError(f"{name}: must be finite, got {a.tolist()}")
+    norm = float(np.linalg.norm(pose.orientation))
+    if abs(norm - 1.0) > 1e-3:
+        raise ValueError(f"pose.orientation: quaternion norm {norm:.6g} is not 1")
+
+
+def fairlead_kinematics(pose: Pose, twist: Twist,
+                        body_points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """World positions and velocities of body-fixed points; also their world offsets R r_b."""
+    arm = body_points @ pose.rotation().T
+    pos = np.asarray(pose.position, dtype=float) + arm
+    vel = np.asarray(twist.linear, dtype=float) + np.cross(np.asarray(twist.angular, float), arm)
+    return pos, vel, arm
+
+
+class Hermite:
+    """Cubic Hermite interpolation of points between two states (position and velocity)."""
+
+    def __init__(self, t0: float, p0: np.ndarray, v0: np.ndarray, t1: float, p1: np.ndarray,
+                 v1: np.ndarray):
+        self.t0, self.h = t0, t1 - t0
+        h = self.h
+        # p(s) = c0 + c1 s + c2 s^2 + c3 s^3, s in [0, 1]
+        self.c0 = p0
+        self.c1 = h * v0
+        self.c2 = 3 * (p1 - p0) - h * (2 * v0 + v1)
+        self.c3 = 2 * (p0 - p1) + h * (v0 + v1)
+
+    def __call__(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        s = (t - self.t0) / self.h
+        p = self.c0 + s * (self.c1 + s * (self.c2 + s * self.c3))
+        v = (self.c1 + s * (2 * self.c2 + 3 * s * self.c3)) / self.h
+        a = (2 * self.c2 + 6 * s * self.c3) / (self.h * self.h)
+        return p, v, a

@@ -1,0 +1,257 @@
+"""Lumped-mass lines: the nodal forces and accelerations of all lines at once.
+
+All nodes of all lines live in one ``(N, 3)`` position array and one velocity array; line ``j``
+owns the contiguous rows ``first[j] .. last[j]``, its anchor is row ``first[j]`` and its
+fairlead row ``last[j]``. Segment ``k`` joins rows ``a[k]`` and ``a[k] + 1``. Everything below is
+vectorised over segments and nodes: there is no per-node Python loop.
+
+Physics (thesis Chapter 4), per segment of unstretched length l0 and stretched length l:
+- strain eps = l / l0 - 1 (eq. 4.4) and tension T = EA eps (eq. 4.5); with ``compression`` off
+  (the default, as real chain) a shortened segment carries no elastic force;
+- stiffness-proportional Rayleigh damping T_d = beta EA d(eps)/dt (eq. 4.6);
+- submerged weight gamma_r g per unit unstretched length (eqs. 4.7-4.8), lumped half to each node;
+- Morison tangential and normal drag on the relative water velocity, with the (1 + eps) factor
+  (eqs. 4.9-4.10), evaluated at the segment midpoint and lumped half to each node;
+- normal added mass C4 (1 + eps) (eq. 4.11), giving per node a 3x3 block
+  M_i = m_i I + a_i (I - q q^T) of the block-diagonal mass matrix (section 4.4.1), inverted in
+  closed form;
+- seabed contact and friction from :mod:`mooring_ros.core.seabed` (eqs. 4.80-4.86).
+Accelerations follow eq. 4.87: X'' = M^-1 (F - C X' - K X).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .config import MooringConfig
+from .seabed import SeabedModel
+
+
+@dataclass
+class NodalForces:
+    """Forces of one evaluation, kept for outputs (world frame, N)."""
+
+    total: np.ndarray          # (N, 3) every force on every node except end reactions
+    tension: np.ndarray        # (S,) segment axial force incl. damping, N
+    accel: np.ndarray          # (N, 3)
+
+
+class LineSet:
+    """Discretised lines of one mooring system, with their constant per-segment properties."""
+
+    def __init__(self, cfg: MooringConfig):
+        env = cfg.environment
+        self.cfg = cfg
+        nseg = np.array([ln.segments for ln in cfg.lines])
+        self.first = np.concatenate([[0], np.cumsum(nseg + 1)[:-1]])
+        self.last = self.first + nseg
+        self.n_nodes = int(np.sum(nseg + 1))
+        self.n_lines = len(cfg.lines)
+        self.a = np.concatenate([f + np.arange(n) for f, n in zip(self.first, nseg)])
+        self.b = self.a + 1
+        seg_line = np.repeat(np.arange(self.n_lines), nseg)
+        self.seg_line = seg_line
+        self.node_line = np.repeat(np.arange(self.n_lines), nseg + 1)
+
+        def per_seg(fn):
+            return np.array([fn(cfg.lines[j]) for j in seg_line], dtype=float)
+
+        self.l0 = per_seg(lambda ln: ln.length / ln.segments)
+        self.EA = per_seg(lambda ln: ln.type.EA)
+        self.cEA = per_seg(lambda ln: ln.type.rayleigh_beta(ln.length / ln.segments) * ln.type.EA)
+        self.C2 = per_seg(lambda ln: 0.5 * ln.type.Cdt * ln.type.diameter * env.rho_w)   # eq. 4.9
+        self.C3 = per_seg(lambda ln: 0.5 * ln.type.Cdn * ln.type.diameter * env.rho_w)   # eq. 4.10
+        self.C4 = per_seg(lambda ln: ln.type.Cmn * math.pi * ln.type.diameter ** 2 / 4 * env.rho_w)
+        self.compression = per_seg(lambda ln: 1.0 if ln.type.compression else 0.0) > 0.5
+        gamma = per_seg(lambda ln: ln.type.mass_per_length)
+        gamma_r = per_seg(lambda ln: ln.type.submerged_mass_per_length(env.rho_w))
+        self.gamma = gamma
+        self.w_seg = gamma_r * env.g                               # submerged weight, N/m
+
+        self.mass = self._lump(gamma * self.l0)                    # kg per node
+        self.length_node = self._lump(self.l0)                     # Lf of eq. 4.85, m
+        self.weight = np.zeros((self.n_nodes, 3))
+        self.weight[:, 2] = -self._lump(self.w_seg * self.l0)      # eq. 4.7, N
+        self.current = np.asarray(env.current, dtype=float)
+        self.anchors = self.first.copy()
+        self.fairleads = self.last.copy()
+        self.free = np.ones(self.n_nodes, dtype=bool)
+        self.free[self.anchors] = False
+        self.free[self.fairleads] = False
+        w_node = self._lump(self.w_seg * self.l0) / np.maximum(self.length_node, 1e-300)
+        self.seabed = SeabedModel(cfg.seabed, -env.depth, self.length_node, w_node, self.free)
+
+    def _lump(self, seg_values: np.ndarray) -> np.ndarray:
+        """Half of each segment's quantity to each of its two nodes."""
+        out = np.zeros(self.n_nodes)
+        out[self.a] += 0.5 * seg_values
+        out[self.b] += 0.5 * seg_values
+        return out
+
+    def stable_omega(self) -> tuple[float, float, int]:
+        """Highest natural frequency (rad/s) and the segment's damping ratio at it.
+
+        The fastest mode of a lumped-mass bar is the axial one with omega = 2 c / l0 and
+        c = sqrt(EA / gamma) the element wave speed; the seabed and stick-friction springs add
+        K / gamma. Returns (omega_max, zeta at omega_max, index of the governing segment).
+        """
+        omega2 = 4.0 * self.EA / (self.gamma * self.l0 ** 2)
+        omega2 = omega2 + (self.cfg.seabed.stiffness + self.cfg.seabed.stick_stiffness
+                           * self.cfg.seabed.has_friction) / self.gamma
+        omega = np.sqrt(omega2)
+        zeta = 0.5 * (self.cEA / self.EA) * omega
+        # critical step of a damped explicit scheme shrinks with (sqrt(1 + zeta^2) - zeta)
+        eff = omega / (np.sqrt(1 + zeta ** 2) - zeta)
+        k = int(np.argmax(eff))
+        return float(eff[k]), float(zeta[k]), k
+
+    def forces(self, r: np.ndarray, v: np.ndarray, friction: bool = True
+               ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Nodal forces for positions ``r`` and velocities ``v`` (both (N, 3)).
+
+        Returns (force (N, 3), added-mass coefficient a_i (N,), node tangent q (N, 3),
+        segment axial force (S,)).
+        """
+        d = r[self.b] - r[self.a]
+        l = np.sqrt(np.einsum("ij,ij->i", d, d))
+        t = d / l[:, None]
+        eps = l / self.l0 - 1.0
+        dv = v[self.b] - v[self.a]
+        eps_dot = np.einsum("ij,ij->i", t, dv) / self.l0
+        T = self.EA * eps
+        T = np.where(self.compression | (eps > 0.0), T, 0.0)       # eq. 4.5, chain: no compression
+        Tt = T + self.cEA * eps_dot                                 # eq. 4.6
+        f_axial = Tt[:, None] * t
+
+        # Morison drag at the segment midpoint (eqs. 4.9-4.10); (1 + eps) l0 = l
+        vrel = self.current - 0.5 * (v[self.a] + v[self.b])
+        vt = np.einsum("ij,ij->i", vrel, t)
+        vn = vrel - vt[:, None] * t
+        vn_mag = np.sqrt(np.einsum("ij,ij->i", vn, vn))
+        f_drag = (self.C2 * np.abs(vt) * vt * l)[:, None] * t + (self.C3 * vn_mag * l)[:, None] * vn
+        half = 0.5 * f_drag
+
+        F = self.weight.copy()
+        F[self.a] += f_axial + half
+        F[self.b] += half - f_axial
+        f_bed = self.seabed.contact(r, v)
+        F[:, 2] += f_bed
+
+        # node tangent: mean of the adjacent segments' directions; added mass of eq. 4.11
+        q = np.zeros_like(r)
+        q[self.a] += t
+        q[self.b] += t
+        q /= np.maximum(np.linalg.norm(q, axis=1), 1e-300)[:, None]
+        am = np.zeros(self.n_nodes)
+        am[self.a] += 0.5 * self.C4 * l
+        am[self.b] += 0.5 * self.C4 * l
+        if friction and self.seabed.friction:
+            F[:, :2] += self.seabed.friction_force(r, q, f_bed)
+        return F, am, q, Tt
+
+    def solve_mass(self, F: np.ndarray, am: np.ndarray, q: np.ndarray) -> np.ndarray:
+        """Apply M_i^-1 of the 3x3 blocks m I + a (I - q q^T) to the nodal forces F."""
+        qF = np.einsum("ij,ij->i", q, F)
+        along = q * qF[:, None]
+        return (F - along) / (self.mass + am)[:, None] + along / self.mass[:, None]
+
+    def apply_mass(self, nodes: np.ndarray, acc: np.ndarray, am: np.ndarray,
+                   q: np.ndarray) -> np.ndarray:
+        """M_i acc of the 3x3 blocks of ``nodes`` (the inertial part of the end reactions)."""
+        qa = np.einsum("ij,ij->i", q, acc)
+        return self.mass[nodes, None] * acc + am[:, None] * (acc - q * qa[:, None])
+
+    def accelerations(self, r: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """Nodal accelerations (eq. 4.87); rows of the anchors and fairleads are zero."""
+        F, am, q, _ = self.forces(r, v)
+        acc = self.solve_mass(F, am, q)
+        acc[~self.free] = 0.0
+        return acc
+
+    def static_equilibrium(self, r: np.ndarray, max_iter: int = 60) -> np.ndarray:
+        """Equilibrium of the discretised lines (no friction preload), from a nearby shape ``r``.
+
+        The analytic catenary (its nodes at the right arc lengths) is not an equilibrium of the
+        lumped-mass model: a chord is shorter than its arc by about l0^3 kappa^2 / 24, which for
+        stiff chain exceeds the elastic stretch and would start the run with a slack jerk. This
+        Newton-Raphson (damped Levenberg-Marquardt style) solves F(X) = 0 of eq. 4.64 at rest.
+        The Jacobian is block tridiagonal; it is built from nine force evaluations (nodes
+        coloured by index mod 3, one axis at a time) and solved by block Thomas elimination.
+        """
+        saved = self.compression
+        self.compression = np.ones_like(saved)   # smooth residual; the solution is taut anyway
+        try:
+            return self._newton_static(r.copy(), max_iter)
+        finally:
+            self.compression = saved
+
+    def _newton_static(self, r: np.ndarray, max_iter: int) -> np.ndarray:
+        free = self.free
+        scale = max(float(np.max(np.abs(self.weight[:, 2]))), 1e-12)
+        tol = 1e-9 * scale
+        zero = np.zeros_like(r)
+
+        def residual(x):
+            F = self.forces(x, zero, friction=False)[0]
+            F[~free] = 0.0
+            return F
+
+        F = residual(r)
+        norm = float(np.max(np.abs(F)))
+        h = 1e-7 * max(float(np.max(self.l0)), 1e-9)
+        idx = np.arange(self.n_nodes)
+        for _ in range(max_iter):
+            if norm < tol:
+                break
+            D = np.zeros((self.n_nodes, 3, 3))
+            U = np.zeros_like(D)
+            Lo = np.zeros_like(D)
+            for c in range(3):
+                nodes = idx[(idx % 3 == c) & free]
+                for ax in range(3):
+                    x = r.copy()
+                    x[nodes, ax] += h
+                    dF = (residual(x) - F) / h
+                    D[nodes, :, ax] = dF[nodes]
+                    up = nodes[nodes - 1 >= 0] - 1
+                    U[up, :, ax] = dF[up]
+                    lo = nodes[nodes + 1 < self.n_nodes] + 1
+                    Lo[lo, :, ax] = dF[lo]
+            reg = np.full(self.n_nodes, 1e-12 * max(float(np.max(np.abs(D))), 1e-12))
+            step = _block_thomas(Lo, D, U, F, reg, free)
+            # limit the step to a tenth of a segment (touchdown switches make Newton overshoot)
+            big = float(np.max(np.abs(step))) / (0.1 * float(np.min(self.l0)))
+            r = r + (step / big if big > 1.0 else step)
+            F = residual(r)
+            norm = float(np.max(np.abs(F)))
+            if not np.isfinite(norm):
+                raise FloatingPointError("static equilibrium: Newton-Raphson diverged")
+        return r
+
+
+def _block_thomas(Lo: np.ndarray, D: np.ndarray, U: np.ndarray, F: np.ndarray,
+                  reg: np.ndarray, free: np.ndarray) -> np.ndarray:
+    """Solve (reg I - J) dx = F for the block-tridiagonal Jacobian J = (Lo, D, U)."""
+    n = len(D)
+    eye = np.eye(3)
+    A = reg[:, None, None] * eye - D
+    A[~free] = eye
+    B = -U
+    C = -Lo
+    rhs = np.where(free[:, None], F, 0.0)
+    B[~free] = 0.0
+    C[~free] = 0.0
+    Ap = np.empty_like(A)
+    dp = np.empty_like(rhs)
+    Ap[0], dp[0] = A[0], rhs[0]
+    for i in range(1, n):
+        m = C[i] @ np.linalg.inv(Ap[i - 1])
+        Ap[i] = A[i] - m @ B[i - 1]
+        dp[i] = rhs[i] - m @ dp[i - 1]
+    x = np.empty_like(rhs)
+    x[-1] = np.linalg.solve(Ap[-1], dp[-1])
+    for i in range(n - 2, -1, -1):
+        x[i] = np.linalg.solve(Ap[i], dp[i] - B[i] @ x[i + 1])
+    return x

@@ -1,0 +1,226 @@
+"""The mooring system: platform motion -> fairleads -> line solver -> loads on the platform.
+
+One path for every user (CLI, ROS node, bag replay)::
+
+    system = MooringSystem(config)
+    out = system.step(t, pose, twist)     # first call: static equilibrium at t
+
+``step`` advances the lines from the previous call's time to ``t``. Inside the interval the
+fairleads follow a cubic Hermite curve through the two rigid-body states (positions and
+velocities), and the integrator substeps at the configured ``dt``. In ``quasi-static`` mode each
+call is one catenary solve per line (thesis 4.4.2, like FAST's quasi-static model) behind the
+same interface.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import catenary, integrators
+from .config import MooringConfig
+from .kinematics import Hermite, Pose, Twist, check_motion, fairlead_kinematics
+from .line import LineSet
+
+
+class StabilityError(ValueError):
+    """A requested time step is beyond the integrator's stable limit."""
+
+
+class SolverDiverged(RuntimeError):
+    """The state became non-finite; the system has been rolled back to the last good state."""
+
+
+@dataclass
+class Outputs:
+    """Loads and shape at time ``t``. Vectors are in world axes; forces in N, moments in N m.
+
+    ``fairlead_force[j]`` is the force line j exerts on the platform, ``anchor_force[j]`` the
+    force it exerts on its anchor; ``force`` and ``moment`` are their sums on the platform, the
+    moment taken about the platform reference point.
+    """
+
+    t: float
+    fairlead_tension: np.ndarray   # (L,)
+    anchor_tension: np.ndarray     # (L,)
+    fairlead_force: np.ndarray     # (L, 3)
+    anchor_force: np.ndarray       # (L, 3)
+    force: np.ndarray              # (3,)
+    moment: np.ndarray             # (3,)
+    nodes: np.ndarray              # (N, 3) node positions
+    segment_tension: np.ndarray    # (S,)
+
+    def wrench_in_body(self, pose: Pose) -> tuple[np.ndarray, np.ndarray]:
+        """Force and moment expressed in platform axes."""
+        R = pose.rotation()
+        return R.T @ self.force, R.T @ self.moment
+
+
+class MooringSystem:
+    def __init__(self, cfg: MooringConfig):
+        self.cfg = cfg
+        self.lines = LineSet(cfg)
+        self.names = [ln.name for ln in cfg.lines]
+        self.body_fairleads = np.array([ln.fairlead for ln in cfg.lines], dtype=float)
+        self.anchors = np.array([ln.anchor for ln in cfg.lines], dtype=float)
+        self.mode = cfg.solver.mode
+        self.integrator = integrators.create(cfg.solver.integrator)
+        self.dt_limit = self.stable_dt(cfg.solver.integrator)
+        dt = cfg.solver.dt
+        if dt > self.dt_limit:
+            _, _, k = self.lines.stable_omega()
+            ln = cfg.lines[int(self.lines.seg_line[k])]
+            c = math.sqrt(ln.type.EA / ln.type.mass_per_length)
+            raise StabilityError(
+                f"solver.dt: {dt:g} s exceeds the stable limit {self.dt_limit:.4g} s of the "
+                f"{cfg.solver.integrator} integrator, set by line {ln.name!r} (segment "
+                f"{ln.length / ln.segments:.4g} m, element wave speed {c:.4g} m/s); use "
+                f"dt <= {self.dt_limit:.4g} s, fewer segments, or another integrator")
+        self.dt = dt if dt > 0.0 else 0.8 * self.dt_limit
+        on_bed = np.abs(self.anchors[:, 2] + cfg.environment.depth) <= 1e-6 * cfg.environment.depth
+        self.anchor_on_seabed = on_bed
+        self.t = None
+        self.r = np.zeros((self.lines.n_nodes, 3))
+        self.v = np.zeros_like(self.r)
+        self._guess = [None] * self.lines.n_lines
+        self.steps = 0
+
+    # ------------------------------------------------------------------ set-up
+    def stable_dt(self, integrator: str) -> float:
+        """Largest stable internal step (s) of ``integrator`` for these lines."""
+        omega, _, _ = self.lines.stable_omega()
+        return integrators.create(integrator).stability / omega
+
+    def _static_line(self, j: int, fairlead: np.ndarray) -> tuple[catenary.CatenaryResult,
+                                                                   np.ndarray]:
+        ln = self.cfg.lines[j]
+        A = self.anchors[j]
+        dxy = fairlead[:2] - A[:2]
+        XF = float(np.hypot(*dxy))
+        e = dxy / XF if XF > 1e-12 else np.array([1.0, 0.0])
+        W = float(self.lines.w_seg[self.lines.seg_line == j][0])
+        CB = (self.cfg.seabed.friction_tangential if self.cfg.solver.static_friction else 0.0)
+        try:
+            res = catenary.solve(XF, float(fairlead[2] - A[2]), ln.length, ln.type.EA, W, CB=CB,
+                                 seabed=bool(self.anchor_on_seabed[j]), guess=self._guess[j])
+        except catenary.CatenaryError as exc:
+            raise catenary.CatenaryError(f"line {ln.name!r}: {exc}") from None
+        self._guess[j] = (res.HF, res.VF)
+        s = np.linspace(0.0, ln.length, ln.segments + 1)
+        x, z, _ = res.profile(s)
+        pts = np.empty((len(s), 3))
+        pts[:, 0] = A[0] + x * e[0]
+        pts[:, 1] = A[1] + x * e[1]
+        pts[:, 2] = A[2] + z
+        pts[-1] = fairlead
+        return res, pts
+
+    def initialize(self, t: float, pose: Pose, twist: Twist | None = None) -> Outputs:
+        """Static equilibrium (catenary shape, eq. 4.2's reference R0) at ``pose``."""
+        twist = twist or Twist()
+        check_motion(pose, twist)
+        fl, vel, arm = fairlead_kinematics(pose, twist, self.body_fairleads)
+        for j in range(self.lines.n_lines):
+            self._guess[j] = None
+            _, pts = self._static_line(j, fl[j])
+            self.r[self.lines.first[j]:self.lines.last[j] + 1] = pts
+        if self.mode == "dynamic":
+            self.r = self.lines.static_equilibrium(self.r)
+        self.v[:] = 0.0
+        self.v[self.lines.fairleads] = vel
+        self.lines.seabed.reset(self.r)
+        self.integrator.reset()
+        self.t = float(t)
+        self._fl, self._flv, self._pose = fl, vel, pose
+        self._acc = np.zeros_like(fl)
+        return self._outputs(arm)
+
+    # ------------------------------------------------------------------ stepping
+    def step(self, t: float, pose: Pose, twist: Twist | None = None) -> Outputs:
+        """Advance to time ``t`` with the platform at ``pose`` moving with ``twist``."""
+        twist = twist or Twist()
+        if self.t is None:
+            return self.initialize(t, pose, twist)
+        check_motion(pose, twist)
+        t = float(t)
+        if not math.isfinite(t) or t <= self.t:
+            raise ValueError(f"t: {t!r} does not advance past the previous time {self.t!r}")
+        fl, vel, arm = fairlead_kinematics(pose, twist, self.body_fairleads)
+        if self.mode == "quasi-static":
+            self.t, self._fl, self._flv, self._pose = t, fl, vel, pose
+            return self._outputs(arm)
+
+        path = Hermite(self.t, self._fl, self._flv, t, fl, vel)
+        n = max(1, int(math.ceil((t - self.t) / self.dt - 1e-9)))
+        h = (t - self.t) / n
+        lines, fair, anch = self.lines, self.lines.fairleads, self.lines.anchors
+        anchor_pos = self.r[anch].copy()
+
+        def accel(tau, r, v):
+            p, pv, _ = path(tau)
+            r[fair], v[fair] = p, pv
+            r[anch], v[anch] = anchor_pos, 0.0
+            return lines.accelerations(r, v)
+
+        r0, v0, p00 = self.r.copy(), self.v.copy(), self.lines.seabed.p0.copy()
+        r, v, tk = self.r, self.v, self.t
+        for _ in range(n):
+            r, v = self.integrator.step(tk, h, r, v, accel)
+            tk += h
+            r[fair], v[fair] = path(tk)[:2]
+            r[anch], v[anch] = anchor_pos, 0.0
+            lines.seabed.commit(r)
+        if not (np.all(np.isfinite(r)) and np.all(np.isfinite(v))):
+            self.r, self.v, self.lines.seabed.p0 = r0, v0, p00
+            self.integrator.reset()
+            raise SolverDiverged(f"solver: non-finite state between t={self.t:.6g} s and "
+                                 f"t={t:.6g} s; rolled back to t={self.t:.6g} s")
+        self.r, self.v = r, v
+        self.t, self._fl, self._flv, self._pose = t, fl, vel, pose
+        self._acc = path(t)[2]
+        self.steps += n
+        return self._outputs(arm)
+
+    # ------------------------------------------------------------------ outputs
+    def _outputs(self, arm: np.ndarray) -> Outputs:
+        L = self.lines
+        if self.mode == "quasi-static":
+            return self._quasi_static_outputs(arm)
+        F, am, q, tension = L.forces(self.r, self.v)
+        # force on the platform: what the fairlead node needs beyond its own inertia
+        inertia = L.apply_mass(L.fairleads, self._acc, am[L.fairleads], q[L.fairleads])
+        f_fair = F[L.fairleads] - inertia
+        f_anchor = F[L.anchors]
+        return self._pack(f_fair, f_anchor, arm, self.r.copy(), tension)
+
+    def _quasi_static_outputs(self, arm: np.ndarray) -> Outputs:
+        L = self.lines
+        f_fair = np.zeros((L.n_lines, 3))
+        f_anchor = np.zeros_like(f_fair)
+        nodes = np.zeros((L.n_nodes, 3))
+        tension = np.zeros(len(L.l0))
+        for j in range(L.n_lines):
+            res, pts = self._static_line(j, self._fl[j])
+            dxy = self._fl[j][:2] - self.anchors[j][:2]
+            XF = float(np.hypot(*dxy))
+            e = np.append(dxy / XF if XF > 1e-12 else np.zeros(2), 0.0)
+            f_fair[j] = -res.HF * e - np.array([0.0, 0.0, res.VF])
+            f_anchor[j] = res.HA * e + np.array([0.0, 0.0, res.VA])
+            nodes[L.first[j]:L.last[j] + 1] = pts
+            ln = self.cfg.lines[j]
+            mid = (np.arange(ln.segments) + 0.5) * ln.length / ln.segments
+            tension[L.seg_line == j] = res.profile(mid)[2]
+        self.r = nodes
+        return self._pack(f_fair, f_anchor, arm, nodes, tension)
+
+    def _pack(self, f_fair, f_anchor, arm, nodes, tension) -> Outputs:
+        return Outputs(t=self.t,
+                       fairlead_tension=np.linalg.norm(f_fair, axis=1),
+                       anchor_tension=np.linalg.norm(f_anchor, axis=1),
+                       fairlead_force=f_fair, anchor_force=f_anchor,
+                       force=f_fair.sum(axis=0), moment=np.cross(arm, f_fair).sum(axis=0),
+                       nodes=nodes, segment_tension=tension)
+
+    def line_nodes(self, j: int) -> slice:
+        return slice(int(self.lines.first[j]), int(self.lines.last[j]) + 1)

@@ -1,0 +1,75 @@
+"""Write a MoorDyn v2 input file that models the same lines as a mooring_ros config.
+
+Used by the cross-code tests and the benchmark (MoorDyn itself is a test-only dependency). The
+mapping keeps the physics equal where the two models can be made equal:
+
+- MoorDyn computes buoyancy from its diameter, so its diameter d is the volume-equivalent one,
+  pi d^2 / 4 = gamma / rho_c, and the drag and added-mass coefficients are re-referred to it
+  (normal drag Cd D / d, axial drag Cdt D / (pi d) since MoorDyn uses the perimeter, added mass
+  Cmn D^2 / d^2);
+- the internal damping is given explicitly as BA = beta EA (N s), the same as eq. 4.6 here;
+- the seabed stiffness and damping per unit length become MoorDyn's per-area kBot = Ksc / d and
+  cBot = Dsc / d. MoorDyn has no self-weight preload, so its resting nodes sink by w / Ksc.
+
+Fairleads become coupled points; the caller drives them in world coordinates.
+"""
+from __future__ import annotations
+
+import math
+
+from ..core.config import MooringConfig
+
+
+def moordyn_input(cfg: MooringConfig, fairleads_world, dt: float, scheme: str = "RK4",
+                  friction: float = 0.0, tmax_ic: float = 20.0) -> str:
+    env = cfg.environment
+    out = ["--------------------- MoorDyn Input File ------------------------------------",
+           f"{cfg.name}: exported by mooring_ros",
+           "----------------------- LINE TYPES ------------------------------------------",
+           "TypeName Diam Mass/m EA BA/-zeta EI Cd Ca CdAx CaAx",
+           "(name) (m) (kg/m) (N) (N-s/-) (N-m^2) (-) (-) (-) (-)"]
+    used = []
+    for ln in cfg.lines:
+        if ln.type.name not in used:
+            used.append(ln.type.name)
+    dia = {}
+    for name in used:
+        lt = cfg.line_types[name]
+        d = math.sqrt(4.0 * lt.mass_per_length / (math.pi * lt.rho_c))
+        dia[name] = d
+        seg = next(ln for ln in cfg.lines if ln.type.name == name)
+        BA = lt.rayleigh_beta(seg.length / seg.segments) * lt.EA
+        out.append(f"{name} {d:.10g} {lt.mass_per_length:.10g} {lt.EA:.10g} {BA:.10g} 0 "
+                   f"{lt.Cdn * lt.diameter / d:.10g} {lt.Cmn * lt.diameter ** 2 / d ** 2:.10g} "
+                   f"{lt.Cdt * lt.diameter / (math.pi * d):.10g} 0")
+    out += ["---------------------- POINTS --------------------------------",
+            "ID Attachment X Y Z Mass Volume CdA Ca",
+            "(#) (-) (m) (m) (m) (kg) (m^3) (m^2) (-)"]
+    for j, ln in enumerate(cfg.lines):
+        ax, ay, az = ln.anchor
+        out.append(f"{2 * j + 1} Fixed {ax:.10g} {ay:.10g} {az:.10g} 0 0 0 0")
+        fx, fy, fz = fairleads_world[j]
+        out.append(f"{2 * j + 2} Coupled {fx:.10g} {fy:.10g} {fz:.10g} 0 0 0 0")
+    out += ["---------------------- LINES --------------------------------------",
+            "ID LineType AttachA AttachB UnstrLen NumSegs Outputs",
+            "(#) (name) (#) (#) (m) (-) (-)"]
+    for j, ln in enumerate(cfg.lines):
+        out.append(f"{j + 1} {ln.type.name} {2 * j + 1} {2 * j + 2} {ln.length:.10g} "
+                   f"{ln.segments} -")
+    d0 = dia[cfg.lines[0].type.name]
+    out += ["---------------------- OPTIONS -----------------------------------------",
+            f"{dt:.10g} dtM",
+            f"{scheme} tScheme",
+            f"{env.g:.10g} g",
+            f"{env.rho_w:.10g} rho",
+            f"{env.depth:.10g} WtrDpth",
+            f"{cfg.seabed.stiffness / d0:.10g} kBot",
+            f"{cfg.seabed.damping / d0:.10g} cBot",
+            f"{tmax_ic:.10g} TmaxIC",
+            "0 writeLog"]
+    if friction > 0.0:
+        out.append(f"{friction:.10g} FrictionCoefficient")
+    out += ["------------------------- OUTPUTS -----------------------------------------",
+            "END",
+            "------------------------- need this line ----------------------------------"]
+    return "\n".join(out) + "\n"

@@ -1,0 +1,129 @@
+"""Platform motion sources: prescribed harmonic motion and CSV time series.
+
+A source gives ``(pose, twist)`` at any time and the times at which it is sampled. Both are
+about the platform's initial pose ``(x, y, z, roll, pitch, yaw)``; angles in radians.
+"""
+from __future__ import annotations
+
+import csv
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ..core.kinematics import DOFS, Pose, Twist, euler_rates_to_omega
+
+CSV_COLUMNS = ("time", "x", "y", "z", "roll", "pitch", "yaw")
+
+
+class MotionError(ValueError):
+    """A motion specification or file is invalid."""
+
+
+@dataclass(frozen=True)
+class Harmonic:
+    dof: str
+    amplitude: float   # m or rad
+    period: float      # s
+
+    def __post_init__(self):
+        if self.dof not in DOFS:
+            raise MotionError(f"--harmonic DOF: must be one of {', '.join(DOFS)}, got "
+                              f"{self.dof!r}")
+        if not math.isfinite(self.amplitude):
+            raise MotionError(f"--harmonic AMPLITUDE: must be finite, got {self.amplitude!r}")
+        if not (self.period > 0.0 and math.isfinite(self.period)):
+            raise MotionError(f"--harmonic PERIOD: must be > 0, got {self.period!r}")
+
+
+def _pose_twist(q: np.ndarray, qd: np.ndarray) -> tuple[Pose, Twist]:
+    """Pose and world twist from the 6 coordinates (x y z roll pitch yaw) and their rates."""
+    pose = Pose.from_euler(*q)
+    omega = euler_rates_to_omega(q[3], q[4], q[5], qd[3:])
+    return pose, Twist(np.array(qd[:3], dtype=float), omega)
+
+
+class HarmonicMotion:
+    """Sum of A sin(2 pi t / T) per degree of freedom about ``initial``, from t = 0."""
+
+    def __init__(self, harmonics: list[Harmonic], initial=(0.0,) * 6):
+        self.harmonics = list(harmonics)
+        self.initial = np.asarray(initial, dtype=float)
+
+    def coordinates(self, t: float) -> tuple[np.ndarray, np.ndarray]:
+        q = self.initial.copy()
+        qd = np.zeros(6)
+        for h in self.harmonics:
+            i = DOFS.index(h.dof)
+            w = 2 * math.pi / h.period
+            q[i] += h.amplitude * math.sin(w * t)
+            qd[i] += h.amplitude * w * math.cos(w * t)
+        return q, qd
+
+    def __call__(self, t: float) -> tuple[Pose, Twist]:
+        return _pose_twist(*self.coordinates(t))
+
+    def times(self, duration: float, step: float) -> np.ndarray:
+        n = int(math.floor(duration / step + 1e-9))
+        return np.arange(n + 1) * step
+
+
+class TimeSeriesMotion:
+    """Piecewise-linear pose between samples; rates by central differences of the samples."""
+
+    def __init__(self, t: np.ndarray, q: np.ndarray):
+        self.t = np.asarray(t, dtype=float)
+        self.q = np.asarray(q, dtype=float)
+        self.qd = np.gradient(self.q, self.t, axis=0) if len(self.t) > 1 else np.zeros_like(q)
+
+    @classmethod
+    def from_csv(cls, path: str | Path) -> "TimeSeriesMotion":
+        p = Path(path)
+        try:
+            with p.open(newline="") as f:
+                rows = list(csv.reader(f))
+        except OSError as exc:
+            raise MotionError(f"--motion: cannot read {str(p)!r}: {exc.strerror}") from None
+        if not rows:
+            raise MotionError(f"--motion: {str(p)!r} is empty")
+        header = [h.strip() for h in rows[0]]
+        if tuple(header) != CSV_COLUMNS:
+            raise MotionError(f"--motion: {p.name} header must be {','.join(CSV_COLUMNS)}, got "
+                              f"{','.join(header)}")
+        data = []
+        for n, row in enumerate(rows[1:], start=2):
+            if not row:
+                continue
+            if len(row) != 7:
+                raise MotionError(f"--motion: {p.name} line {n}: expected 7 values, got "
+                                  f"{len(row)}")
+            try:
+                vals = [float(v) for v in row]
+            except ValueError:
+                raise MotionError(f"--motion: {p.name} line {n}: not a number in "
+                                  f"{','.join(row)}") from None
+            if not all(math.isfinite(v) for v in vals):
+                raise MotionError(f"--motion: {p.name} line {n}: non-finite value in "
+                                  f"{','.join(row)}")
+            data.append(vals)
+        if len(data) < 2:
+            raise MotionError(f"--motion: {p.name} needs at least two samples")
+        a = np.array(data)
+        if np.any(np.diff(a[:, 0]) <= 0.0):
+            k = int(np.argmax(np.diff(a[:, 0]) <= 0.0))
+            raise MotionError(f"--motion: {p.name} time must increase; line {k + 3} has "
+                              f"time {a[k + 1, 0]!r} after {a[k, 0]!r}")
+        return cls(a[:, 0], a[:, 1:])
+
+    def coordinates(self, t: float) -> tuple[np.ndarray, np.ndarray]:
+        q = np.array([np.interp(t, self.t, self.q[:, i]) for i in range(6)])
+        qd = np.array([np.interp(t, self.t, self.qd[:, i]) for i in range(6)])
+        return q, qd
+
+    def __call__(self, t: float) -> tuple[Pose, Twist]:
+        return _pose_twist(*self.coordinates(t))
+
+    def times(self, duration: float, step: float | None = None) -> np.ndarray:
+        t = self.t - self.t[0]
+        return self.t[t <= duration + 1e-9]

@@ -1,0 +1,34 @@
+"""mooring_ros: an ament_python package (colcon build) that also installs with pip."""
+from glob import glob
+
+from setuptools import find_packages, setup
+
+package_name = "mooring_ros"
+
+setup(
+    name=package_name,
+    version="0.1.0",
+    packages=find_packages(exclude=["test", "test.*"]),
+    data_files=[
+        ("share/ament_index/resource_index/packages", [f"resource/{package_name}"]),
+        (f"share/{package_name}", ["package.xml"]),
+        (f"share/{package_name}/config", sorted(glob("config/*.yaml") + glob("config/*.xml"))),
+    ],
+    # The ROS 2 wheels (rclpy, message packages, RMW) are deliberately not listed here: a user
+    # with an apt ROS install must not get a second rclpy. See requirements/ros.txt.
+    install_requires=["setuptools", "numpy>=1.24", "PyYAML>=6.0"],
+    extras_require={
+        "ros": ["ros-jazzy-rclpy", "ros-jazzy-common-interfaces", "ros-jazzy-rmw-fastrtps-cpp"],
+    },
+    zip_safe=True,
+    maintainer="mooring_ros maintainers",
+    maintainer_email="maintainers@example.com",
+    description="Lumped-mass mooring line dynamics for ROS 2 software-in-the-loop graphs",
+    license="Apache-2.0",
+    tests_require=["pytest"],
+    entry_points={
+        "console_scripts": [
+            "mooring_ros = mooring_ros.cli:main",
+        ],
+    },
+)
