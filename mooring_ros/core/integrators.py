@@ -9,7 +9,10 @@ limit); :class:`~mooring_ros.core.system.MooringSystem` turns it into a stable t
   step), the thesis' first integrator;
 - ``rkn``: 4th-order Runge-Kutta-Nystrom for y'' = f(t, y, y') (Kreyszig), four evaluations;
 - ``abm``: 4th-order Adams-Bashforth predictor and Adams-Moulton corrector (PECE, two
-  evaluations), started with RK4 and restarted whenever the step size changes;
+  evaluations), started with RK4 and restarted whenever the step size changes. Its stability
+  region does not contain the imaginary axis: an undamped oscillator grows slowly at any step
+  (by 1.2x over 20,000 steps at omega h = 0.2, 7x at 0.3, 7e4x at 0.41), while the slightest
+  damping (the lines' structural damping) makes it stable to about 0.6. Its limit is set at 0.3;
 - ``rk4``: classic Runge-Kutta on the first-order system (X, X').
 """
 from __future__ import annotations
@@ -99,7 +102,7 @@ class RK4(Integrator):
 
 class AdamsBashforthMoulton(Integrator):
     name = "abm"
-    stability = 0.41
+    stability = 0.3      # no sharp limit: weakly unstable on the imaginary axis (see module doc)
     evaluations = 2
     _AB = np.array([55.0, -59.0, 37.0, -9.0]) / 24.0
     _AM = np.array([9.0, 19.0, -5.0, 1.0]) / 24.0

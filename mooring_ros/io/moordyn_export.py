@@ -73,3 +73,55 @@ def moordyn_input(cfg: MooringConfig, fairleads_world, dt: float, scheme: str = 
             "END",
             "------------------------- need this line ----------------------------------"]
     return "\n".join(out) + "\n"
+
+
+def run_moordyn(cfg: MooringConfig, motion, times, dt: float, scheme: str = "RK4",
+                workdir=None, friction: float = 0.0, tmax_ic: float = 20.0):
+    """Drive MoorDyn (PyPI ``moordyn``, a test and benchmark dependency) through ``motion``.
+
+    Returns ``(fairlead_tension (n, lines), force on the platform (n, 3), wall seconds of the
+    stepping alone)``. MoorDyn's console chatter is sent to /dev/null.
+    """
+    import os
+    import tempfile
+    import time
+
+    import moordyn
+    import numpy as np
+
+    from ..core.kinematics import fairlead_kinematics
+
+    body = np.array([ln.fairlead for ln in cfg.lines], dtype=float)
+    pose, twist = motion(float(times[0]))
+    fl, vel, _ = fairlead_kinematics(pose, twist, body)
+    folder = workdir or tempfile.mkdtemp(prefix="moordyn_")
+    path = os.path.join(folder, f"{cfg.name}.txt")
+    with open(path, "w") as f:
+        f.write(moordyn_input(cfg, fl, dt, scheme, friction=friction, tmax_ic=tmax_ic))
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    saved = os.dup(1)
+    try:
+        os.dup2(devnull, 1)
+        system = moordyn.Create(path)
+        moordyn.SetVerbosity(system, moordyn.LEVEL_NONE)
+        moordyn.Init(system, fl.ravel().tolist(), vel.ravel().tolist())
+        lines = [moordyn.GetLine(system, j + 1) for j in range(len(cfg.lines))]
+        ten = [[moordyn.GetLineFairTen(ln) for ln in lines]]
+        force = [np.zeros(3)]
+        wall = 0.0
+        for t0, t1 in zip(times[:-1], times[1:]):
+            pose, twist = motion(float(t1))
+            fl, vel, _ = fairlead_kinematics(pose, twist, body)
+            start = time.perf_counter()
+            F = moordyn.Step(system, fl.ravel().tolist(), vel.ravel().tolist(), float(t0),
+                             float(t1 - t0))
+            wall += time.perf_counter() - start
+            ten.append([moordyn.GetLineFairTen(ln) for ln in lines])
+            force.append(np.asarray(F).reshape(-1, 3).sum(axis=0))
+        moordyn.Close(system)
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)
+        os.close(devnull)
+    force[0] = force[1] if len(force) > 1 else force[0]
+    return np.array(ten), np.array(force), wall

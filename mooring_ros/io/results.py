@@ -112,3 +112,19 @@ def run(system: MooringSystem, motion: Callable, times: np.ndarray, sinks: list,
         for s in sinks:
             s.close()
     return out
+
+
+class MemorySink:
+    """Keeps the time, tensions and wrench of every output in arrays (for analysis and tests)."""
+
+    def __init__(self):
+        self.rows: list[list[float]] = []
+
+    def write(self, out: Outputs) -> None:
+        self.rows.append(csv_row(out))
+
+    def close(self) -> None:
+        pass
+
+    def array(self) -> np.ndarray:
+        return np.array(self.rows)

@@ -1,0 +1,86 @@
+"""ECN wave-tank dynamic cases (thesis 5.4.2): the findings of Figs. 5.5-5.7 and Table 5.5."""
+import numpy as np
+import pytest
+
+from mooring_ros import analysis
+from ecn_runs import PERIODS, dynamic, quasi_static
+
+pytestmark = pytest.mark.slow
+
+
+def qs_peak(conf, period):
+    return float(np.max(quasi_static(conf, period).fairlead_tension))
+
+
+def qs_amplitude(conf, period):
+    T = quasi_static(conf, period).fairlead_tension
+    return float(np.max(T) - np.min(T))
+
+
+def test_conf2_fast_goes_slack_and_snaps():
+    r = dynamic(2, 1.58)
+    # slack for a large part of every period (snap condition): below a quarter of the static
+    # tension, i.e. little more than the weight of a chain hanging straight down from the fairlead
+    m = r.settled(3)
+    slack_fraction = np.mean(r.fairlead_tension[m, 0] < 0.25 * 15.0)
+    assert 0.25 < slack_fraction < 0.7
+    # peak about three times the quasi-static peak over the same stroke
+    assert 2.4 < analysis.loop_peak(r) / qs_peak(2, 1.58) < 3.6
+    # dynamic tension amplitude many times (thesis: about ten) the quasi-static one
+    _, a, b = analysis.loop(r)
+    amp = np.nanmax(np.r_[a, b]) - np.nanmin(np.r_[a, b])
+    assert amp / qs_amplitude(2, 1.58) > 7.0
+
+
+def test_conf2_peak_is_about_three_times_conf1_at_1_58s():
+    ratio = analysis.loop_peak(dynamic(2, 1.58)) / analysis.loop_peak(dynamic(1, 1.58))
+    assert 2.4 < ratio < 3.8
+
+
+def test_conf1_fast_about_twice_quasi_static_and_partly_slack():
+    r = dynamic(1, 1.58)
+    assert 1.5 < analysis.loop_peak(r) / qs_peak(1, 1.58) < 2.5
+    assert 0.5 < analysis.loop_min(r) < 0.8 * 8.1   # loses tension partly, not fully
+
+
+@pytest.mark.parametrize("conf", [1, 2])
+def test_longer_periods_approach_quasi_static(conf):
+    ratios = [analysis.loop_peak(dynamic(conf, T)) / qs_peak(conf, T) for T in PERIODS]
+    assert ratios[0] > ratios[1] > ratios[2]
+    assert ratios[2] < 1.15
+    # harmonic condition: no slack at the longer periods
+    for T in PERIODS[1:]:
+        assert analysis.loop_min(dynamic(conf, T)) > 0.5 * qs_peak(conf, T) * 0.5
+
+
+@pytest.mark.parametrize("conf,static", [(1, 8.0), (2, 15.0)])
+def test_mean_tension_near_static_at_harmonic_periods(conf, static):
+    for T in PERIODS[1:]:
+        assert analysis.mean_tension(dynamic(conf, T)) == pytest.approx(static, rel=0.06)
+
+
+def test_converged_in_elements():
+    a, b = dynamic(2, 1.58), dynamic(2, 1.58, segments=60)
+    assert analysis.loop_peak(b) == pytest.approx(analysis.loop_peak(a), rel=0.01)
+    assert analysis.mean_tension(b) == pytest.approx(analysis.mean_tension(a), rel=0.01)
+
+
+def test_converged_in_time_step():
+    a, b = dynamic(2, 1.58), dynamic(2, 1.58, dt_factor=0.5)
+    assert analysis.loop_peak(b) == pytest.approx(analysis.loop_peak(a), rel=0.01)
+    assert analysis.mean_tension(b) == pytest.approx(analysis.mean_tension(a), rel=0.01)
+
+
+def test_seabed_friction_removes_spurious_oscillation():
+    """Fig. 5.7: without friction the snap case develops an oscillation after a few periods."""
+    def spread(r):
+        m = r.settled(3)
+        peaks = [r.fairlead_tension[m & (r.t >= k * r.period) & (r.t < (k + 1) * r.period), 0].max()
+                 for k in range(3, 8)]
+        return np.std(peaks) / np.mean(peaks), np.max(peaks)
+
+    s_fric, max_fric = spread(dynamic(2, 1.58))
+    s_free, max_free = spread(dynamic(2, 1.58, friction=False))
+    assert max_free > 1.3 * max_fric
+    assert s_free > 2.0 * s_fric
+    assert s_fric < 0.05
