@@ -72,15 +72,20 @@ def test_converged_in_time_step():
 
 
 def test_seabed_friction_removes_spurious_oscillation():
-    """Fig. 5.7: without friction the snap case develops an oscillation after a few periods."""
+    """Fig. 5.7: without friction the snap case develops spurious oscillations after a few periods.
+
+    Shown here on chain that carries no compression (the default for real chain): with the
+    compression stiffness that the ECN configs keep to match OPASS, this model shows no such
+    oscillation with or without friction (see docs/validation.md).
+    """
     def spread(r):
         m = r.settled(3)
         peaks = [r.fairlead_tension[m & (r.t >= k * r.period) & (r.t < (k + 1) * r.period), 0].max()
                  for k in range(3, 8)]
         return np.std(peaks) / np.mean(peaks), np.max(peaks)
 
-    s_fric, max_fric = spread(dynamic(2, 1.58))
-    s_free, max_free = spread(dynamic(2, 1.58, friction=False))
+    s_fric, max_fric = spread(dynamic(2, 1.58, compression=False))
+    s_free, max_free = spread(dynamic(2, 1.58, friction=False, compression=False))
     assert max_free > 1.3 * max_fric
     assert s_free > 2.0 * s_fric
     assert s_fric < 0.05

@@ -91,21 +91,32 @@ class LineSet:
         return out
 
     def stable_omega(self) -> tuple[float, float, int]:
-        """Highest natural frequency (rad/s) and the segment's damping ratio at it.
+        """Highest effective frequency omega / (sqrt(1 + zeta^2) - zeta) of the model (rad/s).
 
-        The fastest mode of a lumped-mass bar is the axial one with omega = 2 c / l0 and
-        c = sqrt(EA / gamma) the element wave speed; the seabed and stick-friction springs add
-        K / gamma. Returns (omega_max, zeta at omega_max, index of the governing segment).
+        An explicit scheme with limit omega h < c on an undamped oscillator is stable on a
+        damped one for h < c (sqrt(1 + zeta^2) - zeta) / omega. Two kinds of mode bound it:
+        - the axial mode of a segment, omega = 2 c / l0 with c = sqrt(EA / gamma) the element
+          wave speed, stiffened by the stick-friction springs (K_f / gamma) and damped by the
+          Rayleigh term (zeta = beta omega / 2, eq. 4.6);
+        - the vertical seabed spring-damper of a resting node (eq. 4.82), omega^2 = Ksc / gamma,
+          zeta = Dsc / (2 sqrt(Ksc gamma)), which for a heavily damped seabed is the tighter one.
+        Returns (effective omega, zeta of that mode, index of the governing segment).
         """
-        omega2 = 4.0 * self.EA / (self.gamma * self.l0 ** 2)
-        omega2 = omega2 + (self.cfg.seabed.stiffness + self.cfg.seabed.stick_stiffness
-                           * self.cfg.seabed.has_friction) / self.gamma
-        omega = np.sqrt(omega2)
+        sb = self.cfg.seabed
+        kf = sb.stick_stiffness if sb.has_friction else 0.0
+        omega = np.sqrt(4.0 * self.EA / (self.gamma * self.l0 ** 2) + kf / self.gamma)
         zeta = 0.5 * (self.cEA / self.EA) * omega
-        # critical step of a damped explicit scheme shrinks with (sqrt(1 + zeta^2) - zeta)
-        eff = omega / (np.sqrt(1 + zeta ** 2) - zeta)
-        k = int(np.argmax(eff))
-        return float(eff[k]), float(zeta[k]), k
+        modes = [(omega, zeta)]
+        if sb.stiffness > 0.0:
+            ws = np.sqrt(sb.stiffness / self.gamma)
+            modes.append((ws, sb.damping / (2.0 * np.sqrt(sb.stiffness * self.gamma))))
+        best = (0.0, 0.0, 0)
+        for w, z in modes:
+            eff = w / (np.sqrt(1 + z ** 2) - z)
+            k = int(np.argmax(eff))
+            if eff[k] > best[0]:
+                best = (float(eff[k]), float(z[k]), k)
+        return best
 
     def forces(self, r: np.ndarray, v: np.ndarray, friction: bool = True
                ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
