@@ -104,7 +104,8 @@ def run_moordyn(cfg: MooringConfig, motion, times, dt: float, scheme: str = "RK4
         os.dup2(devnull, 1)
         system = moordyn.Create(path)
         moordyn.SetVerbosity(system, moordyn.LEVEL_NONE)
-        moordyn.Init(system, fl.ravel().tolist(), vel.ravel().tolist())
+        # zero velocity: MoorDyn moves coupled points with it while finding its initial state
+        moordyn.Init(system, fl.ravel().tolist(), [0.0] * fl.size)
         lines = [moordyn.GetLine(system, j + 1) for j in range(len(cfg.lines))]
         ten = [[moordyn.GetLineFairTen(ln) for ln in lines]]
         force = [np.zeros(3)]
