@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Create .venv in the repository root and install mooring_ros with the ROS 2 Jazzy wheels and
+# the test/validation tools. Safe to re-run. Python 3.11 is required (the ROS wheels are cp311).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+PY=${PYTHON:-python3.11}
+command -v "$PY" >/dev/null || PY=python3
+"$PY" -c 'import sys; assert sys.version_info[:2] == (3, 11), f"Python 3.11 needed, got {sys.version}"'
+if [ ! -x .venv/bin/python ]; then
+  "$PY" -m venv .venv
+fi
+.venv/bin/python -m pip install --quiet --upgrade pip
+.venv/bin/python -m pip install --quiet -r requirements/ros.txt -r requirements/test.txt
+.venv/bin/python -m pip install --quiet -e .
+echo "mooring_ros is installed in .venv ($(.venv/bin/python --version))"
