@@ -1,7 +1,7 @@
 """``mooring_ros`` command line: ``simulate`` (and the validation report helpers).
 
     mooring_ros simulate CONFIG --duration S [--harmonic DOF AMPLITUDE PERIOD]...
-        [--motion MOTION.csv] [--mode dynamic|quasi-static] [--dt DT] [--output-dt DT]
+        [--ramp S] [--motion MOTION.csv] [--mode dynamic|quasi-static] [--dt DT] [--output-dt DT]
         --output OUT.csv
 
 CONFIG is a YAML path or the name of a shipped config (``ecn_conf1``, ``oc4_semisubmersible``...).
@@ -48,6 +48,8 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--harmonic", nargs=3, action="append", default=[],
                    metavar=("DOF", "AMPLITUDE", "PERIOD"),
                    help=f"add A sin(2 pi t / T) to DOF ({', '.join(DOFS)}); m or rad, s")
+    s.add_argument("--ramp", type=float, default=0.0,
+                   help="start the harmonic motion smoothly over this many seconds (default 0)")
     s.add_argument("--motion", help="CSV time series: time,x,y,z,roll,pitch,yaw")
     s.add_argument("--mode", choices=cfgmod.MODES, help="override solver.mode")
     s.add_argument("--integrator", choices=cfgmod.INTEGRATORS, help="override solver.integrator")
@@ -75,7 +77,8 @@ def simulate(args: argparse.Namespace) -> int:
         motion = TimeSeriesMotion.from_csv(args.motion)
         times = motion.times(args.duration)
     else:
-        motion = HarmonicMotion([_harmonic(h) for h in args.harmonic], cfg.initial_pose)
+        motion = HarmonicMotion([_harmonic(h) for h in args.harmonic], cfg.initial_pose,
+                                ramp=args.ramp)
         times = motion.times(args.duration, args.output_dt)
     system = MooringSystem(cfg)
     sink = CsvSink(args.output, system.names)

@@ -85,3 +85,15 @@ def test_console_script_shows_progress(tmp_path):
     assert p.returncode == 0, p.stderr
     assert "simulate ecn_conf1: t = 0.50 / 0.50 s (100 %)" in p.stderr
     assert "wrote 51 rows" in p.stderr
+
+
+def test_ramp_starts_the_platform_from_rest():
+    from mooring_ros.io.motion import Harmonic, HarmonicMotion
+    m = HarmonicMotion([Harmonic("heave", 3.0, 17.5)], ramp=20.0)
+    q0, qd0 = m.coordinates(0.0)
+    assert np.all(q0 == 0.0) and np.all(qd0 == 0.0)
+    h = 1e-6
+    for t in (5.0, 19.0, 25.0):
+        (qa, _), (qb, _) = m.coordinates(t - h), m.coordinates(t + h)
+        assert m.coordinates(t)[1] == pytest.approx((qb - qa) / (2 * h), abs=1e-6)
+    assert m.coordinates(25.0)[0][2] == pytest.approx(3.0 * math.sin(2 * math.pi * 25 / 17.5))

@@ -45,21 +45,32 @@ def _pose_twist(q: np.ndarray, qd: np.ndarray) -> tuple[Pose, Twist]:
 
 
 class HarmonicMotion:
-    """Sum of A sin(2 pi t / T) per degree of freedom about ``initial``, from t = 0."""
+    """Sum of A sin(2 pi t / T) per degree of freedom about ``initial``, from t = 0.
 
-    def __init__(self, harmonics: list[Harmonic], initial=(0.0,) * 6):
+    With ``ramp`` > 0 the sum is multiplied by a smooth step r(t) = 3 s^2 - 2 s^3,
+    s = min(t / ramp, 1), so that the platform starts from rest instead of jerking into motion.
+    """
+
+    def __init__(self, harmonics: list[Harmonic], initial=(0.0,) * 6, ramp: float = 0.0):
         self.harmonics = list(harmonics)
         self.initial = np.asarray(initial, dtype=float)
+        if not (ramp >= 0.0 and math.isfinite(ramp)):
+            raise MotionError(f"--ramp: must be >= 0, got {ramp!r}")
+        self.ramp = ramp
 
     def coordinates(self, t: float) -> tuple[np.ndarray, np.ndarray]:
-        q = self.initial.copy()
+        q = np.zeros(6)
         qd = np.zeros(6)
         for h in self.harmonics:
             i = DOFS.index(h.dof)
             w = 2 * math.pi / h.period
             q[i] += h.amplitude * math.sin(w * t)
             qd[i] += h.amplitude * w * math.cos(w * t)
-        return q, qd
+        if self.ramp > 0.0 and t < self.ramp:
+            s = max(t, 0.0) / self.ramp
+            r, dr = 3 * s * s - 2 * s ** 3, (6 * s - 6 * s * s) / self.ramp
+            q, qd = r * q, r * qd + dr * q
+        return self.initial + q, qd
 
     def __call__(self, t: float) -> tuple[Pose, Twist]:
         return _pose_twist(*self.coordinates(t))

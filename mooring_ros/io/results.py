@@ -105,7 +105,8 @@ def run(system: MooringSystem, motion: Callable, times: np.ndarray, sinks: list,
             for s in sinks:
                 s.write(out)
             if progress:
-                progress.update(float(t), f"T_fair max {np.max(out.fairlead_tension):.4g} N")
+                progress.update(float(t), f"fairlead tension {np.max(out.fairlead_tension):.4g} N "
+                                          "(largest line)")
         if progress and out is not None:
             progress.finish(out.t)
     finally:
