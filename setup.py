@@ -29,6 +29,9 @@ setup(
     entry_points={
         "console_scripts": [
             "mooring_ros = mooring_ros.cli:main",
+            "mooring_node = mooring_ros.ros.node:main",
+            "platform_motion = mooring_ros.ros.platform_motion:main",
+            "mooring_demo = mooring_ros.ros.demo:main",
         ],
     },
 )

@@ -17,3 +17,25 @@ def load(name: str) -> config.MooringConfig:
 @pytest.fixture(scope="session")
 def root() -> Path:
     return ROOT
+
+
+@pytest.fixture(scope="session")
+def ros_env():
+    """Loopback-only ROS settings with a fresh domain id, applied to this process too."""
+    import os
+    from ros_graph import loopback_env
+    env = loopback_env()
+    for k in ("ROS_AUTOMATIC_DISCOVERY_RANGE", "RMW_IMPLEMENTATION", "ROS_DOMAIN_ID",
+              "FASTRTPS_DEFAULT_PROFILES_FILE", "FASTDDS_DEFAULT_PROFILES_FILE"):
+        os.environ[k] = env[k]
+    return env
+
+
+@pytest.fixture(scope="session")
+def rclpy_node(ros_env):
+    import rclpy
+    rclpy.init()
+    node = rclpy.create_node("mooring_test_probe")
+    yield node
+    node.destroy_node()
+    rclpy.shutdown()

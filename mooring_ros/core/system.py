@@ -137,8 +137,13 @@ class MooringSystem:
         return self._outputs(arm)
 
     # ------------------------------------------------------------------ stepping
-    def step(self, t: float, pose: Pose, twist: Twist | None = None) -> Outputs:
-        """Advance to time ``t`` with the platform at ``pose`` moving with ``twist``."""
+    def step(self, t: float, pose: Pose, twist: Twist | None = None,
+             substeps: int | None = None) -> Outputs:
+        """Advance to time ``t`` with the platform at ``pose`` moving with ``twist``.
+
+        The interval is split into steps of at most ``dt``, or into ``substeps`` steps when that
+        is more (never into steps beyond the stable limit).
+        """
         twist = twist or Twist()
         if self.t is None:
             return self.initialize(t, pose, twist)
@@ -152,7 +157,7 @@ class MooringSystem:
             return self._outputs(arm)
 
         path = Hermite(self.t, self._fl, self._flv, t, fl, vel)
-        n = max(1, int(math.ceil((t - self.t) / self.dt - 1e-9)))
+        n = max(1, int(math.ceil((t - self.t) / self.dt - 1e-9)), substeps or 0)
         h = (t - self.t) / n
         lines, fair, anch = self.lines, self.lines.fairleads, self.lines.anchors
         anchor_pos = self.r[anch].copy()

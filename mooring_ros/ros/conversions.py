@@ -1,0 +1,160 @@
+"""Conversions between ROS messages and the numerical core (Pose, Twist, Outputs)."""
+from __future__ import annotations
+
+import numpy as np
+from builtin_interfaces.msg import Time as TimeMsg
+from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
+from geometry_msgs.msg import Point, Vector3, Vector3Stamped, WrenchStamped
+from sensor_msgs.msg import PointCloud2, PointField
+from std_msgs.msg import ColorRGBA, Float64MultiArray, MultiArrayDimension
+from visualization_msgs.msg import Marker, MarkerArray
+
+from ..core.kinematics import Pose, Twist
+from ..core.system import Outputs
+
+
+def stamp_to_sec(stamp) -> float:
+    return stamp.sec + stamp.nanosec * 1e-9
+
+
+def sec_to_stamp(t: float) -> TimeMsg:
+    ns = int(round(t * 1e9))
+    return TimeMsg(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
+
+
+def pose_from_msg(p) -> Pose:
+    """geometry_msgs/Pose -> Pose (no normalisation: the caller checks the quaternion)."""
+    return Pose(np.array([p.position.x, p.position.y, p.position.z]),
+                np.array([p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w]))
+
+
+def twist_from_msg(t, pose: Pose | None = None) -> Twist:
+    """geometry_msgs/Twist -> world-axes Twist; with ``pose``, the twist is in body axes."""
+    lin = np.array([t.linear.x, t.linear.y, t.linear.z])
+    ang = np.array([t.angular.x, t.angular.y, t.angular.z])
+    if pose is not None and np.all(np.isfinite(pose.orientation)) and \
+            np.linalg.norm(pose.orientation) > 0:
+        R = pose.rotation()
+        lin, ang = R @ lin, R @ ang
+    return Twist(lin, ang)
+
+
+def finite_difference_twist(p0: Pose, t0: float, p1: Pose, t1: float) -> Twist:
+    """World twist from two poses: linear by difference, angular from the relative rotation."""
+    dt = t1 - t0
+    lin = (np.asarray(p1.position) - np.asarray(p0.position)) / dt
+    dR = p1.rotation() @ p0.rotation().T
+    angle = np.arccos(np.clip((np.trace(dR) - 1.0) / 2.0, -1.0, 1.0))
+    if angle < 1e-12:
+        return Twist(lin, np.zeros(3))
+    axis = np.array([dR[2, 1] - dR[1, 2], dR[0, 2] - dR[2, 0], dR[1, 0] - dR[0, 1]])
+    axis /= 2.0 * np.sin(angle)
+    return Twist(lin, axis * angle / dt)
+
+
+def wrench_msg(out: Outputs, pose: Pose, frame_id: str, body_axes: bool) -> WrenchStamped:
+    f, m = out.wrench_in_body(pose) if body_axes else (out.force, out.moment)
+    msg = WrenchStamped()
+    msg.header.stamp = sec_to_stamp(out.t)
+    msg.header.frame_id = frame_id
+    msg.wrench.force = Vector3(x=float(f[0]), y=float(f[1]), z=float(f[2]))
+    msg.wrench.torque = Vector3(x=float(m[0]), y=float(m[1]), z=float(m[2]))
+    return msg
+
+
+def tensions_msg(out: Outputs, names: list[str]) -> Float64MultiArray:
+    """Rows: lines (labelled 'line:<names>'); columns: 'end:fairlead,anchor'."""
+    msg = Float64MultiArray()
+    n = len(names)
+    msg.layout.dim = [MultiArrayDimension(label="line:" + ",".join(names), size=n, stride=2 * n),
+                      MultiArrayDimension(label="end:fairlead,anchor", size=2, stride=2)]
+    msg.data = np.column_stack([out.fairlead_tension, out.anchor_tension]).ravel().tolist()
+    return msg
+
+
+def fairlead_force_msg(out: Outputs, j: int, frame_id: str) -> Vector3Stamped:
+    msg = Vector3Stamped()
+    msg.header.stamp = sec_to_stamp(out.t)
+    msg.header.frame_id = frame_id
+    f = out.fairlead_force[j]
+    msg.vector = Vector3(x=float(f[0]), y=float(f[1]), z=float(f[2]))
+    return msg
+
+
+def node_tension(out: Outputs, first: np.ndarray, last: np.ndarray) -> np.ndarray:
+    """Tension at every node: mean of its segments; the ends take the fairlead/anchor tension."""
+    seg = out.segment_tension
+    T = np.zeros(len(out.nodes))
+    k = 0
+    for j, (a, b) in enumerate(zip(first, last)):
+        n = b - a
+        s = seg[k:k + n]
+        T[a + 1:b] = 0.5 * (s[:-1] + s[1:])
+        T[a] = out.anchor_tension[j]
+        T[b] = out.fairlead_tension[j]
+        k += n
+    return T
+
+
+def _colour(x: float) -> ColorRGBA:
+    """Blue (0) to red (1) through green, for the tension colour scale."""
+    x = float(np.clip(x, 0.0, 1.0))
+    return ColorRGBA(r=min(1.0, 2 * x), g=1.0 - abs(2 * x - 1.0), b=min(1.0, 2 - 2 * x), a=1.0)
+
+
+def markers_msg(out: Outputs, first, last, frame_id: str, t_max: float) -> MarkerArray:
+    T = node_tension(out, first, last)
+    stamp = sec_to_stamp(out.t)
+    arr = MarkerArray()
+    for j, (a, b) in enumerate(zip(first, last)):
+        m = Marker()
+        m.header.stamp, m.header.frame_id = stamp, frame_id
+        m.ns, m.id, m.type, m.action = "lines", j, Marker.LINE_STRIP, Marker.ADD
+        m.pose.orientation.w = 1.0
+        m.scale.x = 0.02 * max(1.0, np.ptp(out.nodes[:, 0]) / 20.0)
+        m.points = [Point(x=float(p[0]), y=float(p[1]), z=float(p[2])) for p in out.nodes[a:b + 1]]
+        m.colors = [_colour(v / t_max) for v in T[a:b + 1]]
+        arr.markers.append(m)
+    for ns, idx, colour in (("anchors", first, ColorRGBA(r=0.4, g=0.3, b=0.2, a=1.0)),
+                            ("fairleads", last, ColorRGBA(r=1.0, g=0.8, b=0.0, a=1.0))):
+        m = Marker()
+        m.header.stamp, m.header.frame_id = stamp, frame_id
+        m.ns, m.id, m.type, m.action = ns, 0, Marker.SPHERE_LIST, Marker.ADD
+        m.pose.orientation.w = 1.0
+        s = 0.1 * max(1.0, np.ptp(out.nodes[:, 0]) / 20.0)
+        m.scale.x = m.scale.y = m.scale.z = s
+        m.color = colour
+        m.points = [Point(x=float(p[0]), y=float(p[1]), z=float(p[2])) for p in out.nodes[idx]]
+        arr.markers.append(m)
+    return arr
+
+
+_CLOUD = np.dtype([("x", "<f4"), ("y", "<f4"), ("z", "<f4"), ("tension", "<f4"),
+                   ("line", "<u4")])
+
+
+def nodes_msg(out: Outputs, first, last, node_line: np.ndarray, frame_id: str) -> PointCloud2:
+    T = node_tension(out, first, last)
+    data = np.empty(len(out.nodes), dtype=_CLOUD)
+    data["x"], data["y"], data["z"] = out.nodes[:, 0], out.nodes[:, 1], out.nodes[:, 2]
+    data["tension"], data["line"] = T, node_line
+    msg = PointCloud2()
+    msg.header.stamp, msg.header.frame_id = sec_to_stamp(out.t), frame_id
+    msg.height, msg.width = 1, len(data)
+    msg.fields = [PointField(name=n, offset=_CLOUD.fields[n][1],
+                             datatype=PointField.UINT32 if n == "line" else PointField.FLOAT32,
+                             count=1) for n in _CLOUD.names]
+    msg.is_bigendian, msg.point_step = False, _CLOUD.itemsize
+    msg.row_step, msg.is_dense = _CLOUD.itemsize * len(data), True
+    msg.data = data.tobytes()
+    return msg
+
+
+def cloud_to_array(msg: PointCloud2) -> np.ndarray:
+    return np.frombuffer(bytes(msg.data), dtype=_CLOUD)
+
+
+def status(name: str, level: int, message: str, values: dict) -> DiagnosticStatus:
+    return DiagnosticStatus(level=level,
+                            name=name, message=message, hardware_id="mooring_ros",
+                            values=[KeyValue(key=k, value=str(v)) for k, v in values.items()])

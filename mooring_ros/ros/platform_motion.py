@@ -1,0 +1,130 @@
+"""``platform_motion``: publishes prescribed platform motion (harmonic DOFs or a CSV series).
+
+Publishes nav_msgs/Odometry on ``platform/odom`` (pose in the world frame, twist in the platform
+frame as nav_msgs specifies) and, with ``publish_clock``, drives ``/clock`` so that the graph
+runs on the motion's time at ``real_time_factor`` times wall-clock speed.
+"""
+from __future__ import annotations
+
+import sys
+
+import numpy as np
+import rclpy
+from nav_msgs.msg import Odometry
+from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rosgraph_msgs.msg import Clock
+
+from ..io.motion import Harmonic, HarmonicMotion, MotionError, TimeSeriesMotion
+from . import conversions as cv
+
+PARAMS = {
+    "harmonics": (["surge 5 100", "surge 0.5 8", "heave 3 17.5"],
+                  "list of 'DOF AMPLITUDE PERIOD' (m, rad, s) added up"),
+    "motion_csv": ("", "CSV time series time,x,y,z,roll,pitch,yaw instead of harmonics"),
+    "initial_pose": ([0.0] * 6, "x y z roll pitch yaw about which the harmonics move"),
+    "ramp": (0.0, "start the harmonic motion smoothly over this many seconds"),
+    "rate": (20.0, "messages per second of motion time, Hz"),
+    "real_time_factor": (1.0, "motion time per wall-clock time"),
+    "duration": (0.0, "stop after this much motion time, s (0 = run until stopped)"),
+    "publish_clock": (False, "publish /clock with the motion time (use with use_sim_time)"),
+    "world_frame": ("world", "frame id of the pose"),
+    "platform_frame": ("platform", "child frame id (the twist is in it)"),
+}
+
+
+class PlatformMotion(Node):
+    def __init__(self, **kwargs):
+        super().__init__("platform_motion", **kwargs)
+        for name, (default, desc) in PARAMS.items():
+            self.declare_parameter(name, default, ParameterDescriptor(description=desc))
+        p = {name: self.get_parameter(name).value for name in PARAMS}
+        self.p = p
+        if not (p["rate"] > 0 and p["real_time_factor"] > 0):
+            raise MotionError(f"parameters rate and real_time_factor must be > 0, got "
+                              f"{p['rate']!r}, {p['real_time_factor']!r}")
+        if p["motion_csv"]:
+            self.motion = TimeSeriesMotion.from_csv(p["motion_csv"])
+            self.t0 = float(self.motion.t[0])
+        else:
+            hs = []
+            for spec in p["harmonics"]:
+                parts = spec.split()
+                if len(parts) != 3:
+                    raise MotionError(f"parameter harmonics: expected 'DOF AMPLITUDE PERIOD', "
+                                      f"got {spec!r}")
+                try:
+                    hs.append(Harmonic(parts[0], float(parts[1]), float(parts[2])))
+                except ValueError as exc:
+                    raise MotionError(f"parameter harmonics: {spec!r}: {exc}") from None
+            self.motion = HarmonicMotion(hs, list(p["initial_pose"]), ramp=float(p["ramp"]))
+            self.t0 = 0.0
+        self.k = 0
+        self.pub = self.create_publisher(Odometry, "platform/odom", 10)
+        self.pub_clock = self.create_publisher(Clock, "/clock", 10) if p["publish_clock"] else None
+        self.start = None
+        self.timer = self.create_timer(1.0 / (p["rate"] * p["real_time_factor"]), self._tick)
+
+    def motion_time(self) -> float:
+        return self.t0 + self.k / self.p["rate"]
+
+    def _tick(self) -> None:
+        t = self.motion_time()
+        if self.p["duration"] > 0 and t - self.t0 > self.p["duration"] + 1e-9:
+            self.timer.cancel()
+            return
+        if isinstance(self.motion, TimeSeriesMotion) and t > self.motion.t[-1] + 1e-9:
+            self.timer.cancel()
+            return
+        if self.pub_clock is not None:
+            self.pub_clock.publish(Clock(clock=cv.sec_to_stamp(t)))
+            stamp = cv.sec_to_stamp(t)
+        else:
+            now = self.get_clock().now().nanoseconds * 1e-9
+            if self.start is None:
+                self.start = now - (t - self.t0)
+            stamp = cv.sec_to_stamp(self.start + (t - self.t0))
+        self.pub.publish(odometry(self.motion, t, stamp, self.p["world_frame"],
+                                  self.p["platform_frame"]))
+        self.k += 1
+
+
+def odometry(motion, t: float, stamp, world: str, child: str) -> Odometry:
+    pose, twist = motion(t)
+    R = pose.rotation()
+    lin, ang = R.T @ twist.linear, R.T @ twist.angular     # nav_msgs: twist in child frame
+    m = Odometry()
+    m.header.stamp, m.header.frame_id, m.child_frame_id = stamp, world, child
+    (m.pose.pose.position.x, m.pose.pose.position.y, m.pose.pose.position.z) = map(
+        float, pose.position)
+    q = np.asarray(pose.orientation, dtype=float)
+    (m.pose.pose.orientation.x, m.pose.pose.orientation.y, m.pose.pose.orientation.z,
+     m.pose.pose.orientation.w) = map(float, q)
+    m.twist.twist.linear.x, m.twist.twist.linear.y, m.twist.twist.linear.z = map(float, lin)
+    m.twist.twist.angular.x, m.twist.twist.angular.y, m.twist.twist.angular.z = map(float, ang)
+    return m
+
+
+def main(args=None) -> int:
+    rclpy.init(args=args)
+    node = None
+    code = 0
+    try:
+        node = PlatformMotion()
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    except MotionError as exc:
+        print(f"platform_motion: error: {exc}", file=sys.stderr)
+        code = 2
+    finally:
+        if node is not None:
+            node.destroy_node()
+        if rclpy.ok():
+            rclpy.shutdown()
+    return code
+
+
+if __name__ == "__main__":
+    sys.exit(main())

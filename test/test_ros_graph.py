@@ -1,0 +1,272 @@
+"""mooring_node in its own process on a loopback-only ROS graph."""
+import math
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+from conftest import load
+from ros_graph import ROOT, spin_until, start, stop
+
+rclpy = pytest.importorskip("rclpy", reason="ROS 2 wheels: requirements/ros.txt")
+from diagnostic_msgs.msg import DiagnosticArray  # noqa: E402
+from geometry_msgs.msg import PoseStamped, TwistStamped, Vector3Stamped, WrenchStamped  # noqa
+from nav_msgs.msg import Odometry  # noqa: E402
+from rosgraph_msgs.msg import Clock  # noqa: E402
+from sensor_msgs.msg import PointCloud2  # noqa: E402
+from std_msgs.msg import Float64MultiArray  # noqa: E402
+from std_srvs.srv import Trigger  # noqa: E402
+from visualization_msgs.msg import MarkerArray  # noqa: E402
+
+from mooring_ros.core import catenary  # noqa: E402
+from mooring_ros.core.kinematics import Pose, Twist  # noqa: E402
+from mooring_ros.core.system import MooringSystem  # noqa: E402
+from mooring_ros.io.motion import Harmonic, HarmonicMotion  # noqa: E402
+from mooring_ros.ros import conversions as cv  # noqa: E402
+from mooring_ros.ros.platform_motion import odometry  # noqa: E402
+
+
+class Graph:
+    """A mooring_node process and the test's publishers and subscriptions."""
+
+    def __init__(self, node, env, tmp_path, params, input_kind="odometry"):
+        self.node = node
+        params = dict(params)
+        params.setdefault("input", input_kind)
+        self.proc = start("mooring_ros.ros.node", params, env, tmp_path / "node.log")
+        self.log = tmp_path / "node.log"
+        self.msgs = {k: [] for k in ("wrench", "tensions", "markers", "nodes", "diag", "fair")}
+        self.subs = [
+            node.create_subscription(WrenchStamped, "mooring/wrench",
+                                     self.msgs["wrench"].append, 100),
+            node.create_subscription(Float64MultiArray, "mooring/tensions",
+                                     self.msgs["tensions"].append, 100),
+            node.create_subscription(MarkerArray, "mooring/markers",
+                                     self.msgs["markers"].append, 100),
+            node.create_subscription(PointCloud2, "mooring/nodes",
+                                     self.msgs["nodes"].append, 100),
+            node.create_subscription(DiagnosticArray, "/diagnostics",
+                                     self.msgs["diag"].append, 100),
+        ]
+        self.pub_odom = node.create_publisher(Odometry, "platform/odom", 100)
+        self.pub_pose = node.create_publisher(PoseStamped, "platform/pose", 100)
+        self.pub_twist = node.create_publisher(TwistStamped, "platform/twist", 100)
+        self.pub_clock = node.create_publisher(Clock, "/clock", 100)
+        sub = self.pub_odom if input_kind == "odometry" else self.pub_pose
+        assert spin_until(node, lambda: sub.get_subscription_count() > 0, 30.0), self.log.read_text()
+        assert spin_until(node, lambda: self.pub_odom.get_subscription_count() > 0
+                          or input_kind != "odometry", 5.0)
+        assert spin_until(node, lambda: all(s.get_publisher_count() > 0 for s in self.subs[:4]),
+                          30.0), self.log.read_text()
+
+    def close(self):
+        for s in self.subs:
+            self.node.destroy_subscription(s)
+        for p in (self.pub_odom, self.pub_pose, self.pub_twist, self.pub_clock):
+            self.node.destroy_publisher(p)
+        return stop(self.proc)
+
+    def diag_values(self, timeout=5.0):
+        n = len(self.msgs["diag"])
+        spin_until(self.node, lambda: len(self.msgs["diag"]) > n, timeout)
+        st = self.msgs["diag"][-1].status[0]
+        return st, {kv.key: kv.value for kv in st.values}
+
+    def send_and_wait(self, msg, t):
+        n = len(self.msgs["wrench"])
+        self.pub_odom.publish(msg)
+        ok = spin_until(self.node, lambda: len(self.msgs["wrench"]) > n, 20.0)
+        assert ok, f"no answer to the input at t={t}\n" + self.log.read_text()
+        return self.msgs["wrench"][-1]
+
+
+@pytest.fixture
+def graph(rclpy_node, ros_env, tmp_path):
+    made = []
+
+    def make(params, input_kind="odometry"):
+        g = Graph(rclpy_node, ros_env, tmp_path, params, input_kind)
+        made.append(g)
+        return g
+    yield make
+    for g in made:
+        g.close()
+
+
+def test_input_tick_answers_every_input_and_equals_the_offline_simulator(graph):
+    g = graph({"config": "ecn_conf2"})
+    motion = HarmonicMotion([Harmonic("surge", 0.125, 1.58), Harmonic("pitch", 0.01, 3.0)])
+    offline = MooringSystem(load("ecn_conf2"))
+    t0 = 100.0
+    for k in range(40):
+        t = t0 + 0.01 * k
+        msg = odometry(motion, 0.01 * k, cv.sec_to_stamp(t), "world", "platform")
+        w = g.send_and_wait(msg, t)
+        assert cv.stamp_to_sec(w.header.stamp) == pytest.approx(t, abs=1e-9)
+        assert w.header.frame_id == "platform"
+        # the same conversion of the same message, offline
+        pose = cv.pose_from_msg(msg.pose.pose)
+        out = offline.step(cv.stamp_to_sec(msg.header.stamp), pose,
+                           cv.twist_from_msg(msg.twist.twist, pose))
+        f, m = out.wrench_in_body(pose)
+        got = np.array([w.wrench.force.x, w.wrench.force.y, w.wrench.force.z])
+        assert got == pytest.approx(f, rel=1e-9, abs=1e-9 * np.linalg.norm(f))
+        gm = np.array([w.wrench.torque.x, w.wrench.torque.y, w.wrench.torque.z])
+        assert gm == pytest.approx(m, rel=1e-9, abs=1e-9 * max(np.linalg.norm(m), 1.0))
+    spin_until(g.node, lambda: len(g.msgs["tensions"]) >= 40 and len(g.msgs["nodes"]) >= 40, 5)
+    ten = g.msgs["tensions"][-1]
+    assert ten.layout.dim[0].label == "line:chain" and ten.layout.dim[1].label == \
+        "end:fairlead,anchor"
+    assert ten.data[0] == pytest.approx(out.fairlead_tension[0], rel=1e-9)
+    assert ten.data[1] == pytest.approx(out.anchor_tension[0], rel=1e-9)
+    cloud = cv.cloud_to_array(g.msgs["nodes"][-1])
+    assert len(cloud) == 31 and np.all(cloud["line"] == 0)
+    assert cloud["z"][0] == pytest.approx(-5.0) and cloud["tension"][-1] == pytest.approx(
+        out.fairlead_tension[0], rel=1e-6)
+    strips = [m for m in g.msgs["markers"][-1].markers if m.ns == "lines"]
+    assert len(strips) == 1 and len(strips[0].points) == 31
+
+
+def test_oc4_at_rest_vertical_force_is_sum_of_static_vertical_tensions(graph):
+    cfg = load("oc4_semisubmersible")
+    g = graph({"config": "oc4_semisubmersible", "wrench_axes": "world"})
+    still = HarmonicMotion([])
+    for k in range(3):
+        w = g.send_and_wait(odometry(still, 0.0, cv.sec_to_stamp(10.0 + 0.1 * k), "world",
+                                     "platform"), k)
+    assert w.header.frame_id == "world"
+    env = cfg.environment
+    VF = 0.0
+    for ln in cfg.lines:
+        W = ln.type.submerged_mass_per_length(env.rho_w) * env.g
+        XF = math.hypot(ln.fairlead[0] - ln.anchor[0], ln.fairlead[1] - ln.anchor[1])
+        VF += catenary.solve(XF, ln.fairlead[2] - ln.anchor[2], ln.length, ln.type.EA, W).VF
+    assert -w.wrench.force.z == pytest.approx(VF, rel=0.01)
+    assert math.hypot(w.wrench.force.x, w.wrench.force.y) < 1e-6 * VF
+
+
+def test_timer_mode_keeps_its_rate_on_sim_time(graph):
+    g = graph({"config": "ecn_conf1", "tick": "timer", "rate": 20.0, "use_sim_time": True})
+    still = HarmonicMotion([])
+    n0 = len(g.msgs["wrench"])
+    for k in range(201):                       # 2 s of sim time at 100 Hz
+        t = 50.0 + 0.01 * k
+        g.pub_clock.publish(Clock(clock=cv.sec_to_stamp(t)))
+        g.pub_odom.publish(odometry(still, 0.0, cv.sec_to_stamp(t), "world", "platform"))
+        spin_until(g.node, lambda: False, 0.01)
+    spin_until(g.node, lambda: False, 0.5)
+    stamps = np.array([cv.stamp_to_sec(m.header.stamp) for m in g.msgs["wrench"][n0:]])
+    assert 35 <= len(stamps) <= 42, stamps
+    assert np.all(stamps >= 50.0) and np.all(stamps <= 52.0 + 1e-9)
+    assert np.median(np.diff(stamps)) == pytest.approx(0.05, abs=0.011)
+
+
+def test_bad_inputs_are_rejected_counted_and_reported(graph):
+    g = graph({"config": "ecn_conf1", "max_stamp_gap": 0.5})
+    still = HarmonicMotion([])
+
+    def odom(t, **kw):
+        m = odometry(still, 0.0, cv.sec_to_stamp(t), "world", "platform")
+        for k, v in kw.items():
+            obj, attr = k.rsplit("__", 1)
+            target = m
+            for part in obj.split("__"):
+                target = getattr(target, part)
+            setattr(target, attr, v)
+        return m
+
+    g.send_and_wait(odom(10.0), 10.0)
+    n = len(g.msgs["wrench"])
+    g.pub_odom.publish(odom(10.01, pose__pose__position__x=float("nan")))
+    g.pub_odom.publish(odom(10.02, twist__twist__linear__y=float("inf")))
+    g.pub_odom.publish(odom(10.03, pose__pose__orientation__w=1.5))
+    g.pub_odom.publish(odom(9.0))                                    # backwards
+    g.pub_odom.publish(odom(10.04, pose__pose__position__x=3.0))    # pulls the chain apart
+    spin_until(g.node, lambda: False, 1.0)
+    assert len(g.msgs["wrench"]) == n                                # all rejected
+    w = g.send_and_wait(odom(10.05), 10.05)                          # still alive
+    assert math.isfinite(w.wrench.force.x)
+    w = g.send_and_wait(odom(20.0), 20.0)                            # a gap: restart
+    assert cv.stamp_to_sec(w.header.stamp) == pytest.approx(20.0)
+    st, values = g.diag_values()
+    assert values["rejected.non_finite"] == "2"
+    assert values["rejected.bad_quaternion"] == "1"
+    assert values["rejected.stamp_backwards"] == "1"
+    assert values["rejected.tearing_pose"] == "1"
+    assert values["rejected.stamp_gap"] == "1"
+    assert st.level == b"\x01"                                      # WARN
+    log = g.log.read_text()
+    assert log.count("input non_finite") == 1                        # logged once per kind
+    assert g.proc.poll() is None
+
+
+def test_missing_twist_falls_back_to_finite_differences(graph):
+    g = graph({"config": "ecn_conf1", "input": "pose_twist"}, input_kind="pose_twist")
+    offline = MooringSystem(load("ecn_conf1"))
+    for k in range(5):
+        t = 30.0 + 0.02 * k
+        p = PoseStamped()
+        p.header.stamp, p.header.frame_id = cv.sec_to_stamp(t), "world"
+        p.pose.position.x = 0.01 * k
+        p.pose.orientation.w = 1.0
+        n = len(g.msgs["wrench"])
+        g.pub_pose.publish(p)
+        assert spin_until(g.node, lambda: len(g.msgs["wrench"]) > n, 20.0), g.log.read_text()
+        pose = Pose(np.array([0.01 * k, 0.0, 0.0]))
+        ts = cv.stamp_to_sec(p.header.stamp)
+        if k:
+            twist = cv.finite_difference_twist(prev[0], prev[1], Pose(pose.position), ts)
+        else:
+            twist = Twist()
+        prev = (Pose(pose.position), ts)
+        out = offline.step(ts, pose, twist)
+        assert twist.linear[0] == pytest.approx(0.5 if k else 0.0)
+        assert g.msgs["wrench"][-1].wrench.force.x == pytest.approx(out.force[0], rel=1e-9)
+    _, values = g.diag_values()
+    assert values["rejected.missing_twist"] == "5"
+
+
+def test_reset_service_returns_to_static_equilibrium(graph):
+    g = graph({"config": "ecn_conf2"})
+    motion = HarmonicMotion([Harmonic("surge", 0.125, 1.58)])
+    for k in range(10):
+        g.send_and_wait(odometry(motion, 0.05 * k, cv.sec_to_stamp(5.0 + 0.05 * k), "world",
+                                 "platform"), k)
+    client = g.node.create_client(Trigger, "/mooring_node/reset")
+    assert client.wait_for_service(timeout_sec=10.0)
+    fut = client.call_async(Trigger.Request())
+    assert spin_until(g.node, fut.done, 10.0)
+    res = fut.result()
+    assert res.success and "static equilibrium" in res.message
+    pose = Pose.from_euler(0.125 * math.sin(2 * math.pi * 0.45 / 1.58), 0, 0)
+    static = MooringSystem(load("ecn_conf2")).step(0.0, pose).fairlead_tension[0]
+    value = float(res.message.split("chain=")[1].split(" N")[0])
+    assert value == pytest.approx(static, rel=1e-5)
+    g.node.destroy_client(client)
+
+
+@pytest.mark.parametrize("params,message", [
+    ({"config": "ecn_conf1", "tick": "sometimes"}, "parameter tick: must be one of"),
+    ({"config": "ecn_conf1", "rate": -5.0}, "parameter rate: must be > 0, got -5.0"),
+    ({"config": "no_such_config"}, "no shipped config named 'no_such_config'"),
+    ({"config": "ecn_conf1", "dt": 0.5}, "solver.dt: 0.5 s exceeds the stable limit"),
+    ({}, "parameter config: required"),
+])
+def test_bad_parameters_stop_start_up_with_a_message(ros_env, tmp_path, params, message):
+    proc = start("mooring_ros.ros.node", params, ros_env, tmp_path / "bad.log")
+    rc = proc.wait(60)
+    assert rc == 2
+    assert message in (tmp_path / "bad.log").read_text()
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+def test_signals_shut_down_cleanly(ros_env, tmp_path, sig):
+    proc = start("mooring_ros.ros.node", {"config": "ecn_conf1"}, ros_env, tmp_path / "s.log")
+    time.sleep(3.0)
+    assert proc.poll() is None, (tmp_path / "s.log").read_text()
+    proc.send_signal(sig)
+    assert proc.wait(20) == 0, (tmp_path / "s.log").read_text()
+    assert "Traceback" not in (tmp_path / "s.log").read_text()
