@@ -270,3 +270,36 @@ def test_signals_shut_down_cleanly(ros_env, tmp_path, sig):
     proc.send_signal(sig)
     assert proc.wait(20) == 0, (tmp_path / "s.log").read_text()
     assert "Traceback" not in (tmp_path / "s.log").read_text()
+
+
+def test_params_file_starts_the_node(ros_env, tmp_path):
+    import subprocess as sp
+    log = tmp_path / "pf.log"
+    proc = sp.Popen([sys.executable, "-m", "mooring_ros.ros.node", "--ros-args", "--params-file",
+                     str(ROOT / "config" / "mooring_node.params.yaml")], env=ros_env,
+                    stdout=log.open("w"), stderr=sp.STDOUT)
+    time.sleep(4.0)
+    assert proc.poll() is None, log.read_text()
+    assert "oc4_semisubmersible, 3 lines" in log.read_text()
+    proc.send_signal(signal.SIGINT)
+    assert proc.wait(20) == 0
+
+
+def test_demo_graph_log_equals_the_offline_simulator(ros_env, tmp_path):
+    log = tmp_path / "demo.csv"
+    p = subprocess.run([sys.executable, "-m", "mooring_ros.ros.demo", "--duration", "3",
+                        "--real-time-factor", "2", "--log", str(log)], env=ros_env,
+                       capture_output=True, text=True, timeout=240)
+    assert p.returncode == 0, p.stdout + p.stderr
+    from mooring_ros.io.results import read_csv
+    header, data = read_csv(log)
+    assert header[:3] == ["time", "line1.fairlead_tension", "line1.anchor_tension"]
+    assert len(data) == 61 and data[0, 0] == 0.0
+    assert np.all(np.diff(data[:, 0]) == pytest.approx(0.05))
+    motion = HarmonicMotion([Harmonic("surge", 5, 100), Harmonic("surge", 0.5, 8),
+                             Harmonic("heave", 3, 17.5)], ramp=20.0)
+    offline = MooringSystem(load("oc4_semisubmersible"))
+    for row in data:
+        out = offline.step(row[0], *motion(row[0]))
+        assert row[1:7:2] == pytest.approx(out.fairlead_tension, rel=1e-6)
+        assert row[7:10] == pytest.approx(out.force, rel=1e-6, abs=1e-6 * abs(out.force[2]))

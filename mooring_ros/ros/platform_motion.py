@@ -28,6 +28,8 @@ PARAMS = {
     "rate": (20.0, "messages per second of motion time, Hz"),
     "real_time_factor": (1.0, "motion time per wall-clock time"),
     "duration": (0.0, "stop after this much motion time, s (0 = run until stopped)"),
+    "wait_for_subscriber": (True, "hold the motion at its start until platform/odom has a "
+                                  "subscriber, so that nothing is lost"),
     "publish_clock": (False, "publish /clock with the motion time (use with use_sim_time)"),
     "world_frame": ("world", "frame id of the pose"),
     "platform_frame": ("platform", "child frame id (the twist is in it)"),
@@ -70,6 +72,8 @@ class PlatformMotion(Node):
         return self.t0 + self.k / self.p["rate"]
 
     def _tick(self) -> None:
+        if self.p["wait_for_subscriber"] and self.k == 0 and self.pub.get_subscription_count() == 0:
+            return
         t = self.motion_time()
         if self.p["duration"] > 0 and t - self.t0 > self.p["duration"] + 1e-9:
             self.timer.cancel()

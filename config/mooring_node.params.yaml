@@ -1,0 +1,44 @@
+# mooring_node parameters (ros2 run mooring_ros mooring_node --ros-args --params-file THIS)
+mooring_node:
+  ros__parameters:
+    # mooring YAML path, or the name of a shipped config (required)
+    config: "oc4_semisubmersible"
+    # odometry (nav_msgs/Odometry on platform/odom) or pose_twist (PoseStamped on platform/pose + TwistStamped on platform/twist)
+    input: "odometry"
+    # frame id of the world (REP-103, z up, still water level at 0)
+    world_frame: "world"
+    # frame id of the platform body
+    platform_frame: "platform"
+    # input: advance exactly to each input stamp and answer it; timer: advance at `rate` Hz on the node clock from the latest input
+    tick: "input"
+    # timer tick rate, Hz
+    rate: 20.0
+    # dynamic or quasi-static ('' = the config's solver.mode)
+    mode: ""
+    # central_difference, rkn, abm or rk4 ('' = the config's)
+    integrator: ""
+    # internal solver step, s (0 = the config's, or 0.8 of the stable limit)
+    dt: 0.0
+    # at least this many integrator steps per tick (0 = as many as dt needs)
+    substeps: 0
+    # publish outputs every N-th tick
+    publish_every: 1
+    # history depth of every publisher and subscription
+    qos_depth: 10
+    # reliable or best_effort
+    qos_reliability: "reliable"
+    # platform: wrench in platform axes (frame platform_frame); world: world-aligned axes (frame world_frame); the moment is about the platform origin in both
+    wrench_axes: "platform"
+    # an input stamp further than this after the last (s) restarts from static equilibrium
+    max_stamp_gap: 1.0
+    # largest accepted | |q| - 1 | of an input orientation
+    quaternion_tolerance: 0.01
+    # pose_twist: a twist older than this (s) than its pose is missing
+    twist_timeout: 0.1
+    # reject poses that would stretch a line taut beyond this strain
+    breaking_strain: 0.05
+    # tension at the red end of the marker colours, N (0 = twice the largest static fairlead tension)
+    tension_color_max: 0.0
+    # record the run to this rosbag2 (MCAP) directory ('' = off)
+    record_path: ""
+    use_sim_time: false
