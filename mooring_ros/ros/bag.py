@@ -1,0 +1,245 @@
+"""rosbag2-compatible MCAP bags: a directory with ``metadata.yaml`` and ``<name>_0.mcap``.
+
+The MCAP file uses the ``ros2`` profile, ``cdr`` message encoding and ``ros2msg`` schemas, in
+zstd-compressed chunks, so ``ros2 bag play``, Foxglove and PlotJuggler open it. Messages are
+serialised by rclpy; schemas are generated from the message classes' introspection (the PyPI
+ROS wheels ship no .msg files).
+
+Nothing is lost: the writer flushes a chunk at least every ``flush_period`` seconds and rewrites
+``metadata.yaml`` then, so after a ``kill -9`` everything up to the last flush is in complete,
+CRC-checked chunks. Such a file has no summary section: read it with a streaming MCAP reader
+(``mcap.reader.make_reader(f).iter_messages()`` on a non-seekable stream, which
+:func:`read_messages` does), or rewrite it whole with ``mcap recover`` / ``rerun mcap``.
+"""
+from __future__ import annotations
+
+import importlib
+import os
+import time
+from pathlib import Path
+
+import yaml
+from mcap.reader import make_reader
+from mcap.writer import CompressionType, Writer
+from rclpy.serialization import deserialize_message, serialize_message
+
+_PRIMITIVES = {"boolean": "bool", "octet": "byte", "double": "float64", "float": "float32",
+               "char": "uint8", "wchar": "uint16"}
+
+
+class BagError(OSError):
+    """A bag cannot be written or read."""
+
+
+def type_name(cls) -> str:
+    """'geometry_msgs/msg/WrenchStamped' of a message class or instance."""
+    cls = cls if isinstance(cls, type) else type(cls)
+    return f"{cls.__module__.split('.')[0]}/msg/{cls.__name__}"
+
+
+def msg_class(name: str):
+    """The rclpy message class of 'pkg/msg/Type' (or 'pkg/Type')."""
+    parts = name.split("/")
+    pkg, typ = parts[0], parts[-1]
+    try:
+        return getattr(importlib.import_module(f"{pkg}.msg"), typ)
+    except (ImportError, AttributeError) as exc:
+        raise BagError(f"unknown message type {name!r}") from exc
+
+
+def _field_type(t: str) -> tuple[str, str | None]:
+    """IDL-ish field type -> (ros2msg type text, nested 'pkg/Type' or None)."""
+    suffix = ""
+    if t.startswith("sequence<"):
+        inner = t[len("sequence<"):-1]
+        if "," in inner:
+            inner, bound = [s.strip() for s in inner.split(",")]
+            suffix = f"[<={bound}]"
+        else:
+            suffix = "[]"
+        t = inner
+    elif t.endswith("]") and "[" in t:
+        t, n = t[:-1].split("[")
+        suffix = f"[{n}]"
+    if t.startswith("string<"):
+        return f"string<={t[7:-1]}{suffix}", None
+    if "/" in t:
+        return t + suffix, t
+    return _PRIMITIVES.get(t, t) + suffix, None
+
+
+def msgdef(cls) -> str:
+    """ros2msg schema text: the type's fields, then every nested type under 'MSG: pkg/Type'."""
+    def fields(c):
+        lines, deps = [], []
+        for name, t in c.get_fields_and_field_types().items():
+            text, nested = _field_type(t)
+            lines.append(f"{text} {name}")
+            if nested:
+                deps.append(nested)
+        return "\n".join(lines), deps
+
+    main, todo = fields(cls)
+    seen, parts = set(), [main]
+    while todo:
+        dep = todo.pop(0)
+        if dep in seen:
+            continue
+        seen.add(dep)
+        text, more = fields(msg_class(dep))
+        parts.append("=" * 80 + f"\nMSG: {dep}\n{text}")
+        todo.extend(more)
+    return "\n".join(parts) + "\n"
+
+
+class BagWriter:
+    """Write messages to a rosbag2 MCAP directory; errors raise :class:`BagError`."""
+
+    def __init__(self, path: str | Path, flush_period: float = 1.0,
+                 chunk_size: int = 512 * 1024):
+        self.dir = Path(path)
+        if self.dir.exists() and any(self.dir.iterdir()):
+            raise BagError(f"record_path: {str(self.dir)!r} exists and is not empty")
+        try:
+            self.dir.mkdir(parents=True, exist_ok=True)
+            self.file = self.dir / f"{self.dir.name}_0.mcap"
+            self._f = open(self.file, "wb")
+        except OSError as exc:
+            raise BagError(f"record_path: cannot write {str(self.dir)!r}: "
+                           f"{exc.strerror or exc}") from None
+        self._w = Writer(self._f, chunk_size=chunk_size, compression=CompressionType.ZSTD)
+        self._w.start(profile="ros2", library="mooring_ros")
+        self.schemas: dict[str, int] = {}
+        self.channels: dict[str, tuple[int, str]] = {}
+        self.counts: dict[str, int] = {}
+        self.first = self.last = None
+        self.flush_period = flush_period
+        self._last_flush = time.monotonic()
+        self.closed = False
+        self._write_metadata()
+
+    def _channel(self, topic: str, typ: str) -> int:
+        if topic in self.channels:
+            cid, known = self.channels[topic]
+            if known != typ:
+                raise BagError(f"topic {topic}: type {typ} after {known}")
+            return cid
+        if typ not in self.schemas:
+            self.schemas[typ] = self._w.register_schema(
+                name=typ, encoding="ros2msg", data=msgdef(msg_class(typ)).encode())
+        cid = self._w.register_channel(topic=topic, message_encoding="cdr",
+                                       schema_id=self.schemas[typ],
+                                       metadata={"offered_qos_profiles": ""})
+        self.channels[topic] = (cid, typ)
+        self.counts[topic] = 0
+        return cid
+
+    def write(self, topic: str, msg, t_ns: int) -> None:
+        self.write_raw(topic, type_name(msg), serialize_message(msg), t_ns)
+
+    def write_raw(self, topic: str, typ: str, data: bytes, t_ns: int) -> None:
+        if self.closed:
+            return
+        cid = self._channel(topic, typ)
+        try:
+            self._w.add_message(channel_id=cid, log_time=int(t_ns), publish_time=int(t_ns),
+                                data=data, sequence=self.counts[topic])
+        except OSError as exc:
+            raise BagError(f"recording to {str(self.file)!r} failed: {exc.strerror or exc}") \
+                from None
+        self.counts[topic] += 1
+        self.first = t_ns if self.first is None else min(self.first, t_ns)
+        self.last = t_ns if self.last is None else max(self.last, t_ns)
+        if time.monotonic() - self._last_flush > self.flush_period:
+            self.flush()
+
+    def flush(self) -> None:
+        try:
+            self._w.flush()
+            self._f.flush()
+            os.fsync(self._f.fileno())
+            self._write_metadata()
+        except OSError as exc:
+            raise BagError(f"recording to {str(self.file)!r} failed: {exc.strerror or exc}") \
+                from None
+        self._last_flush = time.monotonic()
+
+    def close(self) -> None:
+        if self.closed:
+            return
+        self.closed = True
+        try:
+            self._w.finish()
+            self._f.close()
+        finally:
+            self._write_metadata()
+
+    def _write_metadata(self) -> None:
+        first = self.first or 0
+        dur = (self.last - self.first) if self.first is not None else 0
+        total = sum(self.counts.values())
+        info = {"rosbag2_bagfile_information": {
+            "version": 9, "storage_identifier": "mcap",
+            "duration": {"nanoseconds": dur},
+            "starting_time": {"nanoseconds_since_epoch": first},
+            "message_count": total,
+            "topics_with_message_count": [
+                {"topic_metadata": {"name": t, "type": typ, "serialization_format": "cdr",
+                                    "offered_qos_profiles": "", "type_description_hash": ""},
+                 "message_count": self.counts[t]}
+                for t, (_, typ) in self.channels.items()],
+            "compression_format": "", "compression_mode": "",
+            "relative_file_paths": [self.file.name],
+            "files": [{"path": self.file.name,
+                       "starting_time": {"nanoseconds_since_epoch": first},
+                       "duration": {"nanoseconds": dur}, "message_count": total}],
+            "custom_data": {}, "ros_distro": "jazzy"}}
+        tmp = self.dir / "metadata.yaml.tmp"
+        tmp.write_text(yaml.safe_dump(info, sort_keys=False))
+        os.replace(tmp, self.dir / "metadata.yaml")
+
+
+def mcap_file(bag: str | Path) -> Path:
+    p = Path(bag)
+    if p.is_file():
+        return p
+    files = sorted(p.glob("*.mcap"))
+    if not files:
+        raise BagError(f"bag: no .mcap file in {str(p)!r}")
+    return files[0]
+
+
+def read_messages(bag: str | Path, topics: list[str] | None = None):
+    """Yield (topic, type name, log time ns, deserialised message), in file order.
+
+    Reads as a stream, so a bag cut short by a crash is read up to its last complete chunk.
+    """
+    path = mcap_file(bag)
+    classes = {}
+    with open(path, "rb") as f:
+        reader = make_reader(_Stream(f))
+        try:
+            for schema, channel, message in reader.iter_messages(topics=topics):
+                typ = schema.name
+                if typ not in classes:
+                    classes[typ] = msg_class(typ)
+                yield channel.topic, typ, message.log_time, deserialize_message(
+                    message.data, classes[typ])
+        except Exception as exc:   # a truncated tail: keep what was complete
+            if "EndOfFile" in type(exc).__name__ or "unexpected" in str(exc).lower() or \
+                    isinstance(exc, (EOFError, ValueError)):
+                return
+            raise
+
+
+class _Stream:
+    """A non-seekable view of a file, so that mcap reads it sequentially."""
+
+    def __init__(self, f):
+        self._f = f
+
+    def read(self, n: int = -1) -> bytes:
+        return self._f.read(n)
+
+    def seekable(self) -> bool:
+        return False

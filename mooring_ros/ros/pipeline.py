@@ -1,0 +1,312 @@
+"""The mooring node's data path without rclpy's Node: checks inputs, steps, builds outputs.
+
+:class:`Pipeline` is shared by ``mooring_node`` (live) and ``mooring_ros replay`` (offline), so
+that a bag replayed offline goes through exactly the checks and conversions of the live node.
+Inputs are ROS messages; outputs are ``(topic, message)`` pairs handed to ``emit``.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Callable
+
+import numpy as np
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+from geometry_msgs.msg import PoseStamped, TwistStamped
+from nav_msgs.msg import Odometry
+
+from ..core import config as cfgmod
+from ..core.catenary import CatenaryError
+from ..core.kinematics import Pose, Twist, fairlead_kinematics
+from ..core.system import MooringSystem, SolverDiverged
+from . import conversions as cv
+
+REJECT_KINDS = ("non_finite", "bad_quaternion", "stamp_backwards", "stamp_gap", "missing_twist",
+                "tearing_pose", "solver_diverged")
+
+
+class ParameterError(ValueError):
+    """A node parameter has a bad value."""
+
+
+@dataclass
+class Counters:
+    counts: dict = field(default_factory=lambda: {k: 0 for k in REJECT_KINDS})
+    logged: set = field(default_factory=set)
+
+
+PARAMS = {
+    # name: (default, description)
+    "config": ("", "mooring YAML path, or the name of a shipped config (required)"),
+    "input": ("odometry", "odometry (nav_msgs/Odometry on platform/odom) or pose_twist "
+                          "(PoseStamped on platform/pose + TwistStamped on platform/twist)"),
+    "world_frame": ("world", "frame id of the world (REP-103, z up, still water level at 0)"),
+    "platform_frame": ("platform", "frame id of the platform body"),
+    "tick": ("input", "input: advance exactly to each input stamp and answer it; "
+                      "timer: advance at `rate` Hz on the node clock from the latest input"),
+    "rate": (20.0, "timer tick rate, Hz"),
+    "mode": ("", "dynamic or quasi-static ('' = the config's solver.mode)"),
+    "integrator": ("", "central_difference, rkn, abm or rk4 ('' = the config's)"),
+    "dt": (0.0, "internal solver step, s (0 = the config's, or 0.8 of the stable limit)"),
+    "substeps": (0, "at least this many integrator steps per tick (0 = as many as dt needs)"),
+    "publish_every": (1, "publish outputs every N-th tick"),
+    "qos_depth": (10, "history depth of every publisher and subscription"),
+    "qos_reliability": ("reliable", "reliable or best_effort"),
+    "wrench_axes": ("platform", "platform: wrench in platform axes (frame platform_frame); "
+                                "world: world-aligned axes (frame world_frame); the moment is "
+                                "about the platform origin in both"),
+    "max_stamp_gap": (1.0, "an input stamp further than this after the last (s) restarts from "
+                           "static equilibrium"),
+    "quaternion_tolerance": (0.01, "largest accepted | |q| - 1 | of an input orientation"),
+    "twist_timeout": (0.1, "pose_twist: a twist older than this (s) than its pose is missing"),
+    "breaking_strain": (0.05, "reject poses that would stretch a line taut beyond this strain"),
+    "tension_color_max": (0.0, "tension at the red end of the marker colours, N (0 = twice the "
+                               "largest static fairlead tension)"),
+    "record_path": ("", "record the run to this rosbag2 (MCAP) directory ('' = off)"),
+}
+
+
+class Pipeline:
+    """Platform motion messages in, mooring output messages out (via ``emit``)."""
+
+    def __init__(self, p: dict, warn: Callable[[str], None],
+                 emit: Callable[[str, object], None]):
+        self._check_parameters(p)
+        self.p = p
+        self.warn, self.emit = warn, emit
+        cfg = load_config(p["config"])
+        changes = {k: p[k] for k in ("mode", "integrator") if p[k]}
+        if p["dt"] > 0.0:
+            changes["dt"] = float(p["dt"])
+        if changes:
+            cfg = cfg.with_solver(**changes)
+        self.cfg = cfg
+        self.system = MooringSystem(cfg)
+        self.names = self.system.names
+        self.counters = Counters()
+        self.last_pose: tuple[float, Pose] | None = None
+        self.last_twist: tuple[float, TwistStamped] | None = None
+        self.target: tuple[float, Pose, Twist] | None = None
+        self.status_level = DiagnosticStatus.OK
+        self.status_message = "waiting for platform motion"
+        self.ticks = 0
+        self.step_times: list[float] = []
+        self.rtf_window = (time.monotonic(), None)
+        self.rtf = 0.0
+        self.last_out = None
+        self.current_pose = None
+        self.t_color = p["tension_color_max"]
+        self.body_axes = p["wrench_axes"] == "platform"
+
+    # ------------------------------------------------------------------ parameters
+    @staticmethod
+    def _check_parameters(p: dict) -> None:
+        choices = {"input": ("odometry", "pose_twist"), "tick": ("input", "timer"),
+                   "mode": ("", "dynamic", "quasi-static"),
+                   "integrator": ("",) + cfgmod.INTEGRATORS,
+                   "qos_reliability": ("reliable", "best_effort"),
+                   "wrench_axes": ("platform", "world")}
+        for k, allowed in choices.items():
+            if p[k] not in allowed:
+                raise ParameterError(f"parameter {k}: must be one of "
+                                     f"{', '.join(a or repr(a) for a in allowed)}, got {p[k]!r}")
+        if not p["config"]:
+            raise ParameterError("parameter config: required (a mooring YAML or a shipped name)")
+        for k in ("rate", "max_stamp_gap", "quaternion_tolerance", "twist_timeout",
+                  "breaking_strain"):
+            if not (isinstance(p[k], (int, float)) and p[k] > 0.0):
+                raise ParameterError(f"parameter {k}: must be > 0, got {p[k]!r}")
+        for k in ("publish_every", "qos_depth"):
+            if not (isinstance(p[k], int) and p[k] >= 1):
+                raise ParameterError(f"parameter {k}: must be an integer >= 1, got {p[k]!r}")
+        if not (isinstance(p["substeps"], int) and p["substeps"] >= 0):
+            raise ParameterError(f"parameter substeps: must be an integer >= 0, got "
+                                 f"{p['substeps']!r}")
+        if p["dt"] < 0.0 or p["tension_color_max"] < 0.0:
+            raise ParameterError("parameters dt and tension_color_max must be >= 0")
+
+    # ------------------------------------------------------------------ input
+    def _reject(self, kind: str, detail: str) -> None:
+        self.counters.counts[kind] += 1
+        if kind not in self.counters.logged:
+            self.counters.logged.add(kind)
+            self.warn(f"input {kind}: {detail} (logged once; counted on /diagnostics)")
+
+    def on_odom(self, msg: Odometry) -> None:
+        t = cv.stamp_to_sec(msg.header.stamp)
+        pose = cv.pose_from_msg(msg.pose.pose)
+        if not self._finite(pose, msg.twist.twist):
+            return
+        pose = self._normalised(pose)
+        if pose is None:
+            return
+        self._handle(t, pose, cv.twist_from_msg(msg.twist.twist, pose))   # child frame = body
+
+    def on_twist(self, msg: TwistStamped) -> None:
+        t = cv.stamp_to_sec(msg.header.stamp)
+        tw = msg.twist
+        vals = [tw.linear.x, tw.linear.y, tw.linear.z, tw.angular.x, tw.angular.y, tw.angular.z]
+        if not np.all(np.isfinite(vals)):
+            self._reject("non_finite", f"twist at t={t:.6g} has {vals}")
+            return
+        self.last_twist = (t, msg)
+
+    def on_pose(self, msg: PoseStamped) -> None:
+        t = cv.stamp_to_sec(msg.header.stamp)
+        pose = cv.pose_from_msg(msg.pose)
+        if not self._finite(pose, None):
+            return
+        pose = self._normalised(pose)
+        if pose is None:
+            return
+        twist = None
+        if self.last_twist is not None and abs(self.last_twist[0] - t) <= self.p["twist_timeout"]:
+            m = self.last_twist[1]
+            in_world = m.header.frame_id == self.p["world_frame"]
+            twist = cv.twist_from_msg(m.twist, None if in_world else pose)
+        else:
+            prev = self.last_pose
+            if prev is not None and t > prev[0]:
+                twist = cv.finite_difference_twist(prev[1], prev[0], pose, t)
+            else:
+                twist = Twist()
+            self._reject("missing_twist", f"no twist within {self.p['twist_timeout']} s of the "
+                                          f"pose at t={t:.6g}; using finite differences of pose")
+        self._handle(t, pose, twist)
+
+    def _finite(self, pose: Pose, twist) -> bool:
+        vals = list(pose.position) + list(pose.orientation)
+        if twist is not None:
+            vals += [twist.linear.x, twist.linear.y, twist.linear.z,
+                     twist.angular.x, twist.angular.y, twist.angular.z]
+        if not np.all(np.isfinite(vals)):
+            self._reject("non_finite", f"platform motion has non-finite values {vals}")
+            return False
+        return True
+
+    def _normalised(self, pose: Pose) -> Pose | None:
+        n = float(np.linalg.norm(pose.orientation))
+        if abs(n - 1.0) > self.p["quaternion_tolerance"]:
+            self._reject("bad_quaternion", f"orientation norm {n:.6g} is not 1 within "
+                                           f"{self.p['quaternion_tolerance']}")
+            return None
+        return Pose(np.asarray(pose.position), np.asarray(pose.orientation) / n)
+
+    def _tears(self, pose: Pose) -> str:
+        fl, _, _ = fairlead_kinematics(pose, Twist(), self.system.body_fairleads)
+        for j, ln in enumerate(self.cfg.lines):
+            d = float(np.linalg.norm(fl[j] - np.asarray(ln.anchor)))
+            if d > ln.length * (1.0 + self.p["breaking_strain"]):
+                return (f"line {ln.name!r}: fairlead {d:.4g} m from its anchor, beyond its "
+                        f"length {ln.length:.4g} m stretched by {self.p['breaking_strain']:g}")
+        return ""
+
+    def _handle(self, t: float, pose: Pose, twist: Twist) -> None:
+        reason = self._tears(pose)
+        if reason:
+            self._reject("tearing_pose", reason)
+            return
+        st = self.system.t
+        if st is not None and t <= st:
+            self._reject("stamp_backwards", f"stamp {t:.9f} s is not after {st:.9f} s")
+            return
+        self.last_pose = (t, pose)
+        if st is not None and t - st > self.p["max_stamp_gap"]:
+            self._reject("stamp_gap", f"stamp jumped {t - st:.3g} s (> max_stamp_gap); "
+                                      "restarting from static equilibrium")
+            self.advance(t, pose, twist, restart=True)
+            return
+        if self.p["tick"] == "input":
+            self.advance(t, pose, twist)
+        else:
+            self.target = (t, pose, twist)
+
+    # ------------------------------------------------------------------ stepping
+    def advance(self, t: float, pose: Pose, twist: Twist, restart: bool = False) -> None:
+        t0 = time.perf_counter()
+        try:
+            if restart or self.system.t is None:
+                out = self.system.initialize(t, pose, twist)
+            else:
+                out = self.system.step(t, pose, twist, substeps=self.p["substeps"] or None)
+        except SolverDiverged as exc:
+            self._reject("solver_diverged", str(exc))
+            self.status_level, self.status_message = DiagnosticStatus.ERROR, str(exc)
+            return
+        except (ValueError, CatenaryError) as exc:
+            self._reject("non_finite", str(exc))
+            return
+        self.step_times.append(time.perf_counter() - t0)
+        if self.status_level == DiagnosticStatus.ERROR or self.last_out is None:
+            self.status_level, self.status_message = DiagnosticStatus.OK, "running"
+        if self.t_color <= 0.0:
+            self.t_color = 2.0 * float(np.max(out.fairlead_tension)) or 1.0
+        self.last_out, self.current_pose = out, pose
+        self.ticks += 1
+        if (self.ticks - 1) % self.p["publish_every"] == 0:
+            self._publish(out, pose)
+
+    def on_timer(self, now: float) -> None:
+        if self.target is None:
+            return
+        if now <= 0.0:
+            return
+        _, pose, twist = self.target
+        if self.system.t is None or now > self.system.t:
+            self.advance(now, pose, twist)
+
+    def _publish(self, out, pose: Pose) -> None:
+        frame = self.p["platform_frame"] if self.body_axes else self.p["world_frame"]
+        wf = self.p["world_frame"]
+        L = self.system.lines
+        self.emit("mooring/wrench", cv.wrench_msg(out, pose, frame, self.body_axes))
+        self.emit("mooring/tensions", cv.tensions_msg(out, self.names))
+        for j, name in enumerate(self.names):
+            self.emit(f"mooring/fairlead_force/{name}", cv.fairlead_force_msg(out, j, wf))
+        self.emit("mooring/markers", cv.markers_msg(out, L.first, L.last, wf, self.t_color))
+        self.emit("mooring/nodes", cv.nodes_msg(out, L.first, L.last, L.node_line, wf))
+
+    # ------------------------------------------------------------------ reset, diagnostics
+    def reset(self) -> tuple[bool, str]:
+        if self.last_pose is None:
+            return False, "no platform pose received yet"
+        t, pose = self.last_pose
+        out = self.system.initialize(t, pose, Twist())
+        self.last_out = out
+        self.status_level, self.status_message = DiagnosticStatus.OK, "reset"
+        self._publish(out, pose)
+        return True, (f"static equilibrium at t={t:.6g} s; fairlead tensions "
+                      + ", ".join(f"{n}={v:.6g} N" for n, v in
+                                  zip(self.names, out.fairlead_tension)))
+
+    def diagnostics(self, stamp) -> DiagnosticArray:
+        now = time.monotonic()
+        w0, s0 = self.rtf_window
+        st = self.system.t
+        if s0 is not None and st is not None and now > w0:
+            self.rtf = (st - s0) / (now - w0)
+        self.rtf_window = (now, st)
+        steps = self.step_times
+        self.step_times = []
+        values = {"sim_time": f"{st:.6f}" if st is not None else "none",
+                  "real_time_factor": f"{self.rtf:.3f}",
+                  "step_time_ms_mean": f"{1e3 * np.mean(steps):.3f}" if steps else "nan",
+                  "step_time_ms_max": f"{1e3 * np.max(steps):.3f}" if steps else "nan",
+                  "ticks": self.ticks, "solver_steps": self.system.steps}
+        for k, v in self.counters.counts.items():
+            values[f"rejected.{k}"] = v
+        if self.last_out is not None:
+            for n, v in zip(self.names, self.last_out.fairlead_tension):
+                values[f"fairlead_tension.{n}"] = f"{v:.6g}"
+        level = self.status_level
+        if level == DiagnosticStatus.OK and any(self.counters.counts.values()):
+            level = DiagnosticStatus.WARN
+        msg = DiagnosticArray()
+        msg.header.stamp = stamp
+        msg.status = [cv.status("mooring_ros: solver", level, self.status_message, values)]
+        return msg
+
+
+def load_config(spec: str) -> cfgmod.MooringConfig:
+    from ..cli import load_config as load
+    return load(spec)
