@@ -33,6 +33,7 @@ setup(
             "mooring_node = mooring_ros.ros.node:main",
             "platform_motion = mooring_ros.ros.platform_motion:main",
             "mooring_demo = mooring_ros.ros.demo:main",
+            "mooring_recorder = mooring_ros.ros.recorder:main",
         ],
     },
 )

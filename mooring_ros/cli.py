@@ -1,8 +1,11 @@
-"""``mooring_ros`` command line: ``simulate`` (and the validation report helpers).
+"""``mooring_ros`` command line: ``simulate``, ``replay`` and ``view``.
 
     mooring_ros simulate CONFIG --duration S [--harmonic DOF AMPLITUDE PERIOD]...
         [--ramp S] [--motion MOTION.csv] [--mode dynamic|quasi-static] [--dt DT] [--output-dt DT]
         --output OUT.csv
+    mooring_ros replay BAG [--topic T] [--config C] [--output OUT_BAG] [--csv OUT.csv]
+        [--publish [--rate R]]
+    mooring_ros view BAG (--save OUT.rrd | --spawn)
 
 CONFIG is a YAML path or the name of a shipped config (``ecn_conf1``, ``oc4_semisubmersible``...).
 """
@@ -20,11 +23,16 @@ from .io.motion import Harmonic, HarmonicMotion, MotionError, TimeSeriesMotion
 from .io.results import CsvSink, Progress, run
 
 
-def load_config(spec: str) -> cfgmod.MooringConfig:
+def config_path(spec: str) -> Path:
+    """A config argument (a YAML path or a shipped config's name) as a file path."""
     p = Path(spec)
     if p.suffix in (".yaml", ".yml") or p.exists():
-        return cfgmod.load(p)
-    return cfgmod.load(cfgmod.shipped_config(spec))
+        return p
+    return cfgmod.shipped_config(spec)
+
+
+def load_config(spec: str) -> cfgmod.MooringConfig:
+    return cfgmod.load(config_path(spec))
 
 
 def _harmonic(values: list[str]) -> Harmonic:
@@ -58,6 +66,23 @@ def build_parser() -> argparse.ArgumentParser:
                    help="output interval for harmonic motion, s (default 0.01)")
     s.add_argument("--output", required=True, help="results CSV")
     s.add_argument("--quiet", action="store_true", help="no progress line")
+
+    r = sub.add_parser("replay", help="run recorded platform motion from a bag through the solver")
+    r.add_argument("bag", help="rosbag2 directory (or .mcap file)")
+    r.add_argument("--topic", help="motion topic (default: the first Odometry, else PoseStamped)")
+    r.add_argument("--config", help="mooring config (default: the one recorded in the bag)")
+    r.add_argument("--output", help="output bag directory with inputs and outputs")
+    r.add_argument("--csv", help="also write the CSV of simulate")
+    r.add_argument("--publish", action="store_true",
+                   help="publish the motion live into the ROS graph with /clock instead")
+    r.add_argument("--rate", type=float, default=1.0, help="--publish: bag time per real time")
+    r.add_argument("--quiet", action="store_true", help="no progress line")
+
+    v = sub.add_parser("view", help="turn a bag into a Rerun recording")
+    v.add_argument("bag", help="rosbag2 directory (or .mcap file)")
+    g = v.add_mutually_exclusive_group(required=True)
+    g.add_argument("--save", help="write the recording to this .rrd file")
+    g.add_argument("--spawn", action="store_true", help="open a Rerun viewer")
     return p
 
 
@@ -94,6 +119,18 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if args.command == "simulate":
             return simulate(args)
+        if args.command == "replay":
+            from .ros import replay
+            if args.publish:
+                return replay.replay_live(args.bag, args.topic, args.rate)
+            if not (args.output or args.csv):
+                raise MotionError("replay: give --output OUT_BAG and/or --csv OUT.csv "
+                                  "(or --publish)")
+            return replay.replay_offline(args.bag, args.config, args.topic, args.output,
+                                         args.csv, args.quiet)
+        if args.command == "view":
+            from .viz import rerun_view
+            return rerun_view.view(args.bag, save=args.save, spawn=args.spawn)
     except (cfgmod.ConfigError, MotionError, StabilityError, CatenaryError, SolverDiverged,
             OSError) as exc:
         print(f"mooring_ros: error: {exc}", file=sys.stderr)

@@ -19,7 +19,6 @@ import time
 from pathlib import Path
 
 import yaml
-from mcap.reader import make_reader
 from mcap.writer import CompressionType, Writer
 from rclpy.serialization import deserialize_message, serialize_message
 
@@ -153,6 +152,12 @@ class BagWriter:
         if time.monotonic() - self._last_flush > self.flush_period:
             self.flush()
 
+    def add_config(self, data: bytes) -> None:
+        """Attach the mooring config, so that the bag replays without --config."""
+        self._w.add_attachment(create_time=time.time_ns(), log_time=self.first or 0,
+                               name="mooring_config.yaml", media_type="application/yaml",
+                               data=data)
+
     def flush(self) -> None:
         try:
             self._w.flush()
@@ -212,34 +217,51 @@ def mcap_file(bag: str | Path) -> Path:
 def read_messages(bag: str | Path, topics: list[str] | None = None):
     """Yield (topic, type name, log time ns, deserialised message), in file order.
 
-    Reads as a stream, so a bag cut short by a crash is read up to its last complete chunk.
+    Reads the records as a stream (decompressing chunks as they come), so a bag cut short by a
+    crash is read up to its last complete chunk.
     """
-    path = mcap_file(bag)
-    classes = {}
-    with open(path, "rb") as f:
-        reader = make_reader(_Stream(f))
+    from mcap.records import Channel, Message, Schema
+    schemas, channels, classes = {}, {}, {}
+    for r in _records(bag):
+        if isinstance(r, Schema):
+            schemas[r.id] = r.name
+        elif isinstance(r, Channel):
+            channels[r.id] = (r.topic, schemas.get(r.schema_id, ""))
+        elif isinstance(r, Message):
+            topic, typ = channels[r.channel_id]
+            if topics is not None and topic not in topics:
+                continue
+            if typ not in classes:
+                classes[typ] = msg_class(typ)
+            yield topic, typ, r.log_time, deserialize_message(r.data, classes[typ])
+
+
+def _records(bag):
+    from mcap.stream_reader import StreamReader
+    with open(mcap_file(bag), "rb") as f:
         try:
-            for schema, channel, message in reader.iter_messages(topics=topics):
-                typ = schema.name
-                if typ not in classes:
-                    classes[typ] = msg_class(typ)
-                yield channel.topic, typ, message.log_time, deserialize_message(
-                    message.data, classes[typ])
-        except Exception as exc:   # a truncated tail: keep what was complete
-            if "EndOfFile" in type(exc).__name__ or "unexpected" in str(exc).lower() or \
-                    isinstance(exc, (EOFError, ValueError)):
+            yield from StreamReader(f, skip_magic=False).records
+        except Exception as exc:   # truncated tail
+            if isinstance(exc, (EOFError, ValueError)) or "EndOfFile" in type(exc).__name__:
                 return
             raise
 
 
-class _Stream:
-    """A non-seekable view of a file, so that mcap reads it sequentially."""
+def topics_of(bag) -> dict[str, str]:
+    """{topic: type} of every channel in the bag."""
+    from mcap.records import Channel, Schema
+    schemas, topics = {}, {}
+    for r in _records(bag):
+        if isinstance(r, Schema):
+            schemas[r.id] = r.name
+        elif isinstance(r, Channel):
+            topics[r.topic] = schemas.get(r.schema_id, "")
+    return topics
 
-    def __init__(self, f):
-        self._f = f
 
-    def read(self, n: int = -1) -> bytes:
-        return self._f.read(n)
-
-    def seekable(self) -> bool:
-        return False
+def read_attachment(bag, name: str) -> bytes | None:
+    from mcap.records import Attachment
+    for r in _records(bag):
+        if isinstance(r, Attachment) and r.name == name:
+            return r.data
+    return None

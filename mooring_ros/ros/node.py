@@ -16,6 +16,7 @@ from geometry_msgs.msg import PoseStamped, TwistStamped, Vector3Stamped, WrenchS
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.executors import ExternalShutdownException
+from rclpy._rclpy_pybind11 import RCLError
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from rosgraph_msgs.msg import Clock
@@ -67,6 +68,8 @@ class MooringNode(Node):
             except BagError as exc:
                 self.get_logger().error(f"{exc}; not recording, the simulation goes on")
         if self.recorder is not None:
+            from ..cli import config_path
+            self.recorder.add_config(config_path(p["config"]).read_bytes())
             if self.get_parameter("use_sim_time").value:
                 self.create_subscription(Clock, "/clock", self._record_clock, 10)
         cfg = self.pipe.cfg
@@ -106,7 +109,14 @@ class MooringNode(Node):
         self._record("clock", msg, msg.clock)
 
     def _emit(self, topic: str, msg) -> None:
-        self.pubs[topic].publish(msg)
+        if not self.context.ok():          # shutting down (SIGINT/SIGTERM) mid-callback
+            return
+        try:
+            self.pubs[topic].publish(msg)
+        except RCLError:
+            if self.context.ok():
+                raise
+            return
         self._last_stamp = msg.header.stamp if hasattr(msg, "header") else \
             getattr(self, "_last_stamp", None)
         self._record(topic, msg, self._last_stamp)
@@ -145,6 +155,9 @@ def main(args=None) -> int:
         rclpy.spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except RCLError:
+        if rclpy.ok():
+            raise
     except (ParameterError, cfgmod.ConfigError, StabilityError, CatenaryError, OSError) as exc:
         print(f"mooring_node: error: {exc}", file=sys.stderr)
         code = 2

@@ -1,0 +1,110 @@
+"""``mooring_recorder``: record topics of the graph to a rosbag2 MCAP bag.
+
+Parameters: ``path`` (bag directory, required), ``topics`` (list; empty = every topic but
+/rosout and /parameter_events), ``config`` (a mooring config to attach so the bag replays
+without --config; optional). Types are discovered from the graph once a second, and messages
+are stored as they arrive, serialised, without decoding. SIGINT and SIGTERM finalise the file;
+an unwritable path or a full disk is logged as an error and recording stops.
+"""
+from __future__ import annotations
+
+import sys
+
+import rclpy
+from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+
+from .bag import BagError, BagWriter, msg_class
+
+SKIP = ("/rosout", "/parameter_events")
+
+
+class Recorder(Node):
+    def __init__(self, **kwargs):
+        super().__init__("mooring_recorder", **kwargs)
+        self.declare_parameter("path", "", ParameterDescriptor(description="bag directory"))
+        self.declare_parameter("topics", [""], ParameterDescriptor(
+            description="topics to record (empty: all)"))
+        self.declare_parameter("config", "", ParameterDescriptor(
+            description="mooring config to attach (optional)"))
+        path = self.get_parameter("path").value
+        if not path:
+            raise BagError("parameter path: required (the bag directory)")
+        self.wanted = [t if t.startswith("/") else "/" + t
+                       for t in self.get_parameter("topics").value if t]
+        self.writer = BagWriter(path)
+        cfg = self.get_parameter("config").value
+        if cfg:
+            from ..cli import config_path
+            self.writer.add_config(config_path(cfg).read_bytes())
+        self.subs = {}
+        self.create_timer(1.0, self._discover)
+        self._discover()
+        self.get_logger().info(f"recording {', '.join(self.wanted) or 'all topics'} to {path}")
+
+    def _discover(self) -> None:
+        if self.writer is not None:
+            try:
+                self.writer.flush()
+            except BagError as exc:
+                self._fail(exc)
+                return
+        for topic, types in self.get_topic_names_and_types():
+            if topic in self.subs or topic in SKIP or (self.wanted and topic not in self.wanted):
+                continue
+            typ = types[0]
+            try:
+                cls = msg_class(typ)
+            except BagError:
+                self.get_logger().warn(f"{topic}: type {typ} unknown here; not recorded")
+                self.subs[topic] = None
+                continue
+            self.subs[topic] = self.create_subscription(
+                cls, topic, lambda data, t=topic, ty=typ: self._store(t, ty, data), 100, raw=True)
+
+    def _store(self, topic: str, typ: str, data: bytes) -> None:
+        if self.writer is None:
+            return
+        try:
+            self.writer.write_raw(topic, typ, data, self.get_clock().now().nanoseconds)
+        except BagError as exc:
+            self._fail(exc)
+
+    def _fail(self, exc) -> None:
+        self.get_logger().error(f"{exc}; recording stopped")
+        try:
+            self.writer.close()
+        except OSError:
+            pass
+        self.writer = None
+
+    def destroy_node(self):
+        if self.writer is not None:
+            self.writer.close()
+            self.writer = None
+        return super().destroy_node()
+
+
+def main(args=None) -> int:
+    rclpy.init(args=args)
+    node = None
+    code = 0
+    try:
+        node = Recorder()
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    except BagError as exc:
+        print(f"mooring_recorder: error: {exc}", file=sys.stderr)
+        code = 2
+    finally:
+        if node is not None:
+            node.destroy_node()
+        if rclpy.ok():
+            rclpy.shutdown()
+    return code
+
+
+if __name__ == "__main__":
+    sys.exit(main())

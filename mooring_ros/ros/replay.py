@@ -1,0 +1,159 @@
+"""``mooring_ros replay``: platform motion from a bag through the solver, offline or live.
+
+Offline (default): every recorded input goes through the same
+:class:`~mooring_ros.ros.pipeline.Pipeline` as in ``mooring_node`` (same checks, conversions and
+lockstep stepping), as fast as it can; inputs and outputs go to an output bag and, if asked, to
+the CSV of ``simulate``. Live (``--publish``): the recorded motion is published into the graph
+with ``/clock`` at ``--rate`` times real time, so ``mooring_node`` and any other node run on bag
+time.
+"""
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+from ..io.results import CsvSink, Progress
+from .bag import BagError, BagWriter, read_attachment, read_messages, topics_of
+from .pipeline import PARAMS, Pipeline
+
+MOTION_TYPES = ("nav_msgs/msg/Odometry", "geometry_msgs/msg/PoseStamped")
+
+
+def pick_topics(bag, topic: str | None) -> tuple[str, str, str | None]:
+    """(motion topic, its type, twist topic or None)."""
+    topics = topics_of(bag)
+    if topic:
+        if topic not in topics:
+            raise BagError(f"--topic: {topic!r} is not in the bag (topics: "
+                           f"{', '.join(sorted(topics))})")
+        typ = topics[topic]
+        if typ not in MOTION_TYPES:
+            raise BagError(f"--topic: {topic!r} is {typ}, not Odometry or PoseStamped")
+    else:
+        cands = [(t, ty) for t, ty in sorted(topics.items()) if ty in MOTION_TYPES]
+        if not cands:
+            raise BagError(f"bag: no Odometry or PoseStamped topic in {str(bag)!r}")
+        cands.sort(key=lambda c: MOTION_TYPES.index(c[1]))
+        topic, typ = cands[0]
+    twist = None
+    if typ == "geometry_msgs/msg/PoseStamped":
+        base = topic.rsplit("/", 1)[0]
+        for t, ty in topics.items():
+            if ty == "geometry_msgs/msg/TwistStamped" and t.rsplit("/", 1)[0] == base:
+                twist = t
+    return topic, typ, twist
+
+
+def replay_offline(bag, config: str | None, topic: str | None, output: str | None,
+                   csv: str | None, quiet: bool = False) -> int:
+    spec = config
+    if spec is None:
+        text = read_attachment(bag, "mooring_config.yaml")
+        if text is None:
+            raise BagError(f"bag: {str(bag)!r} carries no mooring config; give --config")
+        tmp = Path(output or ".").resolve().parent / ".replay_config.yaml"
+        tmp.write_bytes(text)
+        spec = str(tmp)
+    motion_topic, typ, twist_topic = pick_topics(bag, topic)
+    params = {k: v for k, (v, _) in PARAMS.items()}
+    params.update(config=spec, input="odometry" if typ.endswith("Odometry") else "pose_twist",
+                  tick="input")
+    writer = BagWriter(output) if output else None
+    warnings = []
+
+    def emit(t, msg):
+        if writer is not None:
+            stamp = getattr(getattr(msg, "header", None), "stamp", None) or emit.stamp
+            emit.stamp = stamp
+            writer.write("/" + t, msg, stamp.sec * 1_000_000_000 + stamp.nanosec)
+    emit.stamp = None
+
+    pipe = Pipeline(params, warnings.append, emit)
+    if writer is not None:
+        writer.add_config(Path(spec).read_bytes())
+    sink = CsvSink(csv, pipe.names) if csv else None
+    msgs = [m for m in read_messages(bag, [motion_topic] + ([twist_topic] if twist_topic else []))]
+    if not msgs:
+        raise BagError(f"bag: no messages on {motion_topic}")
+    t_end = msgs[-1][2] * 1e-9
+    progress = Progress("replay", t_end, enabled=not quiet)
+    last = None
+    handler = pipe.on_odom if typ.endswith("Odometry") else pipe.on_pose
+    try:
+        for tp, ty, t_ns, msg in msgs:
+            if writer is not None:
+                writer.write(tp, msg, t_ns)
+            if tp == twist_topic:
+                pipe.on_twist(msg)
+                continue
+            handler(msg)
+            out = pipe.last_out
+            if out is not None and out is not last:
+                last = out
+                if sink:
+                    sink.write(out)
+                progress.update(out.t)
+        if last is not None:
+            progress.finish(last.t)
+    finally:
+        if sink:
+            sink.close()
+        if writer is not None:
+            writer.close()
+    for w in warnings:
+        print(f"replay: {w}", file=sys.stderr)
+    rejected = sum(pipe.counters.counts.values())
+    if not quiet:
+        print(f"replay: {pipe.ticks} steps from {len(msgs)} messages on {motion_topic}"
+              f"{', ' + str(rejected) + ' inputs rejected' if rejected else ''}"
+              + (f"; wrote {output}" if output else "") + (f" and {csv}" if csv else ""),
+              file=sys.stderr)
+    return 0
+
+
+def replay_live(bag, topic: str | None, rate: float) -> int:
+    """Publish the recorded motion with /clock at ``rate`` times real time."""
+    import rclpy
+    from rclpy.executors import ExternalShutdownException
+    from rosgraph_msgs.msg import Clock
+
+    from .bag import msg_class
+    from .conversions import sec_to_stamp
+
+    if not rate > 0:
+        raise BagError(f"--rate: must be > 0, got {rate!r}")
+    motion_topic, typ, twist_topic = pick_topics(bag, topic)
+    rclpy.init()
+    node = rclpy.create_node("mooring_replay")
+    pubs = {motion_topic: node.create_publisher(msg_class(typ), motion_topic, 100)}
+    if twist_topic:
+        pubs[twist_topic] = node.create_publisher(msg_class("geometry_msgs/msg/TwistStamped"),
+                                                  twist_topic, 100)
+    clock = node.create_publisher(Clock, "/clock", 10)
+    sent = 0
+    try:
+        deadline = time.monotonic() + 30.0
+        while pubs[motion_topic].get_subscription_count() == 0 and time.monotonic() < deadline:
+            rclpy.spin_once(node, timeout_sec=0.1)
+        start_wall, start_bag = None, None
+        for tp, _, t_ns, msg in read_messages(bag, list(pubs)):
+            t = t_ns * 1e-9
+            if start_wall is None:
+                start_wall, start_bag = time.monotonic(), t
+            wait = start_wall + (t - start_bag) / rate - time.monotonic()
+            if wait > 0:
+                time.sleep(wait)
+            clock.publish(Clock(clock=sec_to_stamp(t)))
+            pubs[tp].publish(msg)
+            sent += 1
+            rclpy.spin_once(node, timeout_sec=0.0)
+        time.sleep(0.5)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        if rclpy.ok():
+            rclpy.shutdown()
+    print(f"replay: published {sent} messages from {motion_topic} with /clock", file=sys.stderr)
+    return 0
