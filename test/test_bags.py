@@ -249,3 +249,27 @@ def test_standalone_recorder_records_chosen_topics(rclpy_node, ros_env, tmp_path
     r = rosbags_read(bag)
     assert set(r) == {"/probe/wrench"}
     assert [m.wrench.force.x for _, m, _ in r["/probe/wrench"]] == [float(k) for k in range(25)]
+
+
+def test_shipped_ecn_motion_bag_replays_like_simulate(tmp_path):
+    """The shipped bag of case 6 through replay equals the same harmonic run through simulate."""
+    from mooring_ros import analysis
+    from mooring_ros.io.results import read_csv
+    from conftest import load
+    out = tmp_path / "case6.csv"
+    assert cli.main(["replay", str(ROOT / "bags" / "ecn_conf2_T1.58_motion"), "--csv", str(out),
+                     "--quiet"]) == 0
+    _, data = read_csv(out)
+    ref = analysis.harmonic_run(load("ecn_conf2"), "surge", 0.125, 1.58, 8, output_dt=0.02)
+    assert data[:, 0] == pytest.approx(ref.t, abs=1e-9)
+    assert data[:, 1] == pytest.approx(ref.fairlead_tension[:, 0], rel=1e-6, abs=1e-6)
+
+
+def test_shipped_bags_are_small_and_readable():
+    total = sum(f.stat().st_size for f in (ROOT / "bags").rglob("*") if f.is_file())
+    assert total < 5e6
+    for bag in sorted(p for p in (ROOT / "bags").iterdir() if p.is_dir()):
+        r = rosbags_read(bag)
+        assert "/platform/odom" in r and len(r["/platform/odom"]) > 100
+        from mooring_ros.ros.bag import read_attachment
+        assert b"line_types" in read_attachment(bag, "mooring_config.yaml")
