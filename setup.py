@@ -17,7 +17,7 @@ setup(
     ],
     # The ROS 2 wheels (rclpy, message packages, RMW) are deliberately not listed here: a user
     # with an apt ROS install must not get a second rclpy. See requirements/ros.txt.
-    install_requires=["setuptools", "numpy>=1.24", "PyYAML>=6.0"],
+    install_requires=["setuptools", "numpy>=1.24", "PyYAML>=6.0", "numba>=0.59"],
     extras_require={
         "ros": ["ros-jazzy-rclpy", "ros-jazzy-common-interfaces", "ros-jazzy-rmw-fastrtps-cpp"],
     },

@@ -105,3 +105,48 @@ def test_stable_step_estimate_on_the_ecn_chain(name):
         assert np.all(np.isfinite(bad.r))
     else:
         assert worst > 0.1
+
+
+@pytest.mark.parametrize("name", NAMES)
+@pytest.mark.parametrize("zeta", [0.02, 0.5, 2.0, 5.0])
+def test_damped_stability_estimate_is_safe(name, zeta):
+    """The declared limit on a damped oscillator is never above the measured one."""
+    it = integrators.create(name)
+    limit = it.stability * float(it.damped_factor(np.array(zeta)))
+
+    def grows(wh, steps=3000):
+        s = integrators.create(name)
+        r, v = np.array([[1.0]]), np.array([[0.0]])
+        for _ in range(steps):
+            r, v = s.step(0.0, wh, r, v, lambda t, r, v: -r - 2 * zeta * v)
+            if not np.isfinite(r).all() or abs(r[0, 0]) > 10:
+                return True
+        return False
+    assert not grows(0.99 * limit)
+
+
+def test_compiled_central_difference_loop_equals_the_python_scheme():
+    """MooringSystem runs central_difference's substeps compiled; the Python scheme (validated
+    above against exact solutions) gives the same state, with friction and snaps."""
+    from mooring_ros.io.motion import Harmonic, HarmonicMotion
+
+    class PythonCD(integrators.Integrator):       # same scheme, not taking the compiled path
+        def __init__(self):
+            self.inner = integrators.CentralDifference()
+
+        def step(self, t, h, r, v, accel):
+            return self.inner.step(t, h, r, v, accel)
+
+        def reset(self):
+            self.inner.reset()
+
+    cfg = load("ecn_conf2").with_line_type("din5685a_chain", compression=False)
+    motion = HarmonicMotion([Harmonic("surge", 0.125, 1.58)])
+    a, b = MooringSystem(cfg), MooringSystem(cfg)
+    b.integrator = PythonCD()
+    for k in range(200):
+        t = 0.01 * k
+        oa, ob = a.step(t, *motion(t)), b.step(t, *motion(t))
+    assert np.max(np.abs(a.r - b.r)) < 1e-9
+    assert oa.fairlead_tension == pytest.approx(ob.fairlead_tension, rel=1e-9)
+    assert np.max(np.abs(a.lines.seabed.p0 - b.lines.seabed.p0)) < 1e-9

@@ -86,8 +86,12 @@ def test_translation_invariance():
 
 
 def test_yaw_rotation_invariance_of_the_platform():
-    """Rotating the mooring layout by psi and yawing the platform by psi rotates the wrench."""
-    cfg = load("oc4_semisubmersible").with_segments(20)
+    """Rotating the mooring layout by psi and yawing the platform by psi rotates the wrench.
+
+    With compression stiffness, so that no segment goes slack in the start-up jerk: slack
+    chain is chaotic and would amplify round-off differences between the two frames.
+    """
+    cfg = load("oc4_semisubmersible").with_segments(20).with_line_type("chain", compression=True)
     psi = 0.6
     Rz = np.array([[math.cos(psi), -math.sin(psi), 0], [math.sin(psi), math.cos(psi), 0], [0, 0, 1]])
     w, A = 2 * math.pi / 8.0, 2.0
@@ -100,9 +104,9 @@ def test_yaw_rotation_invariance_of_the_platform():
     yawed = lambda t: Pose(Rz @ surge(t), _compose(psi, q()))            # noqa: E731
     b = _drive(_rotated_anchors(cfg, psi), yawed, lambda t: Twist(Rz @ vel(t)), times)
     for oa, ob in zip(a, b):
-        assert ob.fairlead_tension == pytest.approx(oa.fairlead_tension, rel=1e-5)
-        assert ob.force == pytest.approx(Rz @ oa.force, abs=1e-5 * np.linalg.norm(oa.force))
-        assert ob.moment == pytest.approx(Rz @ oa.moment, abs=1e-5 * np.linalg.norm(oa.moment))
+        assert ob.fairlead_tension == pytest.approx(oa.fairlead_tension, rel=1e-7)
+        assert ob.force == pytest.approx(Rz @ oa.force, abs=1e-7 * np.linalg.norm(oa.force))
+        assert ob.moment == pytest.approx(Rz @ oa.moment, abs=1e-7 * np.linalg.norm(oa.moment))
 
 
 def _compose(yaw, q):

@@ -26,6 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .config import MooringConfig
+from . import kernel
 from .seabed import SeabedModel
 
 
@@ -65,6 +66,7 @@ class LineSet:
         self.C3 = per_seg(lambda ln: 0.5 * ln.type.Cdn * ln.type.diameter * env.rho_w)   # eq. 4.10
         self.C4 = per_seg(lambda ln: ln.type.Cmn * math.pi * ln.type.diameter ** 2 / 4 * env.rho_w)
         self.compression = per_seg(lambda ln: 1.0 if ln.type.compression else 0.0) > 0.5
+        self.a = np.ascontiguousarray(self.a, dtype=np.int64)
         gamma = per_seg(lambda ln: ln.type.mass_per_length)
         gamma_r = per_seg(lambda ln: ln.type.submerged_mass_per_length(env.rho_w))
         self.gamma = gamma
@@ -90,83 +92,64 @@ class LineSet:
         out[self.b] += 0.5 * seg_values
         return out
 
-    def stable_omega(self) -> tuple[float, float, int]:
-        """Highest effective frequency omega / (sqrt(1 + zeta^2) - zeta) of the model (rad/s).
+    def modes(self) -> list[tuple[np.ndarray, np.ndarray]]:
+        """(omega, zeta) per segment of the fastest modes, which bound the stable time step.
 
-        An explicit scheme with limit omega h < c on an undamped oscillator is stable on a
-        damped one for h < c (sqrt(1 + zeta^2) - zeta) / omega. Two kinds of mode bound it:
         - the axial mode of a segment, omega = 2 c / l0 with c = sqrt(EA / gamma) the element
           wave speed, stiffened by the stick-friction springs (K_f / gamma) and damped by the
           Rayleigh term (zeta = beta omega / 2, eq. 4.6);
         - the vertical seabed spring-damper of a resting node (eq. 4.82), omega^2 = Ksc / gamma,
           zeta = Dsc / (2 sqrt(Ksc gamma)), which for a heavily damped seabed is the tighter one.
-        Returns (effective omega, zeta of that mode, index of the governing segment).
         """
         sb = self.cfg.seabed
         kf = sb.stick_stiffness if sb.has_friction else 0.0
         omega = np.sqrt(4.0 * self.EA / (self.gamma * self.l0 ** 2) + kf / self.gamma)
-        zeta = 0.5 * (self.cEA / self.EA) * omega
-        modes = [(omega, zeta)]
+        modes = [(omega, 0.5 * (self.cEA / self.EA) * omega)]
         if sb.stiffness > 0.0:
             ws = np.sqrt(sb.stiffness / self.gamma)
             modes.append((ws, sb.damping / (2.0 * np.sqrt(sb.stiffness * self.gamma))))
-        best = (0.0, 0.0, 0)
-        for w, z in modes:
-            eff = w / (np.sqrt(1 + z ** 2) - z)
-            k = int(np.argmax(eff))
-            if eff[k] > best[0]:
-                best = (float(eff[k]), float(z[k]), k)
-        return best
+        return modes
+
+    def _buffers(self):
+        if not hasattr(self, "_buf"):
+            self._buf = kernel.empty_like_nodes(self.n_nodes, len(self.l0))
+            self._acc = np.zeros((self.n_nodes, 3))
+            self._wz = np.ascontiguousarray(self.weight[:, 2])
+        return self._buf
+
+    def _evaluate(self, r: np.ndarray, v: np.ndarray, friction: bool):
+        F, am, q, T, f_bed, th, fmax_t, fmax_n, on = self._buffers()
+        sb = self.seabed
+        kernel.nodal_forces(r, v, self.a, self.l0, self.EA, self.cEA, self.C2, self.C3,
+                            self.C4, self.compression, self._wz, self.current, sb.Lf,
+                            sb.z_contact, sb.K, sb.D, self.free, friction and sb.friction,
+                            sb.Kf, sb.Cft, sb.Cfn, sb.p0, F, am, q, T, f_bed, th, fmax_t,
+                            fmax_n, on)
+        return F, am, q, T
+
+    def kernel_args(self) -> tuple:
+        """The arrays of :func:`mooring_ros.core.kernel._accel`, in its order."""
+        F, am, q, T, f_bed, th, fmax_t, fmax_n, on = self._buffers()
+        sb = self.seabed
+        return (self.a, self.l0, self.EA, self.cEA, self.C2, self.C3, self.C4,
+                self.compression, self._wz, self.current, sb.Lf, sb.z_contact, float(sb.K),
+                float(sb.D), self.free, bool(sb.friction), float(sb.Kf), float(sb.Cft),
+                float(sb.Cfn), sb.p0, F, am, q, T, f_bed, th, fmax_t, fmax_n, on, self.mass)
 
     def forces(self, r: np.ndarray, v: np.ndarray, friction: bool = True
                ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """Nodal forces for positions ``r`` and velocities ``v`` (both (N, 3)).
+        """Nodal forces for positions ``r`` and velocities ``v`` (both (N, 3)), as copies.
 
         Returns (force (N, 3), added-mass coefficient a_i (N,), node tangent q (N, 3),
-        segment axial force (S,)).
+        segment axial force (S,)). The physics is :func:`mooring_ros.core.kernel.nodal_forces`.
         """
-        d = r[self.b] - r[self.a]
-        l = np.sqrt(np.einsum("ij,ij->i", d, d))
-        t = d / l[:, None]
-        eps = l / self.l0 - 1.0
-        dv = v[self.b] - v[self.a]
-        eps_dot = np.einsum("ij,ij->i", t, dv) / self.l0
-        T = self.EA * eps
-        T = np.where(self.compression | (eps > 0.0), T, 0.0)       # eq. 4.5, chain: no compression
-        Tt = T + self.cEA * eps_dot                                 # eq. 4.6
-        f_axial = Tt[:, None] * t
-
-        # Morison drag at the segment midpoint (eqs. 4.9-4.10); (1 + eps) l0 = l
-        vrel = self.current - 0.5 * (v[self.a] + v[self.b])
-        vt = np.einsum("ij,ij->i", vrel, t)
-        vn = vrel - vt[:, None] * t
-        vn_mag = np.sqrt(np.einsum("ij,ij->i", vn, vn))
-        f_drag = (self.C2 * np.abs(vt) * vt * l)[:, None] * t + (self.C3 * vn_mag * l)[:, None] * vn
-        half = 0.5 * f_drag
-
-        F = self.weight.copy()
-        F[self.a] += f_axial + half
-        F[self.b] += half - f_axial
-        f_bed = self.seabed.contact(r, v)
-        F[:, 2] += f_bed
-
-        # node tangent: mean of the adjacent segments' directions; added mass of eq. 4.11
-        q = np.zeros_like(r)
-        q[self.a] += t
-        q[self.b] += t
-        q /= np.maximum(np.linalg.norm(q, axis=1), 1e-300)[:, None]
-        am = np.zeros(self.n_nodes)
-        am[self.a] += 0.5 * self.C4 * l
-        am[self.b] += 0.5 * self.C4 * l
-        if friction and self.seabed.friction:
-            F[:, :2] += self.seabed.friction_force(r, q, f_bed)
-        return F, am, q, Tt
+        return tuple(x.copy() for x in self._evaluate(r, v, friction))
 
     def solve_mass(self, F: np.ndarray, am: np.ndarray, q: np.ndarray) -> np.ndarray:
         """Apply M_i^-1 of the 3x3 blocks m I + a (I - q q^T) to the nodal forces F."""
-        qF = np.einsum("ij,ij->i", q, F)
-        along = q * qF[:, None]
-        return (F - along) / (self.mass + am)[:, None] + along / self.mass[:, None]
+        acc = np.zeros_like(F)
+        kernel.solve_mass(F, am, q, self.mass, np.ones(len(F), dtype=np.bool_), acc)
+        return acc
 
     def apply_mass(self, nodes: np.ndarray, acc: np.ndarray, am: np.ndarray,
                    q: np.ndarray) -> np.ndarray:
@@ -176,10 +159,17 @@ class LineSet:
 
     def accelerations(self, r: np.ndarray, v: np.ndarray) -> np.ndarray:
         """Nodal accelerations (eq. 4.87); rows of the anchors and fairleads are zero."""
-        F, am, q, _ = self.forces(r, v)
-        acc = self.solve_mass(F, am, q)
-        acc[~self.free] = 0.0
+        F, am, q, _ = self._evaluate(r, v, True)
+        acc = np.empty_like(r)
+        kernel.solve_mass(F, am, q, self.mass, self.free, acc)
         return acc
+
+    def commit(self, r: np.ndarray) -> None:
+        """After an accepted step: slide saturated stick springs (section 4.4.4)."""
+        if self.seabed.friction:
+            _, _, _, _, _, th, fmax_t, fmax_n, on = self._buffers()
+            kernel.commit_friction(r, self.seabed.p0, th, fmax_t, fmax_n, on, self.seabed.Kf,
+                                   self.seabed.Lf)
 
     def static_equilibrium(self, r: np.ndarray, max_iter: int = 60) -> np.ndarray:
         """Equilibrium of the discretised lines (no friction preload), from a nearby shape ``r``.

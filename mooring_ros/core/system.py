@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import catenary, integrators
+from . import catenary, integrators, kernel
 from .config import MooringConfig
 from .kinematics import Hermite, Pose, Twist, check_motion, fairlead_kinematics
 from .line import LineSet
@@ -69,7 +69,7 @@ class MooringSystem:
         self.dt_limit = self.stable_dt(cfg.solver.integrator)
         dt = cfg.solver.dt
         if dt > self.dt_limit:
-            _, _, k = self.lines.stable_omega()
+            k = self._governing_segment(cfg.solver.integrator)
             ln = cfg.lines[int(self.lines.seg_line[k])]
             c = math.sqrt(ln.type.EA / ln.type.mass_per_length)
             raise StabilityError(
@@ -87,10 +87,17 @@ class MooringSystem:
         self.steps = 0
 
     # ------------------------------------------------------------------ set-up
+    def _limits(self, integrator: str) -> np.ndarray:
+        scheme = integrators.create(integrator)
+        return np.min([scheme.stability * scheme.damped_factor(z) / w
+                       for w, z in self.lines.modes()], axis=0)
+
     def stable_dt(self, integrator: str) -> float:
         """Largest stable internal step (s) of ``integrator`` for these lines."""
-        omega, _, _ = self.lines.stable_omega()
-        return integrators.create(integrator).stability / omega
+        return float(np.min(self._limits(integrator)))
+
+    def _governing_segment(self, integrator: str) -> int:
+        return int(np.argmin(self._limits(integrator)))
 
     def _static_line(self, j: int, fairlead: np.ndarray) -> tuple[catenary.CatenaryResult,
                                                                    np.ndarray]:
@@ -170,12 +177,21 @@ class MooringSystem:
 
         r0, v0, p00 = self.r.copy(), self.v.copy(), self.lines.seabed.p0.copy()
         r, v, tk = self.r, self.v, self.t
-        for _ in range(n):
-            r, v = self.integrator.step(tk, h, r, v, accel)
-            tk += h
-            r[fair], v[fair] = path(tk)[:2]
-            r[anch], v[anch] = anchor_pos, 0.0
-            lines.seabed.commit(r)
+        if isinstance(self.integrator, integrators.CentralDifference):
+            # the same scheme, its substep loop compiled (kernel.advance_central_difference)
+            r, v = r.copy(), v.copy()
+            have = self.integrator._a is not None
+            a = self.integrator._a.copy() if have else np.zeros_like(r)
+            self.integrator._a = kernel.advance_central_difference(
+                n, h, tk, r, v, a, have, path.c0, path.c1, path.c2, path.c3, path.t0, path.h,
+                fair, anch, anchor_pos, lines.kernel_args())
+        else:
+            for _ in range(n):
+                r, v = self.integrator.step(tk, h, r, v, accel)
+                tk += h
+                r[fair], v[fair] = path(tk)[:2]
+                r[anch], v[anch] = anchor_pos, 0.0
+                lines.commit(r)
         if not (np.all(np.isfinite(r)) and np.all(np.isfinite(v))):
             self.r, self.v, self.lines.seabed.p0 = r0, v0, p00
             self.integrator.reset()

@@ -1,0 +1,277 @@
+"""Benchmark mooring_ros against MoorDyn v2 on the same machine, in one run.
+
+    .venv/bin/python bench/run.py [--quick] [--out bench/results]
+
+Writes ``results.md`` (tables) and ``results.png`` (plots) in --out. Not part of the test suite.
+
+Cases (issue 5): (1) OC4 semisubmersible, 3 lines x 80 elements, surge 5 m at 100 s + 0.5 m at
+8 s, heave 3 m at 17.5 s, 200 s; (2) ECN Conf. 2, 30 elements, stroke 0.25 m at 1.58 s,
+8 periods. Both codes are driven at the same coupling step (0.01 s) through the same motion;
+each runs its schemes at several internal steps. Accuracy: error of the peak and mean fairlead
+tension (after the first 20 s / 3 periods) against a converged reference of the same code (RK4
+at a very small step). Speed: real-time factor of the stepping alone (simulated / wall time).
+Also: mooring_node's latency from input message to wrench at 100 Hz, the cost against the
+number of nodes, and peak memory. All ROS traffic stays on loopback (scripts/ros_env.sh).
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import resource
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from mooring_ros.core import config  # noqa: E402
+from mooring_ros.core.system import MooringSystem  # noqa: E402
+from mooring_ros.io.moordyn_export import run_moordyn  # noqa: E402
+from mooring_ros.io.motion import Harmonic, HarmonicMotion  # noqa: E402
+
+COUPLING = 0.01
+
+
+def case(name: str, quick: bool):
+    if name == "oc4":
+        cfg = config.load(ROOT / "config" / "oc4_semisubmersible.yaml")
+        motion = HarmonicMotion([Harmonic("surge", 5, 100), Harmonic("surge", 0.5, 8),
+                                 Harmonic("heave", 3, 17.5)])
+        duration, settle = (40.0 if quick else 200.0), 20.0
+    else:
+        cfg = config.load(ROOT / "config" / "ecn_conf2.yaml")
+        motion = HarmonicMotion([Harmonic("surge", 0.125, 1.58)])
+        duration, settle = 8 * 1.58, 3 * 1.58
+    times = np.arange(0, int(round(duration / COUPLING)) + 1) * COUPLING
+    return cfg, motion, times, settle
+
+
+def ours(cfg, motion, times, integrator, dt):
+    system = MooringSystem(cfg.with_solver(integrator=integrator, dt=dt))
+    T = np.zeros((len(times), len(cfg.lines)))
+    T[0] = system.step(times[0], *motion(times[0])).fairlead_tension
+    start = time.perf_counter()
+    for k in range(1, len(times)):
+        T[k] = system.step(times[k], *motion(times[k])).fairlead_tension
+    return T, time.perf_counter() - start
+
+
+def metrics(T, times, settle):
+    m = times >= settle
+    return float(np.max(T[m])), float(np.mean(T[m]))
+
+
+def sweep(label, runner, steps, ref, times, settle):
+    rows = []
+    for dt in steps:
+        try:
+            T, wall = runner(dt)
+        except Exception as exc:           # unstable or refused: reported, not hidden
+            rows.append((label, dt, math.nan, math.nan, math.nan, f"{type(exc).__name__}"))
+            continue
+        if not np.all(np.isfinite(T)):
+            rows.append((label, dt, math.nan, math.nan, math.nan, "non-finite"))
+            continue
+        pk, mn = metrics(T, times, settle)
+        rows.append((label, dt, (times[-1] - times[0]) / wall, 100 * (pk / ref[0] - 1),
+                     100 * (mn / ref[1] - 1), ""))
+        print(f"  {label:32s} dt {dt:.2e}: RTF {rows[-1][2]:8.2f}  peak {rows[-1][3]:+7.2f} %"
+              f"  mean {rows[-1][4]:+7.2f} %", file=sys.stderr)
+    return rows
+
+
+def bench_case(name: str, quick: bool):
+    cfg, motion, times, settle = case(name, quick)
+    limit = {i: MooringSystem(cfg.with_solver(integrator=i)).dt_limit
+             for i in config.INTEGRATORS}
+    print(f"{name}: reference runs", file=sys.stderr)
+    ref_ours = metrics(ours(cfg, motion, times, "rk4", limit["rk4"] / 8)[0], times, settle)
+    md_ref_dt = 5e-5 if name == "ecn" else 2.5e-4
+    T, _, _ = run_moordyn(cfg, motion, times, md_ref_dt, "RK4")
+    ref_md = metrics(T, times, settle)
+    rows = []
+    for integ in config.INTEGRATORS:
+        fr = (0.9, 0.45) if not quick else (0.9,)
+        rows += sweep(f"mooring_ros {integ}", lambda dt, i=integ: ours(cfg, motion, times, i, dt),
+                      [f * limit[integ] for f in fr], ref_ours, times, settle)
+    md_steps = ([2e-4, 1e-4, 5e-5] if name == "ecn" else [4e-3, 2e-3, 1e-3, 5e-4])
+    for scheme in ("RK2", "RK4"):
+        rows += sweep(f"MoorDyn {scheme}",
+                      lambda dt, s=scheme: (lambda r: (r[0], r[2]))(
+                          run_moordyn(cfg, motion, times, dt, s)),
+                      md_steps if not quick else md_steps[:2], ref_md, times, settle)
+    return rows, ref_ours, ref_md
+
+
+def best_at_accuracy(rows, prefix, tol=1.0):
+    ok = [r for r in rows if r[0].startswith(prefix) and np.isfinite(r[2])
+          and abs(r[3]) <= tol and abs(r[4]) <= tol]
+    return max(ok, key=lambda r: r[2]) if ok else None
+
+
+def scaling(quick: bool):
+    """Real-time factor of the OC4 mooring with more elements per line (central difference)."""
+    cfg0 = config.load(ROOT / "config" / "oc4_semisubmersible.yaml")
+    motion = HarmonicMotion([Harmonic("surge", 5, 100), Harmonic("heave", 3, 17.5)])
+    out = []
+    for seg in ([1, 10, 100, 300] if quick else [1, 3, 10, 30, 100, 300, 1000]):
+        cfg = cfg0.with_segments(seg)
+        system = MooringSystem(cfg)
+        n_nodes = system.lines.n_nodes
+        system.step(0.0, *motion(0.0))
+        steps0 = system.steps
+        t, start = 0.0, time.perf_counter()
+        while time.perf_counter() - start < (1.0 if quick else 3.0):
+            t += COUPLING
+            system.step(t, *motion(t))
+        wall = time.perf_counter() - start
+        per_step = wall / max(system.steps - steps0, 1)
+        out.append((n_nodes, system.dt, t / wall, per_step * 1e6, per_step * 1e6 / n_nodes))
+        print(f"  nodes {n_nodes:5d}: dt {system.dt:.2e} RTF {t / wall:9.2f} "
+              f"{per_step * 1e6:8.1f} us/step", file=sys.stderr)
+    return out
+
+
+def latency(seconds: float = 10.0):
+    """mooring_node in its own process, Odometry at 100 Hz, time to the answering wrench."""
+    code = f"""
+import time, sys, numpy as np, rclpy
+sys.path.insert(0, {str(ROOT)!r})
+from geometry_msgs.msg import WrenchStamped
+from nav_msgs.msg import Odometry
+from mooring_ros.io.motion import Harmonic, HarmonicMotion
+from mooring_ros.ros.conversions import sec_to_stamp
+from mooring_ros.ros.platform_motion import odometry
+rclpy.init(); n = rclpy.create_node('bench_probe')
+sent, lat = {{}}, []
+def on_w(m):
+    k = (m.header.stamp.sec, m.header.stamp.nanosec)
+    if k in sent: lat.append(time.perf_counter() - sent.pop(k))
+n.create_subscription(WrenchStamped, 'mooring/wrench', on_w, 100)
+pub = n.create_publisher(Odometry, 'platform/odom', 100)
+end = time.monotonic() + 30
+while pub.get_subscription_count() == 0 and time.monotonic() < end: rclpy.spin_once(n, timeout_sec=0.1)
+time.sleep(1.0)
+motion = HarmonicMotion([Harmonic('surge', 5, 100), Harmonic('heave', 3, 17.5)])
+t0 = time.perf_counter()
+for k in range(int({seconds} * 100)):
+    target = t0 + 0.01 * k
+    while time.perf_counter() < target: rclpy.spin_once(n, timeout_sec=max(0.0, target - time.perf_counter()))
+    st = sec_to_stamp(1.0 + 0.01 * k); m = odometry(motion, 0.01 * k, st, 'world', 'platform')
+    sent[(st.sec, st.nanosec)] = time.perf_counter(); pub.publish(m)
+end = time.perf_counter() + 2
+while time.perf_counter() < end: rclpy.spin_once(n, timeout_sec=0.01)
+lat = np.array(lat[100:]) * 1e3
+print(len(lat), np.median(lat), np.percentile(lat, 99), {int(seconds * 100) - 100} - len(lat))
+"""
+    env = dict(os.environ)
+    node = subprocess.Popen([sys.executable, "-m", "mooring_ros.ros.node", "--ros-args",
+                             "-p", "config:=oc4_semisubmersible"], env=env,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        p = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
+                           timeout=seconds + 90)
+    finally:
+        node.send_signal(2)
+        node.wait(20)
+    parts = p.stdout.split()
+    if p.returncode != 0 or len(parts) != 4:
+        return None, p.stderr[-500:]
+    return (int(parts[0]), float(parts[1]), float(parts[2]), int(parts[3])), ""
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true", help="shorter runs, fewer steps")
+    ap.add_argument("--out", default=str(ROOT / "bench" / "results"))
+    args = ap.parse_args()
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    started = time.monotonic()
+    results = {n: bench_case(n, args.quick) for n in ("oc4", "ecn")}
+    print("scaling", file=sys.stderr)
+    scale = scaling(args.quick)
+    print("latency", file=sys.stderr)
+    lat, lat_err = latency(5.0 if args.quick else 20.0)
+    peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+
+    md = ["# Benchmark: mooring_ros against MoorDyn", "",
+          f"`bench/run.py{' --quick' if args.quick else ''}`, one run on this machine "
+          f"({os.cpu_count()} cores; {time.strftime('%Y-%m-%d')}; "
+          f"run time {time.monotonic() - started:.0f} s). Real-time factor (RTF) = simulated "
+          "time / wall time of the stepping; errors of the peak and mean fairlead tension "
+          "against each code's own converged reference (RK4 at a very small step).", ""]
+    titles = {"oc4": "Case 1: OC4 semisubmersible, 3 x 80 elements, 200 s",
+              "ecn": "Case 2: ECN Conf. 2, 30 elements, 1.58 s, 8 periods (snap loads)"}
+    summary = []
+    for name, (rows, ref_o, ref_m) in results.items():
+        md += [f"## {titles[name]}", "",
+               f"References: mooring_ros peak {ref_o[0]:.6g} N, mean {ref_o[1]:.6g} N; "
+               f"MoorDyn peak {ref_m[0]:.6g} N, mean {ref_m[1]:.6g} N.", "",
+               "| code and scheme | dt (s) | RTF | peak error | mean error | note |",
+               "|---|---|---|---|---|---|"]
+        for label, dt, rtf, pe, me, note in rows:
+            md.append(f"| {label} | {dt:.3g} | {rtf:.2f} | {pe:+.2f} % | {me:+.2f} % | {note} |")
+        a, b = best_at_accuracy(rows, "mooring_ros"), best_at_accuracy(rows, "MoorDyn")
+        ratio = a[2] / b[2] if a and b else math.nan
+        summary.append((titles[name], a, b, ratio))
+        md.append("")
+    md += ["## At equal accuracy (peak and mean error within 1 %)", "",
+           "| case | fastest mooring_ros | RTF | fastest MoorDyn | RTF | ratio (target >= 2) |",
+           "|---|---|---|---|---|---|"]
+    for title, a, b, ratio in summary:
+        md.append(f"| {title} | {a[0] + f' dt {a[1]:.3g}' if a else 'none'} | "
+                  f"{a[2] if a else math.nan:.2f} | {b[0] + f' dt {b[1]:.3g}' if b else 'none'} "
+                  f"| {b[2] if b else math.nan:.2f} | {ratio:.2f} |")
+    md += ["", "## Cost against the number of nodes (OC4 layout, central difference)", "",
+           "| nodes | dt (s) | RTF | us per step | us per step per node |", "|---|---|---|---|---|"]
+    for n, dt, rtf, us, usn in scale:
+        md.append(f"| {n} | {dt:.3g} | {rtf:.2f} | {us:.1f} | {usn:.3f} |")
+    md += ["", "## mooring_node latency, Odometry at 100 Hz (OC4, 3 x 80 elements)", ""]
+    if lat:
+        md.append(f"{lat[0]} answers: median {lat[1]:.2f} ms, p99 {lat[2]:.2f} ms "
+                  f"(target p99 <= 2 ms); {lat[3]} unanswered.")
+    else:
+        md.append(f"latency run failed: {lat_err}")
+    md += ["", f"Peak memory of the benchmark process: {peak_mb:.0f} MB.", ""]
+    (out / "results.md").write_text("\n".join(md) + "\n")
+    _plot(results, scale, out / "results.png")
+    print("\n".join(md))
+    return 0
+
+
+def _plot(results, scale, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axs = plt.subplots(1, 3, figsize=(15, 4.5))
+    for ax, (name, (rows, _, _)) in zip(axs[:2], results.items()):
+        for label in sorted({r[0] for r in rows}):
+            pts = [(r[2], abs(r[3])) for r in rows if r[0] == label and np.isfinite(r[2])]
+            if pts:
+                x, y = zip(*pts)
+                ax.loglog(x, np.maximum(y, 1e-4), "o-", label=label)
+        ax.axhline(1.0, color="k", lw=0.8, ls="--")
+        ax.set_xlabel("real-time factor")
+        ax.set_ylabel("|peak error| (%)")
+        ax.set_title(name)
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3, which="both")
+    n = [s[0] for s in scale]
+    axs[2].loglog(n, [s[3] for s in scale], "o-", label="us per step")
+    axs[2].loglog(n, [scale[-1][3] * x / n[-1] for x in n], "k--", lw=0.8, label="linear")
+    axs[2].set_xlabel("nodes")
+    axs[2].set_ylabel("us per integrator step")
+    axs[2].legend()
+    axs[2].grid(alpha=0.3, which="both")
+    fig.tight_layout()
+    fig.savefig(path, dpi=80)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

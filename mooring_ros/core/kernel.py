@@ -1,0 +1,211 @@
+"""Compiled nodal-force kernel of the lumped-mass lines (numba, cached on disk).
+
+This is the one implementation of the line physics documented in :mod:`mooring_ros.core.line`
+(thesis eqs. 4.4-4.11, 4.80-4.86): one pass over the segments (axial tension with Rayleigh
+damping, Morison drag at the midpoint, normal added mass), one pass over the nodes (tangent,
+seabed contact, stick-slip friction, 3x3 mass block solve). The arrays come from
+:class:`~mooring_ros.core.line.LineSet`; outputs are written into preallocated arrays.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+
+@njit(cache=True, fastmath=False)
+def nodal_forces(r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, cur,
+                 Lf, z_contact, K, D, free, friction, Kf, Cft, Cfn, p0,
+                 F, am, q, T, f_bed, th, fmax_t, fmax_n, on):
+    """Forces on every node (F), added-mass coefficient (am), tangent (q), segment force (T).
+
+    Also fills the seabed force (f_bed) and, with friction, the horizontal tangent (th) and the
+    saturation forces of the stick springs (fmax_t, fmax_n, on) for the step's commit.
+    """
+    N = r.shape[0]
+    S = a_idx.shape[0]
+    for n in range(N):
+        F[n, 0] = 0.0
+        F[n, 1] = 0.0
+        F[n, 2] = weight_z[n]
+        am[n] = 0.0
+        q[n, 0] = 0.0
+        q[n, 1] = 0.0
+        q[n, 2] = 0.0
+    for k in range(S):
+        i = a_idx[k]
+        j = i + 1
+        dx = r[j, 0] - r[i, 0]
+        dy = r[j, 1] - r[i, 1]
+        dz = r[j, 2] - r[i, 2]
+        ln = math.sqrt(dx * dx + dy * dy + dz * dz)
+        tx, ty, tz = dx / ln, dy / ln, dz / ln
+        eps = ln / l0[k] - 1.0                                      # eq. 4.4
+        eps_dot = (tx * (v[j, 0] - v[i, 0]) + ty * (v[j, 1] - v[i, 1])
+                   + tz * (v[j, 2] - v[i, 2])) / l0[k]
+        Tk = EA[k] * eps if (comp[k] or eps > 0.0) else 0.0         # eq. 4.5
+        Tt = Tk + cEA[k] * eps_dot                                  # eq. 4.6
+        T[k] = Tt
+        # Morison drag on the relative velocity at the midpoint (eqs. 4.9-4.10), l = (1+eps) l0
+        ux = cur[0] - 0.5 * (v[i, 0] + v[j, 0])
+        uy = cur[1] - 0.5 * (v[i, 1] + v[j, 1])
+        uz = cur[2] - 0.5 * (v[i, 2] + v[j, 2])
+        ut = ux * tx + uy * ty + uz * tz
+        nx, ny, nz = ux - ut * tx, uy - ut * ty, uz - ut * tz
+        un = math.sqrt(nx * nx + ny * ny + nz * nz)
+        ct = 0.5 * C2[k] * abs(ut) * ut * ln
+        cn = 0.5 * C3[k] * un * ln
+        hx, hy, hz = ct * tx + cn * nx, ct * ty + cn * ny, ct * tz + cn * nz
+        F[i, 0] += Tt * tx + hx
+        F[i, 1] += Tt * ty + hy
+        F[i, 2] += Tt * tz + hz
+        F[j, 0] += hx - Tt * tx
+        F[j, 1] += hy - Tt * ty
+        F[j, 2] += hz - Tt * tz
+        q[i, 0] += tx
+        q[i, 1] += ty
+        q[i, 2] += tz
+        q[j, 0] += tx
+        q[j, 1] += ty
+        q[j, 2] += tz
+        half = 0.5 * C4[k] * ln                                     # eq. 4.11
+        am[i] += half
+        am[j] += half
+    for n in range(N):
+        qn = math.sqrt(q[n, 0] ** 2 + q[n, 1] ** 2 + q[n, 2] ** 2)
+        if qn > 0.0:
+            q[n, 0] /= qn
+            q[n, 1] /= qn
+            q[n, 2] /= qn
+        f_bed[n] = 0.0
+        on[n] = False
+        if K > 0.0 and free[n]:
+            pen = z_contact[n] - r[n, 2]                            # eqs. 4.80-4.82
+            if pen > 0.0:
+                fb = Lf[n] * (K * pen - D * v[n, 2])
+                if fb > 0.0:
+                    f_bed[n] = fb
+                    F[n, 2] += fb
+        if friction:
+            hx, hy = q[n, 0], q[n, 1]
+            hn = math.sqrt(hx * hx + hy * hy)
+            if hn < 1e-9:
+                hx, hy, hn = 1.0, 0.0, 1.0
+            hx /= hn
+            hy /= hn
+            th[n, 0] = hx
+            th[n, 1] = hy
+            fmax_t[n] = Cft * f_bed[n]                              # eqs. 4.85-4.86
+            fmax_n[n] = Cfn * f_bed[n]
+            if f_bed[n] > 0.0 and free[n]:
+                on[n] = True
+                ddx = r[n, 0] - p0[n, 0]
+                ddy = r[n, 1] - p0[n, 1]
+                kk = Kf * Lf[n]
+                ft = -kk * (ddx * hx + ddy * hy)                    # eqs. 4.83-4.84
+                fn = -kk * (-ddx * hy + ddy * hx)
+                ft = min(max(ft, -fmax_t[n]), fmax_t[n])
+                fn = min(max(fn, -fmax_n[n]), fmax_n[n])
+                F[n, 0] += ft * hx - fn * hy
+                F[n, 1] += ft * hy + fn * hx
+
+
+@njit(cache=True)
+def solve_mass(F, am, q, mass, free, acc):
+    """acc = M_i^-1 F_i for the blocks m I + a (I - q q^T); zero on anchors and fairleads."""
+    for n in range(F.shape[0]):
+        if not free[n]:
+            acc[n, 0] = 0.0
+            acc[n, 1] = 0.0
+            acc[n, 2] = 0.0
+            continue
+        qf = q[n, 0] * F[n, 0] + q[n, 1] * F[n, 1] + q[n, 2] * F[n, 2]
+        inv_t = 1.0 / (mass[n] + am[n])
+        inv_a = 1.0 / mass[n]
+        for c in range(3):
+            along = q[n, c] * qf
+            acc[n, c] = (F[n, c] - along) * inv_t + along * inv_a
+
+
+@njit(cache=True)
+def commit_friction(r, p0, th, fmax_t, fmax_n, on, Kf, Lf):
+    """Slide saturated stick springs; reset the origins of nodes off the seabed."""
+    for n in range(r.shape[0]):
+        if not on[n]:
+            p0[n, 0] = r[n, 0]
+            p0[n, 1] = r[n, 1]
+            continue
+        hx, hy = th[n, 0], th[n, 1]
+        ddx = r[n, 0] - p0[n, 0]
+        ddy = r[n, 1] - p0[n, 1]
+        kk = Kf * Lf[n]
+        dt_ = min(max(ddx * hx + ddy * hy, -fmax_t[n] / kk), fmax_t[n] / kk)
+        dn_ = min(max(-ddx * hy + ddy * hx, -fmax_n[n] / kk), fmax_n[n] / kk)
+        p0[n, 0] = r[n, 0] - dt_ * hx + dn_ * hy
+        p0[n, 1] = r[n, 1] - dt_ * hy - dn_ * hx
+
+
+def empty_like_nodes(n_nodes: int, n_seg: int):
+    return (np.zeros((n_nodes, 3)), np.zeros(n_nodes), np.zeros((n_nodes, 3)), np.zeros(n_seg),
+            np.zeros(n_nodes), np.zeros((n_nodes, 2)), np.zeros(n_nodes), np.zeros(n_nodes),
+            np.zeros(n_nodes, dtype=np.bool_))
+
+
+@njit(cache=True)
+def _boundary(r, v, tau, c0, c1, c2, c3, t0, H, fair, anch, anchor_pos):
+    """Fairleads on the cubic Hermite path at time tau; anchors fixed (as system.Hermite)."""
+    s = (tau - t0) / H
+    for j in range(fair.shape[0]):
+        n = fair[j]
+        for c in range(3):
+            r[n, c] = c0[j, c] + s * (c1[j, c] + s * (c2[j, c] + s * c3[j, c]))
+            v[n, c] = (c1[j, c] + s * (2.0 * c2[j, c] + 3.0 * s * c3[j, c])) / H
+        m = anch[j]
+        for c in range(3):
+            r[m, c] = anchor_pos[j, c]
+            v[m, c] = 0.0
+
+
+@njit(cache=True)
+def _accel(r, v, P, acc):
+    (a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, cur, Lf, z_contact, K, D, free, friction,
+     Kf, Cft, Cfn, p0, F, am, q, T, f_bed, th, fmax_t, fmax_n, on, mass) = P
+    nodal_forces(r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, cur, Lf, z_contact, K, D,
+                 free, friction, Kf, Cft, Cfn, p0, F, am, q, T, f_bed, th, fmax_t, fmax_n, on)
+    solve_mass(F, am, q, mass, free, acc)
+
+
+@njit(cache=True)
+def advance_central_difference(n, h, t, r, v, a, have_a, c0, c1, c2, c3, t0, H, fair, anch,
+                               anchor_pos, P):
+    """n steps of integrators.CentralDifference with the fairleads on the Hermite path.
+
+    Same arithmetic as the Python scheme driven by MooringSystem.step; returns the last
+    acceleration (the scheme's history).
+    """
+    friction = P[15]
+    p0, th, fmax_t, fmax_n, on, Lf, Kf = P[19], P[25], P[26], P[27], P[28], P[10], P[16]
+    vh = np.empty_like(v)
+    vp = np.empty_like(v)
+    r1 = np.empty_like(r)
+    if not have_a:
+        _boundary(r, v, t, c0, c1, c2, c3, t0, H, fair, anch, anchor_pos)
+        _accel(r, v, P, a)
+    for _ in range(n):
+        for i in range(r.shape[0]):
+            for c in range(3):
+                vh[i, c] = v[i, c] + 0.5 * h * a[i, c]
+                r1[i, c] = r[i, c] + h * vh[i, c]
+                vp[i, c] = vh[i, c] + 0.5 * h * a[i, c]
+        t += h
+        _boundary(r1, vp, t, c0, c1, c2, c3, t0, H, fair, anch, anchor_pos)
+        _accel(r1, vp, P, a)
+        for i in range(r.shape[0]):
+            for c in range(3):
+                r[i, c] = r1[i, c]
+                v[i, c] = vh[i, c] + 0.5 * h * a[i, c]
+        _boundary(r, v, t, c0, c1, c2, c3, t0, H, fair, anch, anchor_pos)
+        if friction:
+            commit_friction(r, p0, th, fmax_t, fmax_n, on, Kf, Lf)
+    return a
