@@ -24,7 +24,7 @@ mooring_node:
     # publish outputs every N-th tick
     publish_every: 1
     # history depth of every publisher and subscription
-    qos_depth: 10
+    qos_depth: 100
     # reliable or best_effort
     qos_reliability: "reliable"
     # platform: wrench in platform axes (frame platform_frame); world: world-aligned axes (frame world_frame); the moment is about the platform origin in both

@@ -12,7 +12,7 @@ N_PERIODS = 8
 @lru_cache(maxsize=None)
 def dynamic(conf: int, period: float, segments: int = 30, dt_factor: float = 1.0,
             friction: bool = True, integrator: str = "central_difference",
-            compression: bool = True):
+            compression: bool = True, periods: int = N_PERIODS):
     cfg = load(f"ecn_conf{conf}").with_segments(segments).with_solver(integrator=integrator)
     if not compression:
         cfg = cfg.with_line_type("din5685a_chain", compression=False)
@@ -21,7 +21,7 @@ def dynamic(conf: int, period: float, segments: int = 30, dt_factor: float = 1.0
     if dt_factor != 1.0:
         from mooring_ros.core.system import MooringSystem
         cfg = cfg.with_solver(dt=MooringSystem(cfg).dt * dt_factor)
-    return analysis.harmonic_run(cfg, "surge", AMPLITUDE, period, N_PERIODS)
+    return analysis.harmonic_run(cfg, "surge", AMPLITUDE, period, periods)
 
 
 @lru_cache(maxsize=None)

@@ -197,7 +197,9 @@ def test_sigterm_finalises_and_unwritable_path_keeps_running(rclpy_node, ros_env
     sub = rclpy_node.create_subscription(WrenchStamped, "mooring/wrench", got.append, 100)
     try:
         assert spin_until(rclpy_node, lambda: pub.get_subscription_count() > 0, 30.0)
+        assert spin_until(rclpy_node, lambda: sub.get_publisher_count() > 0, 30.0)
         _feed(rclpy_node, pub, HarmonicMotion([]), 10.0, 20, 0.01, wait=0.05)
+        assert spin_until(rclpy_node, lambda: len(got) >= 20, 20.0), (tmp_path / "g.log").read_text()
         good.send_signal(signal.SIGTERM)
         assert good.wait(20) == 0
         r = rosbags_read(bag)

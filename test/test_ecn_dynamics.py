@@ -81,11 +81,11 @@ def test_seabed_friction_removes_spurious_oscillation():
     def spread(r):
         m = r.settled(3)
         peaks = [r.fairlead_tension[m & (r.t >= k * r.period) & (r.t < (k + 1) * r.period), 0].max()
-                 for k in range(3, 8)]
+                 for k in range(3, 12)]
         return np.std(peaks) / np.mean(peaks), np.max(peaks)
 
-    s_fric, max_fric = spread(dynamic(2, 1.58, compression=False))
-    s_free, max_free = spread(dynamic(2, 1.58, friction=False, compression=False))
+    s_fric, max_fric = spread(dynamic(2, 1.58, compression=False, periods=12))
+    s_free, max_free = spread(dynamic(2, 1.58, friction=False, compression=False, periods=12))
     assert max_free > 1.3 * max_fric
-    assert s_free > 2.0 * s_fric
+    assert s_free > 3.0 * s_fric
     assert s_fric < 0.05

@@ -50,7 +50,7 @@ PARAMS = {
     "dt": (0.0, "internal solver step, s (0 = the config's, or 0.8 of the stable limit)"),
     "substeps": (0, "at least this many integrator steps per tick (0 = as many as dt needs)"),
     "publish_every": (1, "publish outputs every N-th tick"),
-    "qos_depth": (10, "history depth of every publisher and subscription"),
+    "qos_depth": (100, "history depth of every publisher and subscription"),
     "qos_reliability": ("reliable", "reliable or best_effort"),
     "wrench_axes": ("platform", "platform: wrench in platform axes (frame platform_frame); "
                                 "world: world-aligned axes (frame world_frame); the moment is "
@@ -83,6 +83,7 @@ class Pipeline:
         self.cfg = cfg
         self.system = MooringSystem(cfg)
         self.names = self.system.names
+        self._warm_up()
         self.counters = Counters()
         self.last_pose: tuple[float, Pose] | None = None
         self.last_twist: tuple[float, TwistStamped] | None = None
@@ -265,6 +266,14 @@ class Pipeline:
             self.emit(f"mooring/fairlead_force/{name}", cv.fairlead_force_msg(out, j, wf))
         self.emit("mooring/markers", cv.markers_msg(out, L.first, L.last, wf, self.t_color))
         self.emit("mooring/nodes", cv.nodes_msg(out, L.first, L.last, L.node_line, wf))
+
+    def _warm_up(self) -> None:
+        """Compile the solver kernels (numba) now, not on the first input, so that no input
+        waits seconds behind the compiler (and none is dropped from a full queue)."""
+        trial = MooringSystem(self.cfg)
+        pose = Pose.from_euler(*self.cfg.initial_pose)
+        trial.step(0.0, pose)
+        trial.step(2.0 * trial.dt, pose)
 
     # ------------------------------------------------------------------ reset, diagnostics
     def reset(self) -> tuple[bool, str]:
