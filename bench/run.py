@@ -8,8 +8,8 @@ Cases (issue 5): (1) OC4 semisubmersible, 3 lines x 80 elements, surge 5 m at 10
 8 s, heave 3 m at 17.5 s, 200 s; (2) ECN Conf. 2, 30 elements, stroke 0.25 m at 1.58 s,
 8 periods. Both codes are driven at the same coupling step (0.01 s) through the same motion;
 each runs its schemes at several internal steps. Accuracy: error of the peak and mean fairlead
-tension (after the first 20 s / 3 periods) against a converged reference of the same code (RK4
-at a very small step). Speed: real-time factor of the stepping alone (simulated / wall time).
+tension (after the first 20 s / 3 periods) against a converged reference of the same code (a
+very small step). Speed: real-time factor of the stepping alone (simulated / wall time).
 Also: mooring_node's latency from input message to wrench at 100 Hz, the cost against the
 number of nodes, and peak memory. All ROS traffic stays on loopback (scripts/ros_env.sh).
 """
@@ -90,13 +90,14 @@ def bench_case(name: str, quick: bool):
     limit = {i: MooringSystem(cfg.with_solver(integrator=i)).dt_limit
              for i in config.INTEGRATORS}
     print(f"{name}: reference runs", file=sys.stderr)
-    ref_ours = metrics(ours(cfg, motion, times, "rk4", limit["rk4"] / 8)[0], times, settle)
+    ref_ours = metrics(ours(cfg, motion, times, "central_difference",
+                            limit["central_difference"] / 16)[0], times, settle)
     md_ref_dt = 5e-5 if name == "ecn" else 2.5e-4
     T, _, _ = run_moordyn(cfg, motion, times, md_ref_dt, "RK4")
     ref_md = metrics(T, times, settle)
     rows = []
     for integ in config.INTEGRATORS:
-        fr = (0.9, 0.45) if not quick else (0.9,)
+        fr = (0.9, 0.45) if not quick and integ in ("central_difference", "rk4") else (0.9,)
         rows += sweep(f"mooring_ros {integ}", lambda dt, i=integ: ours(cfg, motion, times, i, dt),
                       [f * limit[integ] for f in fr], ref_ours, times, settle)
     md_steps = ([2e-4, 1e-4, 5e-5] if name == "ecn" else [4e-3, 2e-3, 1e-3, 5e-4])
@@ -205,7 +206,7 @@ def main() -> int:
           f"({os.cpu_count()} cores; {time.strftime('%Y-%m-%d')}; "
           f"run time {time.monotonic() - started:.0f} s). Real-time factor (RTF) = simulated "
           "time / wall time of the stepping; errors of the peak and mean fairlead tension "
-          "against each code's own converged reference (RK4 at a very small step).", ""]
+          "against each code's own converged reference (mooring_ros: central difference at 1/16 of its stable step; MoorDyn: RK4 at dtM = 0.05 ms (ECN) or 0.25 ms (OC4)).", ""]
     titles = {"oc4": "Case 1: OC4 semisubmersible, 3 x 80 elements, 200 s",
               "ecn": "Case 2: ECN Conf. 2, 30 elements, 1.58 s, 8 periods (snap loads)"}
     summary = []

@@ -17,7 +17,7 @@ from mcap_ros2.decoder import DecoderFactory  # noqa: E402
 from rosbags.highlevel import AnyReader  # noqa: E402
 
 from mooring_ros import cli  # noqa: E402
-from mooring_ros.io.motion import Harmonic, HarmonicMotion  # noqa: E402
+from mooring_ros.io.motion import HarmonicMotion  # noqa: E402
 from mooring_ros.ros import conversions as cv  # noqa: E402
 from mooring_ros.ros.platform_motion import odometry  # noqa: E402
 from ros_graph import ROOT, spin_until, start, stop  # noqa: E402

@@ -10,7 +10,7 @@ import pytest
 from mooring_ros import cli
 from mooring_ros.core import catenary
 from mooring_ros.io.results import read_csv
-from conftest import CONFIG_DIR, load
+from conftest import CONFIG_DIR
 
 
 def test_quasi_static_harmonic_run_header_and_static_first_row(tmp_path):

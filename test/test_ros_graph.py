@@ -206,6 +206,7 @@ def test_bad_inputs_are_rejected_counted_and_reported(graph):
 def test_missing_twist_falls_back_to_finite_differences(graph):
     g = graph({"config": "ecn_conf1", "input": "pose_twist"}, input_kind="pose_twist")
     offline = MooringSystem(load("ecn_conf1"))
+    prev = None
     for k in range(5):
         t = 30.0 + 0.02 * k
         p = PoseStamped()
@@ -217,7 +218,7 @@ def test_missing_twist_falls_back_to_finite_differences(graph):
         assert spin_until(g.node, lambda: len(g.msgs["wrench"]) > n, 20.0), g.log.read_text()
         pose = Pose(np.array([0.01 * k, 0.0, 0.0]))
         ts = cv.stamp_to_sec(p.header.stamp)
-        if k:
+        if prev is not None:
             twist = cv.finite_difference_twist(prev[0], prev[1], Pose(pose.position), ts)
         else:
             twist = Twist()

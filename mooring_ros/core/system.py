@@ -99,8 +99,8 @@ class MooringSystem:
     def _governing_segment(self, integrator: str) -> int:
         return int(np.argmin(self._limits(integrator)))
 
-    def _static_line(self, j: int, fairlead: np.ndarray) -> tuple[catenary.CatenaryResult,
-                                                                   np.ndarray]:
+    def _static_line(self, j: int,
+                     fairlead: np.ndarray) -> tuple[catenary.CatenaryResult, np.ndarray]:
         ln = self.cfg.lines[j]
         A = self.anchors[j]
         dxy = fairlead[:2] - A[:2]

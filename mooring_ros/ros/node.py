@@ -10,12 +10,10 @@ from __future__ import annotations
 
 import sys
 
-import rclpy
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseStamped, TwistStamped, Vector3Stamped, WrenchStamped
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import ParameterDescriptor
-from rclpy.executors import ExternalShutdownException
 from rclpy._rclpy_pybind11 import RCLError
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
@@ -30,6 +28,7 @@ from ..core.catenary import CatenaryError
 from ..core.system import StabilityError
 from .bag import BagError, BagWriter
 from .pipeline import PARAMS, ParameterError, Pipeline
+from .runner import run_node
 
 __all__ = ["MooringNode", "PARAMS", "main"]
 
@@ -147,26 +146,8 @@ class MooringNode(Node):
 
 
 def main(args=None) -> int:
-    rclpy.init(args=args)
-    node = None
-    code = 0
-    try:
-        node = MooringNode()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except RCLError:
-        if rclpy.ok():
-            raise
-    except (ParameterError, cfgmod.ConfigError, StabilityError, CatenaryError, OSError) as exc:
-        print(f"mooring_node: error: {exc}", file=sys.stderr)
-        code = 2
-    finally:
-        if node is not None:
-            node.destroy_node()
-        if rclpy.ok():
-            rclpy.shutdown()
-    return code
+    errors = (ParameterError, cfgmod.ConfigError, StabilityError, CatenaryError, OSError)
+    return run_node("mooring_node", MooringNode, errors, args)
 
 
 if __name__ == "__main__":

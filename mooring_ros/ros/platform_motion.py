@@ -9,15 +9,15 @@ from __future__ import annotations
 import sys
 
 import numpy as np
-import rclpy
+import rclpy  # noqa: F401
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import ParameterDescriptor
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
 
 from ..io.motion import Harmonic, HarmonicMotion, MotionError, TimeSeriesMotion
 from . import conversions as cv
+from .runner import run_node
 
 PARAMS = {
     "harmonics": (["surge 5 100", "surge 0.5 8", "heave 3 17.5"],
@@ -111,23 +111,7 @@ def odometry(motion, t: float, stamp, world: str, child: str) -> Odometry:
 
 
 def main(args=None) -> int:
-    rclpy.init(args=args)
-    node = None
-    code = 0
-    try:
-        node = PlatformMotion()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except MotionError as exc:
-        print(f"platform_motion: error: {exc}", file=sys.stderr)
-        code = 2
-    finally:
-        if node is not None:
-            node.destroy_node()
-        if rclpy.ok():
-            rclpy.shutdown()
-    return code
+    return run_node("platform_motion", PlatformMotion, (MotionError,), args)
 
 
 if __name__ == "__main__":

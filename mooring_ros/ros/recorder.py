@@ -10,12 +10,12 @@ from __future__ import annotations
 
 import sys
 
-import rclpy
+import rclpy  # noqa: F401
 from rcl_interfaces.msg import ParameterDescriptor
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 
 from .bag import BagError, BagWriter, msg_class
+from .runner import run_node
 
 SKIP = ("/rosout", "/parameter_events")
 
@@ -87,23 +87,7 @@ class Recorder(Node):
 
 
 def main(args=None) -> int:
-    rclpy.init(args=args)
-    node = None
-    code = 0
-    try:
-        node = Recorder()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except BagError as exc:
-        print(f"mooring_recorder: error: {exc}", file=sys.stderr)
-        code = 2
-    finally:
-        if node is not None:
-            node.destroy_node()
-        if rclpy.ok():
-            rclpy.shutdown()
-    return code
+    return run_node("mooring_recorder", Recorder, (BagError,), args)
 
 
 if __name__ == "__main__":

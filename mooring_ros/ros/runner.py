@@ -1,0 +1,33 @@
+"""The one ``main`` of every node: init, spin, clean shutdown on SIGINT/SIGTERM, exit codes."""
+from __future__ import annotations
+
+import sys
+from typing import Callable
+
+import rclpy
+from rclpy._rclpy_pybind11 import RCLError
+from rclpy.executors import ExternalShutdownException
+
+
+def run_node(name: str, factory: Callable, errors: tuple, args=None) -> int:
+    """Spin the node made by ``factory``; ``errors`` stop start-up with exit code 2."""
+    rclpy.init(args=args)
+    node = None
+    code = 0
+    try:
+        node = factory()
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    except RCLError:
+        if rclpy.ok():
+            raise
+    except errors as exc:
+        print(f"{name}: error: {exc}", file=sys.stderr)
+        code = 2
+    finally:
+        if node is not None:
+            node.destroy_node()
+        if rclpy.ok():
+            rclpy.shutdown()
+    return code
