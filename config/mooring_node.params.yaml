@@ -41,4 +41,6 @@ mooring_node:
     tension_color_max: 0.0
     # record the run to this rosbag2 (MCAP) directory ('' = off)
     record_path: ""
+    # log live to Rerun: '' = off, 'spawn' (a local viewer), 'connect' (a viewer already running on this machine) or a .rrd file path
+    rerun: ""
     use_sim_time: false

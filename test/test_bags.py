@@ -275,3 +275,29 @@ def test_shipped_bags_are_small_and_readable():
         assert "/platform/odom" in r and len(r["/platform/odom"]) > 100
         from mooring_ros.ros.bag import read_attachment
         assert b"line_types" in read_attachment(bag, "mooring_config.yaml")
+
+
+def test_mooring_node_logs_live_to_rerun(rclpy_node, ros_env, tmp_path):
+    from nav_msgs.msg import Odometry
+    from geometry_msgs.msg import WrenchStamped
+    from rerun.chunk import RrdReader
+    rrd = tmp_path / "live.rrd"
+    proc = start("mooring_ros.ros.node", {"config": "ecn_conf1", "rerun": str(rrd)},
+                 ros_env, tmp_path / "rr.log")
+    pub = rclpy_node.create_publisher(Odometry, "platform/odom", 100)
+    got = []
+    sub = rclpy_node.create_subscription(WrenchStamped, "mooring/wrench", got.append, 100)
+    try:
+        assert spin_until(rclpy_node, lambda: pub.get_subscription_count() > 0
+                          and sub.get_publisher_count() > 0, 30.0), (tmp_path / "rr.log").read_text()
+        _feed(rclpy_node, pub, HarmonicMotion([]), 5.0, 10, 0.01, wait=0.05)
+        assert spin_until(rclpy_node, lambda: len(got) >= 10, 20.0)
+        proc.send_signal(signal.SIGINT)
+        assert proc.wait(20) == 0
+    finally:
+        rclpy_node.destroy_subscription(sub)
+        rclpy_node.destroy_publisher(pub)
+        stop(proc)
+    entities = {str(c.entity_path) for c in RrdReader(str(rrd)).stream().to_chunks()}
+    for e in ("/world/lines/chain", "/world/platform", "/tension/chain/fairlead", "/world/seabed"):
+        assert e in entities, (e, entities)

@@ -108,7 +108,7 @@ def test_stable_step_estimate_on_the_ecn_chain(name):
 
 
 @pytest.mark.parametrize("name", NAMES)
-@pytest.mark.parametrize("zeta", [0.02, 0.5, 2.0, 5.0])
+@pytest.mark.parametrize("zeta", [0.02, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0])
 def test_damped_stability_estimate_is_safe(name, zeta):
     """The declared limit on a damped oscillator is never above the measured one."""
     it = integrators.create(name)

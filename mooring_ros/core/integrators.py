@@ -60,9 +60,10 @@ class CentralDifference(Integrator):
         self._a = None
 
     def damped_factor(self, zeta):
-        # the predicted velocity is an explicit Euler step of the damping: half the classic
-        # bound for heavy damping (measured: 0.67 of it at zeta = 0.5, 0.5 at zeta = 5)
-        return (np.sqrt(1.0 + zeta ** 2) - zeta) / (1.0 + zeta)
+        # the predicted velocity is an explicit Euler step of the damping, which lowers the
+        # classic bound: measured 0.91, 0.67, 0.57, 0.52, 0.50 of it at zeta = 0.1, 0.5, 1, 2,
+        # 5; (1 + zeta) / (1 + 3 zeta) stays below those everywhere (test_integrators)
+        return (np.sqrt(1.0 + zeta ** 2) - zeta) * (1.0 + zeta) / (1.0 + 3.0 * zeta)
 
     def reset(self) -> None:
         self._a = None

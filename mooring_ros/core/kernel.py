@@ -209,3 +209,43 @@ def advance_central_difference(n, h, t, r, v, a, have_a, c0, c1, c2, c3, t0, H, 
         if friction:
             commit_friction(r, p0, th, fmax_t, fmax_n, on, Kf, Lf)
     return a
+
+
+@njit(cache=True)
+def rigid_points(pos, quat, lin, ang, body, out_pos, out_vel, out_arm):
+    """World position, velocity and offset R b of body-fixed points b (kinematics.py maths)."""
+    x, y, z, w = quat[0], quat[1], quat[2], quat[3]
+    n = math.sqrt(x * x + y * y + z * z + w * w)
+    x, y, z, w = x / n, y / n, z / n, w / n
+    R00, R01, R02 = 1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)
+    R10, R11, R12 = 2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)
+    R20, R21, R22 = 2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)
+    for j in range(body.shape[0]):
+        b0, b1, b2 = body[j, 0], body[j, 1], body[j, 2]
+        a0 = R00 * b0 + R01 * b1 + R02 * b2
+        a1 = R10 * b0 + R11 * b1 + R12 * b2
+        a2 = R20 * b0 + R21 * b1 + R22 * b2
+        out_arm[j, 0], out_arm[j, 1], out_arm[j, 2] = a0, a1, a2
+        out_pos[j, 0], out_pos[j, 1], out_pos[j, 2] = pos[0] + a0, pos[1] + a1, pos[2] + a2
+        out_vel[j, 0] = lin[0] + ang[1] * a2 - ang[2] * a1
+        out_vel[j, 1] = lin[1] + ang[2] * a0 - ang[0] * a2
+        out_vel[j, 2] = lin[2] + ang[0] * a1 - ang[1] * a0
+
+
+@njit(cache=True)
+def end_reactions(F, am, q, mass, fair, anch, acc, arm, f_fair, f_anchor, wrench):
+    """Force of each line on the platform (F_fair - M_f a_f) and on its anchor; their sum and
+    moment about the platform origin in ``wrench`` (fx, fy, fz, mx, my, mz)."""
+    for c in range(6):
+        wrench[c] = 0.0
+    for j in range(fair.shape[0]):
+        n = fair[j]
+        qa = q[n, 0] * acc[j, 0] + q[n, 1] * acc[j, 1] + q[n, 2] * acc[j, 2]
+        for c in range(3):
+            inertia = mass[n] * acc[j, c] + am[n] * (acc[j, c] - q[n, c] * qa)
+            f_fair[j, c] = F[n, c] - inertia
+            f_anchor[j, c] = F[anch[j], c]
+            wrench[c] += f_fair[j, c]
+        wrench[3] += arm[j, 1] * f_fair[j, 2] - arm[j, 2] * f_fair[j, 1]
+        wrench[4] += arm[j, 2] * f_fair[j, 0] - arm[j, 0] * f_fair[j, 2]
+        wrench[5] += arm[j, 0] * f_fair[j, 1] - arm[j, 1] * f_fair[j, 0]

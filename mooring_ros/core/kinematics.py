@@ -63,6 +63,13 @@ class Twist:
     angular: np.ndarray = field(default_factory=lambda: np.zeros(3))
 
 
+def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise a x b of (N, 3) arrays (or 3-vectors), without np.cross' axis handling."""
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
+
+
 def check_motion(pose: Pose, twist: Twist) -> None:
     """Reject non-finite or malformed motion with a message naming the field."""
     for name, value, n in (("pose.position", pose.position, 3),
@@ -72,19 +79,25 @@ def check_motion(pose: Pose, twist: Twist) -> None:
         a = np.asarray(value, dtype=float)
         if a.shape != (n,):
             raise ValueError(f"{name}: expected {n} values, got shape {a.shape}")
-        if not np.all(np.isfinite(a)):
+        if not math.isfinite(float(a.sum())):
             raise ValueError(f"{name}: must be finite, got {a.tolist()}")
-    norm = float(np.linalg.norm(pose.orientation))
+    q = pose.orientation
+    norm = math.sqrt(float(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]))
     if abs(norm - 1.0) > 1e-3:
         raise ValueError(f"pose.orientation: quaternion norm {norm:.6g} is not 1")
 
 
 def fairlead_kinematics(pose: Pose, twist: Twist,
                         body_points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """World positions and velocities of body-fixed points; also their world offsets R r_b."""
-    arm = body_points @ pose.rotation().T
-    pos = np.asarray(pose.position, dtype=float) + arm
-    vel = np.asarray(twist.linear, dtype=float) + np.cross(np.asarray(twist.angular, float), arm)
+    """World positions and velocities of body-fixed points; also their world offsets R r_b.
+
+    x = p + R b, v = v_p + omega x (R b), with R of :func:`rotation_matrix`.
+    """
+    from .kernel import rigid_points
+    pos, vel, arm = (np.empty_like(body_points) for _ in range(3))
+    rigid_points(np.asarray(pose.position, dtype=float), np.asarray(pose.orientation, float),
+                 np.asarray(twist.linear, dtype=float), np.asarray(twist.angular, float),
+                 body_points, pos, vel, arm)
     return pos, vel, arm
 
 
@@ -100,6 +113,10 @@ class Hermite:
         self.c1 = h * v0
         self.c2 = 3 * (p1 - p0) - h * (2 * v0 + v1)
         self.c3 = 2 * (p0 - p1) + h * (v0 + v1)
+
+    def end_acceleration(self) -> np.ndarray:
+        """Acceleration at the end of the interval (s = 1)."""
+        return (2 * self.c2 + 6 * self.c3) / (self.h * self.h)
 
     def __call__(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         s = (t - self.t0) / self.h

@@ -20,7 +20,7 @@ import numpy as np
 
 from . import catenary, integrators, kernel
 from .config import MooringConfig
-from .kinematics import Hermite, Pose, Twist, check_motion, fairlead_kinematics
+from .kinematics import Hermite, Pose, Twist, check_motion, cross, fairlead_kinematics
 from .line import LineSet
 
 
@@ -199,7 +199,7 @@ class MooringSystem:
                                  f"t={t:.6g} s; rolled back to t={self.t:.6g} s")
         self.r, self.v = r, v
         self.t, self._fl, self._flv, self._pose = t, fl, vel, pose
-        self._acc = path(t)[2]
+        self._acc = path.end_acceleration()
         self.steps += n
         return self._outputs(arm)
 
@@ -208,12 +208,17 @@ class MooringSystem:
         L = self.lines
         if self.mode == "quasi-static":
             return self._quasi_static_outputs(arm)
-        F, am, q, tension = L.forces(self.r, self.v)
+        F, am, q, tension = L._evaluate(self.r, self.v, True)
         # force on the platform: what the fairlead node needs beyond its own inertia
-        inertia = L.apply_mass(L.fairleads, self._acc, am[L.fairleads], q[L.fairleads])
-        f_fair = F[L.fairleads] - inertia
-        f_anchor = F[L.anchors]
-        return self._pack(f_fair, f_anchor, arm, self.r.copy(), tension)
+        f_fair = np.empty((L.n_lines, 3))
+        f_anchor = np.empty_like(f_fair)
+        wrench = np.empty(6)
+        kernel.end_reactions(F, am, q, L.mass, L.fairleads, L.anchors,
+                             np.ascontiguousarray(self._acc), arm, f_fair, f_anchor, wrench)
+        return Outputs(t=self.t, fairlead_tension=np.sqrt((f_fair ** 2).sum(axis=1)),
+                       anchor_tension=np.sqrt((f_anchor ** 2).sum(axis=1)),
+                       fairlead_force=f_fair, anchor_force=f_anchor, force=wrench[:3],
+                       moment=wrench[3:], nodes=self.r.copy(), segment_tension=tension.copy())
 
     def _quasi_static_outputs(self, arm: np.ndarray) -> Outputs:
         L = self.lines
@@ -240,7 +245,7 @@ class MooringSystem:
                        fairlead_tension=np.linalg.norm(f_fair, axis=1),
                        anchor_tension=np.linalg.norm(f_anchor, axis=1),
                        fairlead_force=f_fair, anchor_force=f_anchor,
-                       force=f_fair.sum(axis=0), moment=np.cross(arm, f_fair).sum(axis=0),
+                       force=f_fair.sum(axis=0), moment=cross(arm, f_fair).sum(axis=0),
                        nodes=nodes, segment_tension=tension)
 
     def line_nodes(self, j: int) -> slice:

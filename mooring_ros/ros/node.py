@@ -26,7 +26,7 @@ from visualization_msgs.msg import MarkerArray
 from ..core import config as cfgmod
 from ..core.catenary import CatenaryError
 from ..core.system import StabilityError
-from .bag import BagError, BagWriter
+from .bag import BagError, BagWriter, type_name
 from .pipeline import PARAMS, ParameterError, Pipeline
 from .runner import run_node
 
@@ -40,6 +40,7 @@ class MooringNode(Node):
             self.declare_parameter(name, default, ParameterDescriptor(description=desc))
         p = {name: self.get_parameter(name).value for name in PARAMS}
         self.recorder = None
+        self.rerun = None
         self.pubs = {}
         self.pipe = Pipeline(p, self.get_logger().warn, self._emit)
         self.names = self.pipe.names
@@ -71,6 +72,7 @@ class MooringNode(Node):
             self.recorder.add_config(config_path(p["config"]).read_bytes())
             if self.get_parameter("use_sim_time").value:
                 self.create_subscription(Clock, "/clock", self._record_clock, 10)
+        self.rerun = self._start_rerun(p["rerun"]) if p["rerun"] else None
         cfg = self.pipe.cfg
         self.get_logger().info(
             f"mooring_node: {cfg.name}, {len(self.names)} lines, mode {cfg.solver.mode}, "
@@ -78,7 +80,32 @@ class MooringNode(Node):
             f"{p['input']}, tick {p['tick']}"
             + (f", recording to {p['record_path']}" if p["record_path"] else ""))
 
+    def _start_rerun(self, target: str):
+        """Live Rerun logging; its viewer/server is only ever local (loopback)."""
+        try:
+            import rerun as rr
+
+            from ..cli import config_path
+            from ..viz.rerun_view import RerunLogger, config_names_depth
+        except ImportError as exc:
+            self.get_logger().error(f"parameter rerun: rerun-sdk is not installed ({exc})")
+            return None
+        rr.init("mooring_ros", spawn=False)
+        if target == "spawn":
+            rr.spawn()
+        elif target == "connect":
+            rr.connect_grpc("rerun+http://127.0.0.1:9876/proxy")
+        else:
+            rr.save(target)
+        names, depth = config_names_depth(config_path(self.pipe.p["config"]).read_bytes())
+        return RerunLogger(rr, names, depth)
+
     def _record(self, topic: str, msg, stamp=None) -> None:
+        if stamp is None:
+            stamp = getattr(getattr(msg, "header", None), "stamp", None)
+        if self.rerun is not None:
+            t = stamp.sec * 1_000_000_000 + stamp.nanosec if stamp is not None else 0
+            self.rerun.log("/" + topic.lstrip("/"), type_name(msg), msg, t)
         if self.recorder is None:
             return
         if stamp is None:
@@ -142,6 +169,9 @@ class MooringNode(Node):
         if self.recorder is not None:
             self.recorder.close()
             self.recorder = None
+        if getattr(self, "rerun", None) is not None:
+            self.rerun.rr.disconnect()
+            self.rerun = None
         return super().destroy_node()
 
 

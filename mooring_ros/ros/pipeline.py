@@ -63,6 +63,8 @@ PARAMS = {
     "tension_color_max": (0.0, "tension at the red end of the marker colours, N (0 = twice the "
                                "largest static fairlead tension)"),
     "record_path": ("", "record the run to this rosbag2 (MCAP) directory ('' = off)"),
+    "rerun": ("", "log live to Rerun: '' = off, 'spawn' (a local viewer), 'connect' (a viewer "
+                  "already running on this machine) or a .rrd file path"),
 }
 
 

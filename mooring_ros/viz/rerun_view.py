@@ -18,7 +18,7 @@ from __future__ import annotations
 import numpy as np
 import yaml
 
-from ..ros.bag import read_attachment, read_messages, topics_of
+from ..ros.bag import read_attachment, read_messages
 from ..ros.conversions import cloud_to_array, stamp_to_sec
 
 BLUE_TO_RED = np.array([[0, 0, 255], [0, 255, 0], [255, 0, 0]], dtype=float)
@@ -32,68 +32,33 @@ def colours(x: np.ndarray) -> np.ndarray:
     return np.c_[rgb, np.full(len(x), 255)].astype(np.uint8)
 
 
-def view(bag, save: str | None = None, spawn: bool = False) -> int:
-    import rerun as rr
+MOTION_TYPES = ("nav_msgs/msg/Odometry", "geometry_msgs/msg/PoseStamped")
 
-    rr.init("mooring_ros", spawn=False)
-    if save:
-        rr.save(save)
-    elif spawn:
-        rr.spawn()
-    topics = topics_of(bag)
-    names = None
-    depth = None
-    cfg = read_attachment(bag, "mooring_config.yaml")
-    if cfg:
-        data = yaml.safe_load(cfg)
-        depth = float(data.get("environment", {}).get("depth"))
-        names = [ln.get("name", f"line{i + 1}") for i, ln in enumerate(data.get("lines", []))]
-    t_scale = None
-    seabed_done = False
-    motion = [t for t, ty in topics.items() if ty in ("nav_msgs/msg/Odometry",
-                                                      "geometry_msgs/msg/PoseStamped")]
-    count = 0
-    for topic, typ, t_ns, msg in read_messages(bag):
+
+class RerunLogger:
+    """Logs mooring messages to Rerun: used on a bag by :func:`view` and live by mooring_node
+    (parameter ``rerun``). Topics are the node's (``/mooring/...``, the motion topic)."""
+
+    def __init__(self, rr, names=None, depth=None):
+        self.rr, self.names, self.depth = rr, names, depth
+        self.t_scale = None
+        self.seabed_done = False
+
+    def log(self, topic: str, typ: str, msg, t_ns: int) -> None:
+        rr = self.rr
         stamp = getattr(getattr(msg, "header", None), "stamp", None)
         t = stamp_to_sec(stamp) if stamp is not None else t_ns * 1e-9
         rr.set_time("bag_time", duration=t)
         if topic == "/mooring/tensions":
-            if names is None:
-                names = msg.layout.dim[0].label.split(":", 1)[1].split(",")
+            if self.names is None:
+                self.names = msg.layout.dim[0].label.split(":", 1)[1].split(",")
             d = np.asarray(msg.data).reshape(-1, 2)
-            for name, (tf, ta) in zip(names, d):
+            for name, (tf, ta) in zip(self.names, d):
                 rr.log(f"tension/{name}/fairlead", rr.Scalars(float(tf)))
                 rr.log(f"tension/{name}/anchor", rr.Scalars(float(ta)))
         elif topic == "/mooring/nodes":
-            pts = cloud_to_array(msg)
-            xyz = np.c_[pts["x"], pts["y"], pts["z"]].astype(float)
-            if t_scale is None:
-                t_scale = 2.0 * max(float(np.max(pts["tension"])), 1e-9)
-            lines = np.unique(pts["line"])
-            firsts, lasts = [], []
-            for j in lines:
-                idx = np.nonzero(pts["line"] == j)[0]
-                seg = np.stack([xyz[idx[:-1]], xyz[idx[1:]]], axis=1)
-                ten = 0.5 * (pts["tension"][idx[:-1]] + pts["tension"][idx[1:]])
-                label = names[j] if names and j < len(names) else f"line{j + 1}"
-                rr.log(f"world/lines/{label}",
-                       rr.LineStrips3D(seg, colors=colours(ten / t_scale),
-                                       radii=0.004 * max(1.0, np.ptp(xyz[:, 0]))))
-                firsts.append(xyz[idx[0]])
-                lasts.append(xyz[idx[-1]])
-            rr.log("world/anchors", rr.Points3D(firsts, colors=[[120, 90, 60]],
-                                                radii=0.01 * max(1.0, np.ptp(xyz[:, 0]))))
-            rr.log("world/fairleads", rr.Points3D(lasts, colors=[[255, 200, 0]],
-                                                  radii=0.01 * max(1.0, np.ptp(xyz[:, 0]))))
-            if not seabed_done:
-                z = -depth if depth is not None else float(np.min(xyz[:, 2]))
-                c = xyz.mean(axis=0)
-                half = 0.6 * np.ptp(xyz[:, :2], axis=0) + 1.0
-                rr.log("world/seabed", rr.Boxes3D(centers=[[c[0], c[1], z]],
-                                                  half_sizes=[[half[0], half[1], 0.0]],
-                                                  colors=[[194, 178, 128]]), static=True)
-                seabed_done = True
-        elif topic in motion:
+            self._nodes(cloud_to_array(msg))
+        elif typ in MOTION_TYPES:
             pose = msg.pose.pose if typ.endswith("Odometry") else msg.pose
             rr.log("world/platform", rr.Transform3D(
                 translation=[pose.position.x, pose.position.y, pose.position.z],
@@ -108,8 +73,58 @@ def view(bag, save: str | None = None, spawn: bool = False) -> int:
                         continue
                     if np.isfinite(v):
                         rr.log(f"diagnostics/{kv.key}", rr.Scalars(v))
-        count += 1
-    rr.disconnect() if hasattr(rr, "disconnect") else None
+
+    def _nodes(self, pts) -> None:
+        rr = self.rr
+        xyz = np.c_[pts["x"], pts["y"], pts["z"]].astype(float)
+        if self.t_scale is None:
+            self.t_scale = 2.0 * max(float(np.max(pts["tension"])), 1e-9)
+        size = max(1.0, float(np.ptp(xyz[:, 0])))
+        firsts, lasts = [], []
+        for j in np.unique(pts["line"]):
+            idx = np.nonzero(pts["line"] == j)[0]
+            seg = np.stack([xyz[idx[:-1]], xyz[idx[1:]]], axis=1)
+            ten = 0.5 * (pts["tension"][idx[:-1]] + pts["tension"][idx[1:]])
+            label = self.names[j] if self.names and j < len(self.names) else f"line{j + 1}"
+            rr.log(f"world/lines/{label}", rr.LineStrips3D(
+                seg, colors=colours(ten / self.t_scale), radii=0.004 * size))
+            firsts.append(xyz[idx[0]])
+            lasts.append(xyz[idx[-1]])
+        rr.log("world/anchors", rr.Points3D(firsts, colors=[[120, 90, 60]], radii=0.01 * size))
+        rr.log("world/fairleads", rr.Points3D(lasts, colors=[[255, 200, 0]], radii=0.01 * size))
+        if not self.seabed_done:
+            z = -self.depth if self.depth is not None else float(np.min(xyz[:, 2]))
+            c = xyz.mean(axis=0)
+            half = 0.6 * np.ptp(xyz[:, :2], axis=0) + 1.0
+            rr.log("world/seabed", rr.Boxes3D(centers=[[c[0], c[1], z]],
+                                              half_sizes=[[half[0], half[1], 0.0]],
+                                              colors=[[194, 178, 128]]), static=True)
+            self.seabed_done = True
+
+
+def config_names_depth(text: bytes | str | None):
+    if not text:
+        return None, None
+    data = yaml.safe_load(text)
+    depth = float(data.get("environment", {}).get("depth"))
+    return [ln.get("name", f"line{i + 1}") for i, ln in enumerate(data.get("lines", []))], depth
+
+
+def view(bag, save: str | None = None, spawn: bool = False) -> int:
     import sys
+
+    import rerun as rr
+
+    rr.init("mooring_ros", spawn=False)
+    if save:
+        rr.save(save)
+    elif spawn:
+        rr.spawn()
+    names, depth = config_names_depth(read_attachment(bag, "mooring_config.yaml"))
+    logger = RerunLogger(rr, names, depth)
+    count = 0
+    for topic, typ, t_ns, msg in read_messages(bag):
+        logger.log(topic, typ, msg, t_ns)
+        count += 1
     print(f"view: {count} messages" + (f" -> {save}" if save else ""), file=sys.stderr)
     return 0
