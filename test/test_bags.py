@@ -301,3 +301,33 @@ def test_mooring_node_logs_live_to_rerun(rclpy_node, ros_env, tmp_path):
     entities = {str(c.entity_path) for c in RrdReader(str(rrd)).stream().to_chunks()}
     for e in ("/world/lines/chain", "/world/platform", "/tension/chain/fairlead", "/world/seabed"):
         assert e in entities, (e, entities)
+
+
+def test_live_replay_drives_mooring_node_on_bag_time(rclpy_node, ros_env, tmp_path):
+    """replay --publish plays the motion with /clock; mooring_node answers on bag time."""
+    from geometry_msgs.msg import WrenchStamped
+    got = []
+    sub = rclpy_node.create_subscription(WrenchStamped, "mooring/wrench", got.append, 1000)
+    node = start("mooring_ros.ros.node", {"config": "ecn_conf2", "use_sim_time": True},
+                 ros_env, tmp_path / "n.log")
+    try:
+        assert spin_until(rclpy_node, lambda: sub.get_publisher_count() > 0, 30.0)
+        rep = subprocess.Popen([sys.executable, "-m", "mooring_ros.cli", "replay",
+                                str(ROOT / "bags" / "ecn_conf2_T1.58_motion"), "--publish",
+                                "--rate", "4"], env=ros_env, stdout=subprocess.PIPE,
+                               stderr=subprocess.STDOUT, text=True)
+        end = time.monotonic() + 60
+        while rep.poll() is None and time.monotonic() < end:
+            spin_until(rclpy_node, lambda: False, 0.1)
+        out = rep.communicate(timeout=10)[0]
+        spin_until(rclpy_node, lambda: len(got) >= 633, 10.0)
+    finally:
+        rclpy_node.destroy_subscription(sub)
+        stop(node)
+    assert rep.returncode == 0, out
+    assert "published 633 messages from /platform/odom with /clock" in out
+    stamps = [cv.stamp_to_sec(m.header.stamp) for m in got]
+    assert len(stamps) == 633 and stamps[0] == 0.0
+    assert stamps[-1] == pytest.approx(8 * 1.58, abs=0.02)
+    peak = max(-m.wrench.force.x for m in got)        # the line pulls towards the anchor (-x)
+    assert 30.0 < peak < 80.0                          # snap loads of case 6 (thesis Fig. 5.6)
