@@ -20,8 +20,11 @@ def loopback_env() -> dict:
     return env
 
 
-def start(module: str, params: dict, env: dict, log: Path) -> subprocess.Popen:
+def start(module: str, params: dict, env: dict, log: Path,
+          namespace: str | None = None) -> subprocess.Popen:
     args = [sys.executable, "-m", module, "--ros-args"]
+    if namespace:
+        args += ["-r", f"__ns:={namespace}"]
     for k, v in params.items():
         if isinstance(v, bool):
             v = "true" if v else "false"

@@ -166,9 +166,10 @@ def test_kill_minus_9_keeps_everything_up_to_the_last_chunk(rclpy_node, ros_env,
     from mooring_ros.ros.bag import read_messages
     from nav_msgs.msg import Odometry
     bag = tmp_path / "killed"
+    # in a namespace of its own: a killed participant lingers in discovery for a while
     proc = start("mooring_ros.ros.node", {"config": "ecn_conf1", "record_path": str(bag)},
-                 ros_env, tmp_path / "k.log")
-    pub = rclpy_node.create_publisher(Odometry, "platform/odom", 100)
+                 ros_env, tmp_path / "k.log", namespace="/killed")
+    pub = rclpy_node.create_publisher(Odometry, "/killed/platform/odom", 100)
     try:
         assert spin_until(rclpy_node, lambda: pub.get_subscription_count() > 0, 30.0)
         _feed(rclpy_node, pub, HarmonicMotion([]), 100.0, 60, 0.01, wait=0.05)
@@ -329,5 +330,6 @@ def test_live_replay_drives_mooring_node_on_bag_time(rclpy_node, ros_env, tmp_pa
     stamps = [cv.stamp_to_sec(m.header.stamp) for m in got]
     assert len(stamps) == 633 and stamps[0] == 0.0
     assert stamps[-1] == pytest.approx(8 * 1.58, abs=0.02)
-    peak = max(-m.wrench.force.x for m in got)        # the line pulls towards the anchor (-x)
+    settled = [m for m, t in zip(got, stamps) if t >= 3 * 1.58]    # after the start transient
+    peak = max(-m.wrench.force.x for m in settled)    # the line pulls towards the anchor (-x)
     assert 30.0 < peak < 80.0                          # snap loads of case 6 (thesis Fig. 5.6)

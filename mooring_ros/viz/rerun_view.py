@@ -126,5 +126,6 @@ def view(bag, save: str | None = None, spawn: bool = False) -> int:
     for topic, typ, t_ns, msg in read_messages(bag):
         logger.log(topic, typ, msg, t_ns)
         count += 1
+    rr.disconnect()          # flush everything to the file or viewer before returning
     print(f"view: {count} messages" + (f" -> {save}" if save else ""), file=sys.stderr)
     return 0
