@@ -23,6 +23,8 @@ mooring_node:
     substeps: 0
     # publish outputs every N-th tick
     publish_every: 1
+    # publish mooring/markers every N-th published tick (building them costs more than the solver step; RViz needs no 100 Hz)
+    markers_every: 5
     # history depth of every publisher and subscription
     qos_depth: 100
     # reliable or best_effort

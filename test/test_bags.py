@@ -22,8 +22,7 @@ from mooring_ros.ros import conversions as cv  # noqa: E402
 from mooring_ros.ros.platform_motion import odometry  # noqa: E402
 from ros_graph import ROOT, spin_until, start, stop  # noqa: E402
 
-OUTPUT_TOPICS = ["/platform/odom", "/mooring/wrench", "/mooring/tensions", "/mooring/markers",
-                 "/mooring/nodes", "/mooring/fairlead_force/line1",
+OUTPUT_TOPICS = ["/platform/odom", "/mooring/wrench", "/mooring/tensions", "/mooring/nodes", "/mooring/fairlead_force/line1",
                  "/mooring/fairlead_force/line2", "/mooring/fairlead_force/line3", "/clock"]
 
 
@@ -76,6 +75,9 @@ def test_recorded_demo_reads_back_with_two_independent_readers(demo_bag):
         assert len(a[topic]) == len(b[topic]) == counts[topic] == 61, topic
         assert a[topic][0][2] == b[topic][0][2] == types[topic]
     assert len(a["/diagnostics"]) == counts["/diagnostics"] >= 1
+    # markers every 5th tick (parameter markers_every)
+    assert len(a["/mooring/markers"]) == len(b["/mooring/markers"]) == counts["/mooring/markers"] \
+        == 13
     for topic in ("/platform/odom", "/mooring/wrench", "/mooring/nodes"):
         for (ta, ma, _), (tb, mb, _) in zip(a[topic], b[topic]):
             stamp = ma.header.stamp.sec * 10 ** 9 + ma.header.stamp.nanosec
@@ -98,7 +100,7 @@ def test_rerun_cli_validates_the_mcap(demo_bag):
                        capture_output=True, text=True, timeout=120, env=dict(os.environ, CI="true"))
     assert p.returncode == 0, p.stdout + p.stderr
     text = p.stdout + p.stderr
-    for topic in OUTPUT_TOPICS:
+    for topic in OUTPUT_TOPICS + ["/mooring/markers"]:
         assert topic in text
 
 

@@ -96,24 +96,32 @@ def node_tension(out: Outputs, first: np.ndarray, last: np.ndarray) -> np.ndarra
     return T
 
 
-def _colour(x: float) -> ColorRGBA:
+def _colours(x: np.ndarray) -> list:
     """Blue (0) to red (1) through green, for the tension colour scale."""
-    x = float(np.clip(x, 0.0, 1.0))
-    return ColorRGBA(r=min(1.0, 2 * x), g=1.0 - abs(2 * x - 1.0), b=min(1.0, 2 - 2 * x), a=1.0)
+    x = np.clip(x, 0.0, 1.0)
+    r = np.minimum(1.0, 2 * x).tolist()
+    g = (1.0 - np.abs(2 * x - 1.0)).tolist()
+    b = np.minimum(1.0, 2 - 2 * x).tolist()
+    return [ColorRGBA(r=ri, g=gi, b=bi, a=1.0) for ri, gi, bi in zip(r, g, b)]
+
+
+def _points(xyz: np.ndarray) -> list:
+    return [Point(x=x, y=y, z=z) for x, y, z in xyz.tolist()]
 
 
 def markers_msg(out: Outputs, first, last, frame_id: str, t_max: float) -> MarkerArray:
     T = node_tension(out, first, last)
     stamp = sec_to_stamp(out.t)
+    size = max(1.0, float(np.ptp(out.nodes[:, 0])) / 20.0)
     arr = MarkerArray()
     for j, (a, b) in enumerate(zip(first, last)):
         m = Marker()
         m.header.stamp, m.header.frame_id = stamp, frame_id
         m.ns, m.id, m.type, m.action = "lines", j, Marker.LINE_STRIP, Marker.ADD
         m.pose.orientation.w = 1.0
-        m.scale.x = 0.02 * max(1.0, np.ptp(out.nodes[:, 0]) / 20.0)
-        m.points = [Point(x=float(p[0]), y=float(p[1]), z=float(p[2])) for p in out.nodes[a:b + 1]]
-        m.colors = [_colour(v / t_max) for v in T[a:b + 1]]
+        m.scale.x = 0.02 * size
+        m.points = _points(out.nodes[a:b + 1])
+        m.colors = _colours(T[a:b + 1] / t_max)
         arr.markers.append(m)
     for ns, idx, colour in (("anchors", first, ColorRGBA(r=0.4, g=0.3, b=0.2, a=1.0)),
                             ("fairleads", last, ColorRGBA(r=1.0, g=0.8, b=0.0, a=1.0))):
@@ -121,10 +129,9 @@ def markers_msg(out: Outputs, first, last, frame_id: str, t_max: float) -> Marke
         m.header.stamp, m.header.frame_id = stamp, frame_id
         m.ns, m.id, m.type, m.action = ns, 0, Marker.SPHERE_LIST, Marker.ADD
         m.pose.orientation.w = 1.0
-        s = 0.1 * max(1.0, np.ptp(out.nodes[:, 0]) / 20.0)
-        m.scale.x = m.scale.y = m.scale.z = s
+        m.scale.x = m.scale.y = m.scale.z = 0.1 * size
         m.color = colour
-        m.points = [Point(x=float(p[0]), y=float(p[1]), z=float(p[2])) for p in out.nodes[idx]]
+        m.points = _points(out.nodes[idx])
         arr.markers.append(m)
     return arr
 

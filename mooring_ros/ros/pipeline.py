@@ -50,6 +50,8 @@ PARAMS = {
     "dt": (0.0, "internal solver step, s (0 = the config's, or 0.8 of the stable limit)"),
     "substeps": (0, "at least this many integrator steps per tick (0 = as many as dt needs)"),
     "publish_every": (1, "publish outputs every N-th tick"),
+    "markers_every": (5, "publish mooring/markers every N-th published tick (building them "
+                         "costs more than the solver step; RViz needs no 100 Hz)"),
     "qos_depth": (100, "history depth of every publisher and subscription"),
     "qos_reliability": ("reliable", "reliable or best_effort"),
     "wrench_axes": ("platform", "platform: wrench in platform axes (frame platform_frame); "
@@ -119,7 +121,7 @@ class Pipeline:
                   "breaking_strain"):
             if not (isinstance(p[k], (int, float)) and p[k] > 0.0):
                 raise ParameterError(f"parameter {k}: must be > 0, got {p[k]!r}")
-        for k in ("publish_every", "qos_depth"):
+        for k in ("publish_every", "qos_depth", "markers_every"):
             if not (isinstance(p[k], int) and p[k] >= 1):
                 raise ParameterError(f"parameter {k}: must be an integer >= 1, got {p[k]!r}")
         if not (isinstance(p["substeps"], int) and p["substeps"] >= 0):
@@ -266,7 +268,9 @@ class Pipeline:
         self.emit("mooring/tensions", cv.tensions_msg(out, self.names))
         for j, name in enumerate(self.names):
             self.emit(f"mooring/fairlead_force/{name}", cv.fairlead_force_msg(out, j, wf))
-        self.emit("mooring/markers", cv.markers_msg(out, L.first, L.last, wf, self.t_color))
+        self.published = getattr(self, "published", 0) + 1
+        if (self.published - 1) % self.p["markers_every"] == 0:
+            self.emit("mooring/markers", cv.markers_msg(out, L.first, L.last, wf, self.t_color))
         self.emit("mooring/nodes", cv.nodes_msg(out, L.first, L.last, L.node_line, wf))
 
     def _warm_up(self) -> None:
