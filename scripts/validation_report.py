@@ -53,12 +53,14 @@ VARIANTS = {"base": {}, "seg60": {"segments": 60}, "dt05": {"dt_factor": 0.5},
             "nocomp": {"compression": False},
             "nocomp_nofric": {"compression": False, "friction": False},
             "qs": {"mode": "quasi-static"}}
+PERIODS_OF = {"nofric": 12, "nocomp": 12, "nocomp_nofric": 12, "base12": 12}
+VARIANTS["base12"] = {}
 
 
 def job(args):
     name, period, variant = args
     t0 = time.monotonic()
-    periods = 1 if variant == "qs" else NP
+    periods = 1 if variant == "qs" else PERIODS_OF.get(variant, NP)
     res = analysis.harmonic_run(cfg_of(name, **VARIANTS[variant]), "surge", A, period, periods)
     return args, res, time.monotonic() - t0
 
@@ -217,7 +219,7 @@ def friction_section(md, runs):
         ax.plot(r.t, r.fairlead_tension[:, 0], lw=0.7, label=label)
     ax.set_xlabel("time (s)")
     ax.set_ylabel("fairlead tension (N)")
-    ax.set_title("Conf. 2, 1.58 s, compression-free chain")
+    ax.set_title("Conf. 2, 1.58 s, compression-free chain, 12 periods")
     ax.legend()
     ax.grid(alpha=0.3)
     fig.tight_layout()
@@ -225,17 +227,18 @@ def friction_section(md, runs):
     plt.close(fig)
     md.append("![friction](img/ecn_friction.png)\n")
     rows = []
-    for key in ("nocomp_nofric", "nocomp", "nofric", "base"):
+    for key in ("nocomp_nofric", "nocomp", "nofric", "base12"):
         r = runs[("ecn_conf2", 1.58, key)]
         peaks = [r.fairlead_tension[(r.t >= k * 1.58) & (r.t < (k + 1) * 1.58), 0].max()
-                 for k in range(3, NP)]
+                 for k in range(3, 12)]
         rows.append((key, max(peaks), np.std(peaks) / np.mean(peaks)))
+    md.append("Periods 3 to 11 of 12:\n")
     md.append("| chain model | seabed | largest period peak (N) | scatter of period peaks |")
     md.append("|---|---|---|---|")
     names = {"nocomp_nofric": ("no compression", "no friction"),
              "nocomp": ("no compression", "friction"),
              "nofric": ("compression stiffness", "no friction"),
-             "base": ("compression stiffness", "friction")}
+             "base12": ("compression stiffness", "friction")}
     for key, mx, sd in rows:
         md.append(f"| {names[key][0]} | {names[key][1]} | {mx:.1f} | {100 * sd:.1f} % |")
     md.append("\nWith compression-free chain, friction removes the spurious snaps that appear "
