@@ -138,8 +138,9 @@ def scaling(quick: bool):
     return out
 
 
-def latency(seconds: float = 10.0):
-    """mooring_node in its own process, Odometry at 100 Hz, time to the answering wrench."""
+def latency(seconds: float = 10.0, echo: bool = False):
+    """mooring_node (or the echo baseline) in its own process, Odometry at 100 Hz, time to the
+    answering wrench."""
     code = f"""
 import time, sys, numpy as np, rclpy
 sys.path.insert(0, {str(ROOT)!r})
@@ -171,9 +172,10 @@ lat = np.array(lat[100:]) * 1e3
 print(len(lat), np.median(lat), np.percentile(lat, 99), {int(seconds * 100) - 100} - len(lat))
 """
     env = dict(os.environ)
-    node = subprocess.Popen([sys.executable, "-m", "mooring_ros.ros.node", "--ros-args",
-                             "-p", "config:=oc4_semisubmersible"], env=env,
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    cmd = ([sys.executable, str(ROOT / "bench" / "echo_node.py")] if echo else
+           [sys.executable, "-m", "mooring_ros.ros.node", "--ros-args", "-p",
+            "config:=oc4_semisubmersible"])
+    node = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
         p = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
                            timeout=seconds + 90)
@@ -199,6 +201,7 @@ def main() -> int:
     scale = scaling(args.quick)
     print("latency", file=sys.stderr)
     lat, lat_err = latency(5.0 if args.quick else 20.0)
+    echo, echo_err = latency(5.0 if args.quick else 20.0, echo=True)
     peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
     md = ["# Benchmark: mooring_ros against MoorDyn", "",
@@ -239,6 +242,12 @@ def main() -> int:
                   f"(target p99 <= 2 ms); {lat[3]} unanswered.")
     else:
         md.append(f"latency run failed: {lat_err}")
+    if echo:
+        md.append(f"\nBaseline, the same probe against `bench/echo_node.py` (an rclpy node that "
+                  f"only echoes the stamp): {echo[0]} answers: median {echo[1]:.2f} ms, p99 "
+                  f"{echo[2]:.2f} ms; {echo[3]} unanswered.")
+    else:
+        md.append(f"echo baseline failed: {echo_err}")
     md += ["", f"Peak memory of the benchmark process: {peak_mb:.0f} MB.", ""]
     (out / "results.md").write_text("\n".join(md) + "\n")
     _plot(results, scale, out / "results.png")
