@@ -85,6 +85,20 @@ def sweep(label, runner, steps, ref, times, settle):
     return rows
 
 
+def retime(name: str, quick: bool, row, repeats: int = 3) -> float:
+    """Best-of-``repeats`` real-time factor of one row (the machine's other load only slows)."""
+    cfg, motion, times, _ = case(name, quick)
+    label, dt = row[0], row[1]
+    best = 0.0
+    for _ in range(repeats):
+        if label.startswith("mooring_ros"):
+            _, wall = ours(cfg, motion, times, label.split()[-1], dt)
+        else:
+            _, _, wall = run_moordyn(cfg, motion, times, dt, label.split()[-1])
+        best = max(best, (times[-1] - times[0]) / wall)
+    return best
+
+
 def bench_case(name: str, quick: bool):
     cfg, motion, times, settle = case(name, quick)
     limit = {i: MooringSystem(cfg.with_solver(integrator=i)).dt_limit
@@ -222,10 +236,14 @@ def main() -> int:
         for label, dt, rtf, pe, me, note in rows:
             md.append(f"| {label} | {dt:.3g} | {rtf:.2f} | {pe:+.2f} % | {me:+.2f} % | {note} |")
         a, b = best_at_accuracy(rows, "mooring_ros"), best_at_accuracy(rows, "MoorDyn")
+        if a and b:      # the two compared rows timed again, best of three each
+            a = a[:2] + (retime(name, args.quick, a),) + a[3:]
+            b = b[:2] + (retime(name, args.quick, b),) + b[3:]
         ratio = a[2] / b[2] if a and b else math.nan
         summary.append((titles[name], a, b, ratio))
         md.append("")
     md += ["## At equal accuracy (peak and mean error within 1 %)", "",
+           "The fastest row of each code within 1 %, timed again: best of three runs.", "",
            "| case | fastest mooring_ros | RTF | fastest MoorDyn | RTF | ratio (target >= 2) |",
            "|---|---|---|---|---|---|"]
     for title, a, b, ratio in summary:
