@@ -21,22 +21,11 @@ Accelerations follow eq. 4.87: X'' = M^-1 (F - C X' - K X).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-
 import numpy as np
 
 from .config import MooringConfig
 from . import kernel
 from .seabed import SeabedModel
-
-
-@dataclass
-class NodalForces:
-    """Forces of one evaluation, kept for outputs (world frame, N)."""
-
-    total: np.ndarray          # (N, 3) every force on every node except end reactions
-    tension: np.ndarray        # (S,) segment axial force incl. damping, N
-    accel: np.ndarray          # (N, 3)
 
 
 class LineSet:
@@ -144,18 +133,6 @@ class LineSet:
         segment axial force (S,)). The physics is :func:`mooring_ros.core.kernel.nodal_forces`.
         """
         return tuple(x.copy() for x in self._evaluate(r, v, friction))
-
-    def solve_mass(self, F: np.ndarray, am: np.ndarray, q: np.ndarray) -> np.ndarray:
-        """Apply M_i^-1 of the 3x3 blocks m I + a (I - q q^T) to the nodal forces F."""
-        acc = np.zeros_like(F)
-        kernel.solve_mass(F, am, q, self.mass, np.ones(len(F), dtype=np.bool_), acc)
-        return acc
-
-    def apply_mass(self, nodes: np.ndarray, acc: np.ndarray, am: np.ndarray,
-                   q: np.ndarray) -> np.ndarray:
-        """M_i acc of the 3x3 blocks of ``nodes`` (the inertial part of the end reactions)."""
-        qa = np.einsum("ij,ij->i", q, acc)
-        return self.mass[nodes, None] * acc + am[:, None] * (acc - q * qa[:, None])
 
     def accelerations(self, r: np.ndarray, v: np.ndarray) -> np.ndarray:
         """Nodal accelerations (eq. 4.87); rows of the anchors and fairleads are zero."""
