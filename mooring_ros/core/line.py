@@ -2,8 +2,10 @@
 
 All nodes of all lines live in one ``(N, 3)`` position array and one velocity array; line ``j``
 owns the contiguous rows ``first[j] .. last[j]``, its anchor is row ``first[j]`` and its
-fairlead row ``last[j]``. Segment ``k`` joins rows ``a[k]`` and ``a[k] + 1``. Everything below is
-vectorised over segments and nodes: there is no per-node Python loop.
+fairlead row ``last[j]``. Segment ``k`` joins rows ``a[k]`` and ``a[k] + 1``. This class holds
+the constant per-segment and per-node properties; the forces are computed over all of them at
+once by the compiled kernel :func:`mooring_ros.core.kernel.nodal_forces`: no Python loop per
+node in the hot path.
 
 Physics (thesis Chapter 4), per segment of unstretched length l0 and stretched length l:
 - strain eps = l / l0 - 1 (eq. 4.4) and tension T = EA eps (eq. 4.5); with ``compression`` off
