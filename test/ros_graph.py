@@ -1,6 +1,5 @@
 """Helpers for tests on a real ROS graph: loopback-only environment, node processes, a probe."""
 import os
-import random
 import subprocess
 import sys
 import time
@@ -10,12 +9,10 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 def loopback_env() -> dict:
-    """The environment every ROS process of a test session uses (DEVELOPERS.md: loopback only)."""
-    env = dict(os.environ)
-    env.update(ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST", RMW_IMPLEMENTATION="rmw_fastrtps_cpp",
-               FASTRTPS_DEFAULT_PROFILES_FILE=str(ROOT / "config" / "fastdds_localhost.xml"),
-               FASTDDS_DEFAULT_PROFILES_FILE=str(ROOT / "config" / "fastdds_localhost.xml"))
-    env.setdefault("ROS_DOMAIN_ID", str(random.randint(1, 100)))
+    """The environment every ROS process of a test session uses (DEVELOPERS.md: loopback only):
+    the demo's loopback settings, a fresh domain unless one is set, this checkout importable."""
+    from mooring_ros.ros.demo import loopback_env as demo_env
+    env = demo_env()
     env["PYTHONPATH"] = os.pathsep.join([str(ROOT), env.get("PYTHONPATH", "")])
     return env
 

@@ -96,13 +96,19 @@ def node_tension(out: Outputs, first: np.ndarray, last: np.ndarray) -> np.ndarra
     return T
 
 
+_BLUE_GREEN_RED = np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]])
+
+
+def tension_rgb(x: np.ndarray) -> np.ndarray:
+    """The tension colour scale of markers and Rerun: blue (0), green (0.5), red (1), (n, 3)."""
+    x = np.clip(np.asarray(x, dtype=float), 0.0, 1.0) * 2.0
+    i = np.minimum(x.astype(int), 1)
+    f = (x - i)[:, None]
+    return _BLUE_GREEN_RED[i] * (1 - f) + _BLUE_GREEN_RED[i + 1] * f
+
+
 def _colours(x: np.ndarray) -> list:
-    """Blue (0) to red (1) through green, for the tension colour scale."""
-    x = np.clip(x, 0.0, 1.0)
-    r = np.minimum(1.0, 2 * x).tolist()
-    g = (1.0 - np.abs(2 * x - 1.0)).tolist()
-    b = np.minimum(1.0, 2 - 2 * x).tolist()
-    return [ColorRGBA(r=ri, g=gi, b=bi, a=1.0) for ri, gi, bi in zip(r, g, b)]
+    return [ColorRGBA(r=r, g=g, b=b, a=1.0) for r, g, b in tension_rgb(x).tolist()]
 
 
 def _points(xyz: np.ndarray) -> list:

@@ -19,18 +19,18 @@ import sys
 import time
 from pathlib import Path
 
-from ..io.results import WRENCH_COLUMNS
+from ..io.results import csv_header
 
 HERE = Path(__file__).resolve().parent.parent.parent
 
 
 def loopback_env() -> dict:
+    """This environment with ROS on loopback only (enforced, whatever the caller had set); the
+    caller's ROS_DOMAIN_ID is kept, else one is chosen from the process id."""
     env = dict(os.environ)
-    profile = _profile()
-    env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
-    env.setdefault("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
-    env.setdefault("FASTRTPS_DEFAULT_PROFILES_FILE", str(profile))
-    env.setdefault("FASTDDS_DEFAULT_PROFILES_FILE", str(profile))
+    profile = str(_profile())
+    env.update(ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST", RMW_IMPLEMENTATION="rmw_fastrtps_cpp",
+               FASTRTPS_DEFAULT_PROFILES_FILE=profile, FASTDDS_DEFAULT_PROFILES_FILE=profile)
     env.setdefault("ROS_DOMAIN_ID", str(os.getpid() % 100 + 1))
     return env
 
@@ -105,10 +105,7 @@ def main(argv: list[str] | None = None) -> int:
         state["tensions"] = m
         if state["names"] is None:
             state["names"] = m.layout.dim[0].label.split(":", 1)[1].split(",")
-            cols = ["time"]
-            for n in state["names"]:
-                cols += [f"{n}.fairlead_tension", f"{n}.anchor_tension"]
-            writer.writerow(cols + list(WRENCH_COLUMNS))
+            writer.writerow(csv_header(state["names"]))
         queue_t.append(m)
         drain()
 

@@ -275,11 +275,12 @@ class Pipeline:
 
     def _warm_up(self) -> None:
         """Compile the solver kernels (numba) now, not on the first input, so that no input
-        waits seconds behind the compiler (and none is dropped from a full queue)."""
-        trial = MooringSystem(self.cfg)
+        waits seconds behind the compiler (and none is dropped from a full queue). Two steps
+        of the node's own system, which the first input then re-initialises."""
         pose = Pose.from_euler(*self.cfg.initial_pose)
-        trial.step(0.0, pose)
-        trial.step(2.0 * trial.dt, pose)
+        self.system.step(0.0, pose)
+        self.system.step(2.0 * self.system.dt, pose)
+        self.system.t, self.system.steps = None, 0
 
     # ------------------------------------------------------------------ reset, diagnostics
     def reset(self) -> tuple[bool, str]:

@@ -19,17 +19,13 @@ import numpy as np
 import yaml
 
 from ..ros.bag import read_attachment, read_messages
-from ..ros.conversions import cloud_to_array, stamp_to_sec
-
-BLUE_TO_RED = np.array([[0, 0, 255], [0, 255, 0], [255, 0, 0]], dtype=float)
+from ..ros.conversions import cloud_to_array, stamp_to_sec, tension_rgb
 
 
 def colours(x: np.ndarray) -> np.ndarray:
-    x = np.clip(x, 0.0, 1.0) * 2.0
-    i = np.minimum(x.astype(int), 1)
-    f = (x - i)[:, None]
-    rgb = BLUE_TO_RED[i] * (1 - f) + BLUE_TO_RED[i + 1] * f
-    return np.c_[rgb, np.full(len(x), 255)].astype(np.uint8)
+    """RGBA uint8 of the markers' tension colour scale (conversions.tension_rgb)."""
+    rgb = np.rint(255 * tension_rgb(x))
+    return np.c_[rgb, np.full(len(rgb), 255)].astype(np.uint8)
 
 
 MOTION_TYPES = ("nav_msgs/msg/Odometry", "geometry_msgs/msg/PoseStamped")
