@@ -52,3 +52,26 @@ def test_compiled_scheme_equals_the_python_scheme(scheme, name, amplitude, perio
     scale = np.maximum(np.abs(ref).max(axis=0), 1e-9)
     assert np.max(np.abs(fast - ref) / scale) < 1e-9
     assert np.allclose(sf.r, sr.r, rtol=0, atol=1e-9 * np.max(np.abs(sr.r)))
+
+
+@pytest.mark.parametrize("name,dt,tolerance,amplitude,period,dt_out", [
+    ("oc4_semisubmersible", 0.0, 1e-3, 2.0, 10.0, 0.01),     # default: step control on
+    ("oc4_semisubmersible", 0.0025, 0.0, 2.0, 10.0, 0.01),   # a fixed step
+    ("ecn_conf1", 2e-4, 0.0, 0.1, 1.58, 0.002),              # seabed friction
+    ("oc3_hywind_delta", 0.0, 1e-3, 2.0, 10.0, 0.01),        # a delta bridle network, one body
+])
+def test_one_call_tick_equals_the_python_central_difference(name, dt, tolerance, amplitude,
+                                                            period, dt_out):
+    """Issue 12.3: the tick in one compiled call (body points, Hermite path, central-difference
+    steps, end loads and outputs: kernel.tick_central_difference) against the Python scheme of
+    integrators.CentralDifference driven piece by piece (``compiled = False``)."""
+    cfg = config.load(CONFIG_DIR / f"{name}.yaml").with_solver(
+        integrator="central_difference", dt=dt, tolerance=tolerance)
+    ticks = 300
+    fast, sf = run(cfg, True, amplitude, period, ticks, dt_out)
+    ref, sr = run(cfg, False, amplitude, period, ticks, dt_out)
+    assert sf.one_call_ticks > ticks // 2 and sr.one_call_ticks == 0
+    assert sf.steps == sr.steps > ticks
+    scale = np.maximum(np.abs(ref).max(axis=0), 1e-9)
+    assert np.max(np.abs(fast - ref) / scale) < 1e-9
+    assert np.allclose(sf.r, sr.r, rtol=0, atol=1e-9 * np.max(np.abs(sr.r)))

@@ -13,12 +13,17 @@ import math
 import numpy as np
 from numba import njit
 
+EVERY_NODE = np.zeros(0, dtype=np.int64)     # ``sel`` of the kernel: no selection, every node
+
 
 @njit(cache=True, fastmath=False)
 def nodal_forces(r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, buoy, dsub, Uf, Af,
                  eta_f, rhoV, Lf, z_contact, K, D, free, friction, Kf, Cft, Cfn, p0, g_ptr,
-                 g_nodes, g_load, F, am, q, T, f_bed, th, fmax_t, fmax_n, on, Fg, ct_n, cn_n):
+                 g_nodes, g_load, F, am, q, T, f_bed, th, fmax_t, fmax_n, on, Fg, ct_n, cn_n, sel):
     """Forces on every node (F), added-mass coefficient (am), tangent (q), segment force (T).
+
+    With ``sel`` not empty only the nodes ``sel`` get their own loads (the others keep only
+    their segments' forces): the line ends and free points, for the end loads of an output.
 
     Also fills the seabed force (f_bed) and, with friction, the horizontal tangent (th) and the
     saturation forces of the stick springs (fmax_t, fmax_n, on) for the step's commit.
@@ -59,8 +64,7 @@ def nodal_forces(r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, buoy, dsu
     for n in range(N):
         F[n, 0] = 0.0
         F[n, 1] = 0.0
-        wet = min(max(0.5 - (r[n, 2] - eta_f[n]) / dsub[n], 0.0), 1.0)
-        F[n, 2] = weight_z[n] + buoy[n] * wet
+        F[n, 2] = 0.0
         am[n] = 0.0
         q[n, 0] = 0.0
         q[n, 1] = 0.0
@@ -74,57 +78,76 @@ def nodal_forces(r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, buoy, dsu
         dy = r[j, 1] - r[i, 1]
         dz = r[j, 2] - r[i, 2]
         ln = math.sqrt(dx * dx + dy * dy + dz * dz)
-        tx, ty, tz = dx / ln, dy / ln, dz / ln
-        eps = ln / l0[k] - 1.0                                      # eq. 4.4
+        il = 1.0 / ln
+        tx, ty, tz = dx * il, dy * il, dz * il
+        i0 = 1.0 / l0[k]
+        eps = ln * i0 - 1.0                                         # eq. 4.4
         eps_dot = (tx * (v[j, 0] - v[i, 0]) + ty * (v[j, 1] - v[i, 1])
-                   + tz * (v[j, 2] - v[i, 2])) / l0[k]
+                   + tz * (v[j, 2] - v[i, 2])) * i0
         Tk = EA[k] * eps if (comp[k] or eps > 0.0) else 0.0         # eq. 4.5
         Tt = Tk + cEA[k] * eps_dot                                  # eq. 4.6
         T[k] = Tt
-        F[i, 0] += Tt * tx
-        F[i, 1] += Tt * ty
-        F[i, 2] += Tt * tz
-        F[j, 0] -= Tt * tx
-        F[j, 1] -= Tt * ty
-        F[j, 2] -= Tt * tz
+        fx, fy, fz = Tt * tx, Tt * ty, Tt * tz
+        F[i, 0] += fx
+        F[i, 1] += fy
+        F[i, 2] += fz
+        F[j, 0] -= fx
+        F[j, 1] -= fy
+        F[j, 2] -= fz
         # drag per unit relative velocity, half of the stretched segment l = (1+eps) l0 per node
-        ct_n[i] += 0.5 * C2[k] * ln
-        ct_n[j] += 0.5 * C2[k] * ln
-        cn_n[i] += 0.5 * C3[k] * ln
-        cn_n[j] += 0.5 * C3[k] * ln
+        hl = 0.5 * ln
+        c2, c3, c4 = C2[k] * hl, C3[k] * hl, C4[k] * hl             # eq. 4.11: c4
+        ct_n[i] += c2
+        ct_n[j] += c2
+        cn_n[i] += c3
+        cn_n[j] += c3
         q[i, 0] += tx
         q[i, 1] += ty
         q[i, 2] += tz
         q[j, 0] += tx
         q[j, 1] += ty
         q[j, 2] += tz
-        half = 0.5 * C4[k] * ln                                     # eq. 4.11
-        am[i] += half
-        am[j] += half
-    for n in range(N):
-        qn = math.sqrt(q[n, 0] ** 2 + q[n, 1] ** 2 + q[n, 2] ** 2)
+        am[i] += c4
+        am[j] += c4
+    M = N if sel.shape[0] == 0 else sel.shape[0]
+    for m in range(M):
+        n = m if sel.shape[0] == 0 else sel[m]
+        qx, qy, qz = q[n, 0], q[n, 1], q[n, 2]
+        qn = math.sqrt(qx * qx + qy * qy + qz * qz)
         if qn > 0.0:
-            q[n, 0] /= qn
-            q[n, 1] /= qn
-            q[n, 2] /= qn
+            iq = 1.0 / qn
+            qx, qy, qz = qx * iq, qy * iq, qz * iq
+            q[n, 0] = qx
+            q[n, 1] = qy
+            q[n, 2] = qz
         wet = min(max(0.5 - (r[n, 2] - eta_f[n]) / dsub[n], 0.0), 1.0)
-        am[n] *= wet
+        fx, fy, fz = F[n, 0], F[n, 1], F[n, 2] + weight_z[n]
         if wet > 0.0:
+            fz += buoy[n] * wet
+            a_n = am[n] * wet
+            am[n] = a_n
             # Morison drag on the node's relative velocity (eqs. 4.9-4.10)
             ux = Uf[n, 0] - v[n, 0]
             uy = Uf[n, 1] - v[n, 1]
             uz = Uf[n, 2] - v[n, 2]
-            ut = ux * q[n, 0] + uy * q[n, 1] + uz * q[n, 2]
-            nx, ny, nz = ux - ut * q[n, 0], uy - ut * q[n, 1], uz - ut * q[n, 2]
+            ut = ux * qx + uy * qy + uz * qz
+            nx, ny, nz = ux - ut * qx, uy - ut * qy, uz - ut * qz
             un = math.sqrt(nx * nx + ny * ny + nz * nz)
             ct = wet * ct_n[n] * abs(ut) * ut
             cn = wet * cn_n[n] * un
             # fluid inertia: Froude-Krylov rho V a plus the normal added mass on a's normal part
-            at = Af[n, 0] * q[n, 0] + Af[n, 1] * q[n, 1] + Af[n, 2] * q[n, 2]
-            rv, a_n = wet * rhoV[n], am[n]
-            F[n, 0] += ct * q[n, 0] + cn * nx + rv * Af[n, 0] + a_n * (Af[n, 0] - at * q[n, 0])
-            F[n, 1] += ct * q[n, 1] + cn * ny + rv * Af[n, 1] + a_n * (Af[n, 1] - at * q[n, 1])
-            F[n, 2] += ct * q[n, 2] + cn * nz + rv * Af[n, 2] + a_n * (Af[n, 2] - at * q[n, 2])
+            ax, ay, az = Af[n, 0], Af[n, 1], Af[n, 2]
+            if ax != 0.0 or ay != 0.0 or az != 0.0:
+                at = ax * qx + ay * qy + az * qz
+                rv = wet * rhoV[n]
+                fx += rv * ax + a_n * (ax - at * qx)
+                fy += rv * ay + a_n * (ay - at * qy)
+                fz += rv * az + a_n * (az - at * qz)
+            fx += ct * qx + cn * nx
+            fy += ct * qy + cn * ny
+            fz += ct * qz + cn * nz
+        else:
+            am[n] = 0.0
         f_bed[n] = 0.0
         on[n] = False
         if K[n] > 0.0 and free[n]:
@@ -133,9 +156,9 @@ def nodal_forces(r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, buoy, dsu
                 fb = Lf[n] * (K[n] * pen - D[n] * v[n, 2])
                 if fb > 0.0:
                     f_bed[n] = fb
-                    F[n, 2] += fb
+                    fz += fb
         if friction:
-            hx, hy = q[n, 0], q[n, 1]
+            hx, hy = qx, qy
             hn = math.sqrt(hx * hx + hy * hy)
             if hn < 1e-9:
                 hx, hy, hn = 1.0, 0.0, 1.0
@@ -154,8 +177,11 @@ def nodal_forces(r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, buoy, dsu
                 fn = -kk * (-ddx * hy + ddy * hx)
                 ft = min(max(ft, -fmax_t[n]), fmax_t[n])
                 fn = min(max(fn, -fmax_n[n]), fmax_n[n])
-                F[n, 0] += ft * hx - fn * hy
-                F[n, 1] += ft * hy + fn * hx
+                fx += ft * hx - fn * hy
+                fy += ft * hy + fn * hx
+        F[n, 0] = fx
+        F[n, 1] = fy
+        F[n, 2] = fz
     for g in range(g_ptr.shape[0] - 1):
         Fg[g, 0] = 0.0
         Fg[g, 1] = 0.0
@@ -178,14 +204,17 @@ def nodal_forces(r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, buoy, dsu
 
 
 @njit(cache=True)
-def solve_mass(F, am, q, mass, free, grp, g_ptr, g_nodes, g_mass, Fg, acc):
-    """acc = M_i^-1 F_i for the blocks m I + a (I - q q^T); zero on prescribed nodes.
+def solve_mass(F, am, q, mass, free, grp, g_ptr, g_nodes, g_mass, Fg, acc, sel):
+    """acc = M_i^-1 F_i for the blocks m I + a (I - q q^T); zero on prescribed nodes (with
+    ``sel`` not empty: on the nodes ``sel`` and the free points only).
 
     The nodes of a free point (``grp[n] >= 0``) share one acceleration: the sum of their forces
     through the sum of their mass blocks plus the point's own isotropic mass ``g_mass`` (its
     mass and added mass Ca rho V) under the point's own loads ``Fg`` too, a 3x3 solve per point.
     """
-    for n in range(F.shape[0]):
+    M = F.shape[0] if sel.shape[0] == 0 else sel.shape[0]
+    for m in range(M):
+        n = m if sel.shape[0] == 0 else sel[m]
         if not free[n] or grp[n] >= 0:
             acc[n, 0] = 0.0
             acc[n, 1] = 0.0
@@ -280,13 +309,21 @@ def fluid_at(tau, coef, t0, H, Uf, Af, eta_f):
 
 @njit(cache=True)
 def _accel(r, v, P, G, acc):
+    _accel_sel(r, v, P, G, acc, EVERY_NODE)
+
+
+@njit(cache=True)
+def _accel_sel(r, v, P, G, acc, sel):
+    """Accelerations of the nodes (:func:`nodal_forces`, :func:`solve_mass`; ``sel`` as
+    theirs) from the arrays of line.LineSet.kernel_args (P) and group_args (G)."""
     (a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, Uf, Lf, z_contact, K, D, free, friction,
      Kf, Cft, Cfn, p0, F, am, q, T, f_bed, th, fmax_t, fmax_n, on, mass, ct_n, cn_n) = P
     (buoy, dsub, grp, g_ptr, g_nodes, g_load, g_mass, Fg, Af, eta_f, rhoV) = G
     nodal_forces(r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, buoy, dsub, Uf, Af,
                  eta_f, rhoV, Lf, z_contact, K, D, free, friction, Kf, Cft, Cfn, p0, g_ptr,
-                 g_nodes, g_load, F, am, q, T, f_bed, th, fmax_t, fmax_n, on, Fg, ct_n, cn_n)
-    solve_mass(F, am, q, mass, free, grp, g_ptr, g_nodes, g_mass, Fg, acc)
+                 g_nodes, g_load, F, am, q, T, f_bed, th, fmax_t, fmax_n, on, Fg, ct_n, cn_n,
+                 sel)
+    solve_mass(F, am, q, mass, free, grp, g_ptr, g_nodes, g_mass, Fg, acc, sel)
 
 
 @njit(cache=True)
@@ -603,8 +640,9 @@ def end_loads(r, v, P, G, ends, end_row, acc_moving, released, acc, out):
     n = ``ends[e]`` (its own mass block) with the end's acceleration: the moving node's
     prescribed one (``acc_moving[end_row[e]]``, row >= 0), zero on a fixed node, the node's own
     on a free one. Released ends (``released[e]``) carry none. The segment forces are left in
-    P's T (the kernel's buffers)."""
-    _accel(r, v, P, G, acc)
+    P's T (the kernel's buffers). Only the ends get their own loads (``sel`` of
+    :func:`nodal_forces`): the other nodes' forces and accelerations are not needed here."""
+    _accel_sel(r, v, P, G, acc, ends)
     F, am, q, free, mass = P[20], P[21], P[22], P[14], P[29]
     for e in range(ends.shape[0]):
         n = ends[e]
@@ -677,3 +715,47 @@ def line_ends(T, nodes, first, first_seg, last_seg, released, on_seabed, toleran
         angle[j] = a
         vertical[j] = max(ta, 0.0) * math.sin(a)
         uplift[j] = on_seabed[j] and not released[j, 0] and a > tolerance
+
+
+@njit(cache=True)
+def tick_central_difference(n, h, t0, H, r, v, a, have_a, pos, quat, lin, ang, local, fl0, flv0,
+                            fl1, flv1, arm, C, acc_moving, fair, anch, anchor_pos, P, G, ends,
+                            end_row, released, acc, f_end, end_body, rest, w_first, wrench,
+                            f_fair, f_anchor, fair_t, anch_t, first, first_seg, last_seg,
+                            released2, on_seabed, tolerance, anch_lt, fair_lt, angle, vertical,
+                            uplift):
+    """One output step of a single body in still water in one call, as MooringSystem.step's
+    general path does it in pieces: the body's points at the new pose (:func:`rigid_points`:
+    ``fl1``, ``flv1``, ``arm``), their cubic Hermite path from the previous ones (``C``: its
+    coefficients c0..c3, kinematics.Hermite's arithmetic) and its end acceleration
+    (``acc_moving``), ``n`` central-difference steps of ``h`` from (r, v) at ``t0``
+    (:func:`advance_central_difference`, in place, ``a`` its history), then the loads of the end
+    state (:func:`end_loads`, :func:`assemble_ends`, :func:`line_ends`). Returns False when the
+    state became non-finite (the outputs are then meaningless)."""
+    rigid_points(pos, quat, lin, ang, local, fl1, flv1, arm)
+    c0, c1, c2, c3 = C[0], C[1], C[2], C[3]
+    for j in range(fl1.shape[0]):
+        for c in range(3):
+            p0, p1, v0, v1 = fl0[j, c], fl1[j, c], flv0[j, c], flv1[j, c]
+            c0[j, c] = p0
+            c1[j, c] = H * v0
+            c2[j, c] = 3 * (p1 - p0) - H * (2 * v0 + v1)
+            c3[j, c] = 2 * (p0 - p1) + H * (v0 + v1)
+            acc_moving[j, c] = (2 * c2[j, c] + 6 * c3[j, c]) / (H * H)
+    advance_central_difference(n, h, t0, r, v, a, have_a, c0, c1, c2, c3, t0, H, fair, anch,
+                               anchor_pos, P, G, False, _NO_COEF, 0.0, 1.0)
+    total = 0.0
+    for i in range(r.shape[0]):
+        for c in range(3):
+            total += r[i, c] + v[i, c]
+    if not math.isfinite(total):
+        return False
+    end_loads(r, v, P, G, ends, end_row, acc_moving, released, acc, f_end)
+    assemble_ends(f_end, arm, end_row, end_body, rest, w_first, wrench, f_fair, f_anchor,
+                  fair_t, anch_t)
+    line_ends(P[23], r, first, first_seg, last_seg, released2, on_seabed, tolerance, anch_lt,
+              fair_lt, angle, vertical, uplift)
+    return True
+
+
+_NO_COEF = np.zeros((4, 0, 7))

@@ -251,7 +251,7 @@ class LineSet:
                             sb.z_contact, sb.K, sb.D, self.free,
                             friction and sb.friction, sb.Kf, sb.Cft, sb.Cfn, sb.p0, self.g_ptr,
                             self.g_nodes, self.g_load, F, am, q, T, f_bed, th, fmax_t, fmax_n,
-                            on, self.Fg, self._ct, self._cn)
+                            on, self.Fg, self._ct, self._cn, kernel.EVERY_NODE)
         return F, am, q, T
 
     def group_args(self) -> tuple:
@@ -298,7 +298,7 @@ class LineSet:
         F, am, q, _ = self._evaluate(r, v, True)
         acc = np.empty_like(r)
         kernel.solve_mass(F, am, q, self.mass, self.free, self.grp, self.g_ptr, self.g_nodes,
-                          self.g_mass, self.Fg, acc)
+                          self.g_mass, self.Fg, acc, kernel.EVERY_NODE)
         return acc
 
     def commit(self, r: np.ndarray, v: np.ndarray | None = None) -> None:

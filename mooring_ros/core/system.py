@@ -126,6 +126,7 @@ class MooringSystem:
         self.accuracy_exceeded = 0            # checks whose estimate stayed above tolerance
         self.ticks = 0                        # calls of step() that advanced the lines
         self.refined_ticks = 0                # ... of which needed a step below dt_max
+        self.one_call_ticks = 0               # ... of which ran in one compiled call (_tick)
         self._t_init, self._next_check = 0.0, 1
         depth = cfg.environment.depth
         on_bed = np.abs(self.anchors[:, 2] + depth) <= 1e-6 * depth
@@ -161,7 +162,6 @@ class MooringSystem:
         self._poses = {b.name: (Pose.from_euler(*b.initial_pose), Twist()) for b in cfg.bodies}
         self._last_seg = self.lines.first_seg + np.array([ln.segments for ln in cfg.lines]) - 1
         self._loads = None            # end loads of a tick's end state (see _fairlead_tension)
-        self._map_nodes()
         self._coupled = (np.array([cfg.point(n).position for n in self.lines.coupled_points],
                                   dtype=float).reshape(-1, 3),
                          np.zeros((len(self.lines.coupled_points), 3)))
@@ -171,6 +171,7 @@ class MooringSystem:
         self.sea_t0 = None
         self.kin = None
         self._fluid_varies = self.sea.has_waves or len(self.sea.current.z) > 1
+        self._map_nodes()
 
     @property
     def dt(self) -> float:
@@ -288,6 +289,13 @@ class MooringSystem:
         self._w_first = np.ascontiguousarray(L.weight[L.first, 2])
         self._point_rows = np.array([ms[0] if ms else -1 for ms in
                                      L.groups[:len(L.free_points)]], dtype=np.int64)
+        # the one-call tick (_tick): one body carrying every moving node, no free points,
+        # central difference in the compiled kernel, in a sea without kinematics windows
+        one = (len(bodies) == 1 and bodies[0][1] is None and not len(rows)
+               and self.mode == "dynamic" and not self._fluid_varies
+               and isinstance(self.integrator, integrators.CentralDifference))
+        self._one_call = (bodies[0][2], np.ascontiguousarray(L.fixed_pos),
+                          self.released.ravel()) if one else None
 
     def _still_fluid(self) -> None:
         """The steady current at the nodes, still water level: the fluid of the static state."""
@@ -499,6 +507,11 @@ class MooringSystem:
         t = float(t)
         if not math.isfinite(t) or t <= self.t:
             raise ValueError(f"t: {t!r} does not advance past the previous time {self.t!r}")
+        if self._one_call is not None and self.compiled and bodies is None \
+                and coupled is None and self.kin is None:
+            out = self._tick(t, pose, twist, substeps)
+            if out is not None:
+                return out
         fl, vel, arm = self._moving(pose, twist, bodies, coupled)
         if self.mode == "quasi-static":
             self.t, self._fl, self._flv, self._pose = t, fl, vel, pose
@@ -523,6 +536,75 @@ class MooringSystem:
         self.ticks += 1
         self.refined_ticks += int(self.level > 0)
         self._last_tension = out.fairlead_tension.copy()
+        if self.failures:
+            out = self._check_failures(out, arm)
+        return out
+
+    def _tick(self, t: float, pose: Pose, twist: Twist | None, substeps: int | None):
+        """The tick in one compiled call (kernel.tick_central_difference): one body carrying
+        every moving node, central difference, no kinematics windows (still water or a uniform
+        current). The same arithmetic as the general path (the body's points, the Hermite path,
+        the steps, the end loads and the outputs), without its Python per piece.
+
+        Returns None, with the system as it was, when the general path has to do this tick: a
+        tick longer than one window of the accuracy control, or one whose accuracy check is due
+        (the general path then runs it again, check included, to the same result).
+        """
+        twist = twist or Twist()
+        check_motion(pose, twist)
+        base = self._t_init
+        t0, t1 = self.t - base, t - base
+        if self.tolerance > 0.0 and \
+                math.ceil((t1 - t0) / self._h_max - 1e-9) > self.WINDOW:
+            return None
+        n = max(1, int(math.ceil((t1 - t0) / self.dt - 1e-9)), substeps or 0)
+        L, (local, anchor_pos, released) = self.lines, self._one_call
+        K, nl = len(local), L.n_lines
+        r, v = self.r.copy(), self.v.copy()
+        a = self.integrator._a
+        have = a is not None
+        a = a.copy() if have else np.empty_like(r)
+        p0 = L.seabed.p0.copy()
+        fl, vel, arm, C = (np.empty((K, 3)), np.empty((K, 3)), np.empty((K, 3)),
+                           np.empty((4, K, 3)))
+        acc = np.empty((K, 3))
+        f_end, wrench = np.empty((2 * nl, 3)), np.empty((len(self.body_names), 6))
+        f_fair, f_anchor = np.empty((nl, 3)), np.empty((nl, 3))
+        fair_t, anch_t, anch_lt, fair_lt, angle, vertical = (np.empty(nl) for _ in range(6))
+        uplift = np.empty(nl, dtype=bool)
+        P, G = L.kernel_args(), L.group_args()
+        ok = kernel.tick_central_difference(
+            n, (t1 - t0) / n, t0, t1 - t0, r, v, a, have, np.asarray(pose.position, float),
+            np.asarray(pose.orientation, float), np.asarray(twist.linear, float),
+            np.asarray(twist.angular, float), local, self._fl, self._flv, fl, vel, arm, C, acc,
+            L.moving, L.fixed, anchor_pos, P, G, L.end_nodes, self._end_row, released, L._acc,
+            f_end,
+            self._end_body, self._rest, self._w_first, wrench, f_fair, f_anchor, fair_t, anch_t,
+            L.first, L.first_seg, self._last_seg, self.released, self.anchor_on_seabed,
+            ANCHOR_UPLIFT_TOLERANCE, anch_lt, fair_lt, angle, vertical, uplift)
+        if not ok:
+            L.seabed.p0[:] = p0
+            return None          # the general path meets the same state and reports it
+        if self.tolerance > 0.0 and self._due_for_check(fair_t, t1):
+            L.seabed.p0[:] = p0
+            return None
+        self._poses[self.body_names[0]] = (pose, twist)
+        self.r, self.v, self.integrator._a = r, v, a
+        self.steps += n
+        self.t, self._fl, self._flv, self._pose, self._acc = t, fl, vel, pose, acc
+        self.ticks += 1
+        self.one_call_ticks += 1
+        self.refined_ticks += int(self.level > 0)
+        self._last_tension = fair_t.copy()
+        self._loads = None
+        out = Outputs(
+            t=t, fairlead_tension=fair_t, anchor_tension=anch_t, fairlead_force=f_fair,
+            anchor_force=f_anchor, force=wrench[0, :3].copy(), moment=wrench[0, 3:].copy(),
+            nodes=r.copy(), segment_tension=P[23].copy(), body_force=wrench[:, :3],
+            body_moment=wrench[:, 3:], point_positions=self._points(r),
+            released=self.released.copy(), anchor_uplift_angle=angle,
+            anchor_vertical_force=vertical, anchor_uplift=uplift,
+            fairlead_line_tension=fair_lt, anchor_line_tension=anch_lt)
         if self.failures:
             out = self._check_failures(out, arm)
         return out
@@ -588,7 +670,7 @@ class MooringSystem:
         kin = self.kin
         if kin is not None:
             kin.restore(start[5])
-        cd = isinstance(integrator, integrators.CentralDifference)
+        cd = isinstance(integrator, integrators.CentralDifference) and self.compiled
         compiled = None
         if cd:
             # the same scheme, its substep loop compiled (kernel.advance_central_difference)
@@ -739,16 +821,15 @@ class MooringSystem:
                 self.level -= 1
             return fine
 
-    @staticmethod
-    def _history(integrator: integrators.Integrator) -> integrators.Integrator:
+    def _history(self, integrator: integrators.Integrator) -> integrators.Integrator:
         """An integrator as it is at the start of a window (its history), kept for a re-run."""
-        if isinstance(integrator, integrators.CentralDifference):
+        if isinstance(integrator, integrators.CentralDifference) and self.compiled:
             return integrator          # the compiled path copies its history, leaves it as is
         return copy.deepcopy(integrator)
 
     def _fresh(self, start) -> integrators.Integrator:
         """An integrator for the check's run, with the history that is valid at its start."""
-        if isinstance(start[3], integrators.CentralDifference):
+        if isinstance(start[3], integrators.CentralDifference) and self.compiled:
             return start[3]
         return copy.deepcopy(start[3])      # (ABM restarts itself on the new step size)
 
@@ -827,9 +908,7 @@ class MooringSystem:
     def _finish(self, out: Outputs) -> Outputs:
         """Free-point positions, released ends and the anchor design check (end A)."""
         L = self.lines
-        pr = self._point_rows
-        out.point_positions = np.where(pr[:, None] >= 0, self.r[np.maximum(pr, 0)], np.nan
-                                       ) if len(pr) else np.zeros((0, 3))
+        out.point_positions = self._points(self.r)
         out.released = self.released.copy()
         n = L.n_lines
         out.anchor_line_tension, out.fairlead_line_tension = np.empty(n), np.empty(n)
@@ -841,6 +920,12 @@ class MooringSystem:
                          out.fairlead_line_tension, out.anchor_uplift_angle,
                          out.anchor_vertical_force, out.anchor_uplift)
         return out
+
+    def _points(self, r: np.ndarray) -> np.ndarray:
+        """Positions of the free points (NaN: a point no line holds any more)."""
+        pr = self._point_rows
+        return (np.where(pr[:, None] >= 0, r[np.maximum(pr, 0)], np.nan) if len(pr)
+                else np.zeros((0, 3)))
 
     def _quasi_static_outputs(self, arm: np.ndarray) -> Outputs:
         L = self.lines
