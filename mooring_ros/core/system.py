@@ -40,6 +40,10 @@ class StabilityError(ValueError):
     """A requested time step is beyond the integrator's stable limit."""
 
 
+class _NonFinite(Exception):
+    """A run of the one-call tick became non-finite (the general path redoes the tick)."""
+
+
 class SolverDiverged(RuntimeError):
     """The state became non-finite; the system has been rolled back to the last good state."""
 
@@ -544,11 +548,12 @@ class MooringSystem:
         """The tick in one compiled call (kernel.tick_central_difference): one body carrying
         every moving node, central difference, no kinematics windows (still water or a uniform
         current). The same arithmetic as the general path (the body's points, the Hermite path,
-        the steps, the end loads and the outputs), without its Python per piece.
+        the steps, the end loads and the outputs, the accuracy check's runs when it is due),
+        without its Python per piece.
 
         Returns None, with the system as it was, when the general path has to do this tick: a
-        tick longer than one window of the accuracy control, or one whose accuracy check is due
-        (the general path then runs it again, check included, to the same result).
+        tick longer than one window of the accuracy control, or a state that became non-finite
+        (the general path meets it again and reports it).
         """
         twist = twist or Twist()
         check_motion(pose, twist)
@@ -558,39 +563,31 @@ class MooringSystem:
                 math.ceil((t1 - t0) / self._h_max - 1e-9) > self.WINDOW:
             return None
         n = max(1, int(math.ceil((t1 - t0) / self.dt - 1e-9)), substeps or 0)
-        L, (local, anchor_pos, released) = self.lines, self._one_call
-        K, nl = len(local), L.n_lines
-        r, v = self.r.copy(), self.v.copy()
-        a = self.integrator._a
-        have = a is not None
-        a = a.copy() if have else np.empty_like(r)
+        L = self.lines
+        motion = tuple(np.asarray(x, dtype=float) for x in (
+            pose.position, pose.orientation, twist.linear, twist.angular))
         p0 = L.seabed.p0.copy()
-        fl, vel, arm, C = (np.empty((K, 3)), np.empty((K, 3)), np.empty((K, 3)),
-                           np.empty((4, K, 3)))
-        acc = np.empty((K, 3))
-        f_end, wrench = np.empty((2 * nl, 3)), np.empty((len(self.body_names), 6))
-        f_fair, f_anchor = np.empty((nl, 3)), np.empty((nl, 3))
-        fair_t, anch_t, anch_lt, fair_lt, angle, vertical = (np.empty(nl) for _ in range(6))
-        uplift = np.empty(nl, dtype=bool)
-        P, G = L.kernel_args(), L.group_args()
-        ok = kernel.tick_central_difference(
-            n, (t1 - t0) / n, t0, t1 - t0, r, v, a, have, np.asarray(pose.position, float),
-            np.asarray(pose.orientation, float), np.asarray(twist.linear, float),
-            np.asarray(twist.angular, float), local, self._fl, self._flv, fl, vel, arm, C, acc,
-            L.moving, L.fixed, anchor_pos, P, G, L.end_nodes, self._end_row, released, L._acc,
-            f_end,
-            self._end_body, self._rest, self._w_first, wrench, f_fair, f_anchor, fair_t, anch_t,
-            L.first, L.first_seg, self._last_seg, self.released, self.anchor_on_seabed,
-            ANCHOR_UPLIFT_TOLERANCE, anch_lt, fair_lt, angle, vertical, uplift)
-        if not ok:
+
+        def run(k):
             L.seabed.p0[:] = p0
-            return None          # the general path meets the same state and reports it
-        if self.tolerance > 0.0 and self._due_for_check(fair_t, t1):
+            res = self._one_call_run(k, t0, t1, motion)
+            if res is None:
+                raise _NonFinite
+            return res, res[12]
+
+        try:
+            res, tension = run(n)
+            if self.tolerance > 0.0 and self._due_for_check(tension, t1):
+                res, tension = self._check_accuracy(run, t1, n, res, tension)
+        except _NonFinite:
             L.seabed.p0[:] = p0
             return None
+        (k, r, v, a, p0_new, fl, vel, arm, acc, wrench, f_fair, f_anchor, fair_t, anch_t,
+         anch_lt, fair_lt, angle, vertical, uplift, T) = res
+        L.seabed.p0[:] = p0_new
         self._poses[self.body_names[0]] = (pose, twist)
         self.r, self.v, self.integrator._a = r, v, a
-        self.steps += n
+        self.steps += k
         self.t, self._fl, self._flv, self._pose, self._acc = t, fl, vel, pose, acc
         self.ticks += 1
         self.one_call_ticks += 1
@@ -600,7 +597,7 @@ class MooringSystem:
         out = Outputs(
             t=t, fairlead_tension=fair_t, anchor_tension=anch_t, fairlead_force=f_fair,
             anchor_force=f_anchor, force=wrench[0, :3].copy(), moment=wrench[0, 3:].copy(),
-            nodes=r.copy(), segment_tension=P[23].copy(), body_force=wrench[:, :3],
+            nodes=r.copy(), segment_tension=T, body_force=wrench[:, :3],
             body_moment=wrench[:, 3:], point_positions=self._points(r),
             released=self.released.copy(), anchor_uplift_angle=angle,
             anchor_vertical_force=vertical, anchor_uplift=uplift,
@@ -608,6 +605,36 @@ class MooringSystem:
         if self.failures:
             out = self._check_failures(out, arm)
         return out
+
+    def _one_call_run(self, k: int, t0: float, t1: float, motion):
+        """The tick from the system's state in ``k`` steps, in one compiled call; the state is
+        left as it was except the seabed's stick origins (the caller restores them). Returns
+        (k, r, v, history, stick origins, the body's points, their velocities and offsets, their
+        end acceleration, the outputs' arrays, the segment tensions), or None when the state
+        became non-finite."""
+        L, (local, anchor_pos, released) = self.lines, self._one_call
+        K, nl = len(local), L.n_lines
+        r, v = self.r.copy(), self.v.copy()
+        a = self.integrator._a
+        have = a is not None
+        a = a.copy() if have else np.empty_like(r)
+        fl, vel, arm, acc = (np.empty((K, 3)) for _ in range(4))
+        C, f_end = np.empty((4, K, 3)), np.empty((2 * nl, 3))
+        wrench = np.empty((len(self.body_names), 6))
+        f_fair, f_anchor = np.empty((nl, 3)), np.empty((nl, 3))
+        fair_t, anch_t, anch_lt, fair_lt, angle, vertical = (np.empty(nl) for _ in range(6))
+        uplift = np.empty(nl, dtype=bool)
+        P, G = L.kernel_args(), L.group_args()
+        if not kernel.tick_central_difference(
+                k, (t1 - t0) / k, t0, t1 - t0, r, v, a, have, *motion, local, self._fl,
+                self._flv, fl, vel, arm, C, acc, L.moving, L.fixed, anchor_pos, P, G,
+                L.end_nodes, self._end_row, released, L._acc, f_end, self._end_body, self._rest,
+                self._w_first, wrench, f_fair, f_anchor, fair_t, anch_t, L.first, L.first_seg,
+                self._last_seg, self.released, self.anchor_on_seabed, ANCHOR_UPLIFT_TOLERANCE,
+                anch_lt, fair_lt, angle, vertical, uplift):
+            return None
+        return (k, r, v, a, L.seabed.p0.copy(), fl, vel, arm, acc, wrench, f_fair, f_anchor,
+                fair_t, anch_t, anch_lt, fair_lt, angle, vertical, uplift, P[23].copy())
 
     def _controlled(self, path: Hermite, t0: float, t: float, substeps: int):
         """The tick in windows of at most WINDOW stable steps, each checked when it is due.
@@ -630,9 +657,10 @@ class MooringSystem:
             acc = path(tb)[2]
             tension = self._fairlead_tension(coarse, acc)
             if self._due_for_check(tension, tb):
-                checked = self._check_accuracy(start, path, ta, tb, n, coarse, tension, acc)
-                if checked is not coarse:
-                    coarse, tension = checked, self._fairlead_tension(checked, acc)
+                def run(k, start=start, ta=ta, tb=tb, acc=acc):
+                    st = self._advance(start, path, ta, tb, k, self._fresh(start))
+                    return st, self._fairlead_tension(st, acc)
+                coarse, tension = self._check_accuracy(run, tb, n, coarse, tension)
             self.steps += coarse[4]
             self._last_tension = tension
             state, ta = coarse, tb
@@ -783,9 +811,12 @@ class MooringSystem:
         self._loads = (state[0], f_end, tension.copy())
         return np.sqrt((f_end[1::2] ** 2).sum(axis=1))
 
-    def _check_accuracy(self, start, path: Hermite, t0: float, t: float, n: int, coarse,
-                        T_coarse, acc: np.ndarray):
+    def _check_accuracy(self, run, t: float, n: int, coarse, T_coarse):
         """Step doubling on this tick: the coarse result against the same tick at half the step.
+
+        ``run(k)`` runs the tick (or window, ending at ``t``) again from its start in ``k``
+        steps and returns its result and fairlead tensions; ``coarse`` and ``T_coarse`` are
+        those of ``n`` steps. Returns the result kept and its tensions.
 
         The difference of the fairlead tensions, times 2^p / (2^p - 1) for a scheme of order p,
         estimates the coarse result's error (Richardson); relative to each line's tension (at
@@ -801,15 +832,14 @@ class MooringSystem:
         p = self.integrator.order
         gain = 2.0 ** p / (2.0 ** p - 1.0)
         while True:
-            fine = self._advance(start, path, t0, t, 2 * n, self._fresh(start))
-            T_fine = self._fairlead_tension(fine, acc)
+            fine, T_fine = run(2 * n)
             scale = np.maximum(self._t_scale, T_fine)
             err = float(np.max(np.abs(T_coarse - T_fine) / scale)) * gain
             if self.fixed_dt:
                 self.error_estimate = err
                 if err > self.tolerance:
                     self.accuracy_exceeded += 1
-                return coarse
+                return coarse, T_coarse
             if err > self.tolerance and self.level < self.MAX_LEVEL:
                 self.level += 1
                 coarse, T_coarse, n = fine, T_fine, 2 * n
@@ -819,7 +849,7 @@ class MooringSystem:
                 self.accuracy_exceeded += 1
             elif self.level > 0 and err * 2.0 ** p < 0.5 * self.tolerance:
                 self.level -= 1
-            return fine
+            return fine, T_fine
 
     def _history(self, integrator: integrators.Integrator) -> integrators.Integrator:
         """An integrator as it is at the start of a window (its history), kept for a re-run."""
