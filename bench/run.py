@@ -25,12 +25,14 @@ import sys
 import time
 from pathlib import Path
 
+import numba
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from mooring_ros.core import config  # noqa: E402
+from mooring_ros.core import system as system_mod  # noqa: E402
 from mooring_ros.core.system import MooringSystem  # noqa: E402
 from mooring_ros.io.moordyn_export import run_moordyn  # noqa: E402
 from mooring_ros.io.motion import Harmonic, HarmonicMotion  # noqa: E402
@@ -129,7 +131,8 @@ def bench_case(name: str, quick: bool):
         fr = (0.9, 0.45) if not quick and integ in ("central_difference", "rk4") else (0.9,)
         rows += sweep(f"mooring_ros {integ}", lambda dt, i=integ: ours(cfg, motion, times, i, dt),
                       [f * limit[integ] for f in fr], ref_ours, times, settle)
-    md_steps = ([2e-4, 1e-4, 5e-5] if name == "ecn" else [4e-3, 2e-3, 1e-3, 5e-4])
+    # MoorDyn from its largest stable step down (OC4: 7 ms fails in RK4 and RK2)
+    md_steps = ([2e-4, 1e-4, 5e-5] if name == "ecn" else [6e-3, 5e-3, 4e-3, 2e-3, 1e-3, 5e-4])
     for scheme in ("RK2", "RK4"):
         rows += sweep(f"MoorDyn {scheme}",
                       lambda dt, s=scheme: (lambda r: (r[0], r[2]))(
@@ -156,19 +159,26 @@ def scaling(quick: bool):
     cases = [(f"OC4, {s} per line", cfg0.with_segments(s)) for s in segs]
     cases.append(("farm: 50 x OC4, 100 per line", farm()))
     for label, cfg in cases:
-        system, dt, per_step, memory = _cost(cfg, motion, 1.0 if quick else 3.0, ticks_of=10)
+        system, dt, per_step, memory = _cost(cfg, motion, 1.0 if quick else 3.0, ticks_of=10,
+                                             parallel=False)
         n = system.lines.n_nodes
-        out.append((label, n, dt, per_step * 1e6, per_step * 1e6 / n, memory / n))
+        _, _, par_step, _ = _cost(cfg, motion, 1.0 if quick else 3.0, ticks_of=10,
+                                  parallel=True)
+        out.append((label, n, dt, per_step * 1e6, per_step * 1e6 / n, memory / n,
+                    par_step * 1e6, system.parallel_default))
         print(f"  {label}: {n} nodes, {per_step * 1e6 / n:.3f} us per node-step, "
-              f"{memory / n:.0f} B per node", file=sys.stderr)
+              f"{memory / n:.0f} B per node; lines in parallel x{per_step / par_step:.2f}",
+              file=sys.stderr)
     return out
 
 
-def _cost(cfg, motion, seconds: float, integrator: str | None = None, ticks_of: int = 0):
+def _cost(cfg, motion, seconds: float, integrator: str | None = None, ticks_of: int = 0,
+          parallel: bool | None = None):
     """Wall time per integrator step and traced memory (tracemalloc: numpy's arrays) of a
     system at a fixed step, 0.8 of the scheme's stable limit, without the step control; with
     ``ticks_of`` the output step is that many integrator steps (the per-tick Python spread over
-    them), else the 0.01 s coupling step."""
+    them), else the 0.01 s coupling step. ``parallel`` sets MooringSystem.parallel (the lines'
+    forces in parallel threads); None keeps its default."""
     import tracemalloc
     if integrator:
         cfg = cfg.with_solver(integrator=integrator)
@@ -176,6 +186,9 @@ def _cost(cfg, motion, seconds: float, integrator: str | None = None, ticks_of: 
     dt = 0.8 * probe.dt_limit
     tracemalloc.start()
     system = MooringSystem(cfg.with_solver(dt=dt, tolerance=0.0))
+    system.parallel_default = system.parallel
+    if parallel is not None:
+        system.parallel = parallel
     tick = ticks_of * dt if ticks_of else COUPLING
     system.step(0.0, *motion(0.0))
     system.step(tick, *motion(tick))            # (compiles the scheme's kernel if need be)
@@ -286,11 +299,15 @@ def main() -> int:
            "Fixed step at 0.8 of the stable limit, 10 steps per output step (so that the "
            "per-output Python does not hide the kernel). Memory: the peak of what the system "
            "allocates (tracemalloc: numpy's arrays), set-up and first step included, per node. "
-           "Single-threaded kernel (no prange).", "",
-           "| system | nodes | dt (s) | us per step | us per step per node | bytes per node |",
-           "|---|---|---|---|---|---|"]
-    for label, n, dt, us, usn, mem in scale:
-        md.append(f"| {label} | {n} | {dt:.3g} | {us:.1f} | {usn:.4f} | {mem:.0f} |")
+           f"One thread, and the lines' forces in {numba.get_num_threads()} threads (numba prange "
+           "over lines, MooringSystem.parallel; on by default from "
+           f"{system_mod.PARALLEL_NODES} nodes on more than one line: the last column).", "",
+           "| system | nodes | dt (s) | us per step | us per step per node | bytes per node "
+           "| us per step, lines in parallel | speed-up | parallel by default |",
+           "|---|---|---|---|---|---|---|---|---|"]
+    for label, n, dt, us, usn, mem, par, default in scale:
+        md.append(f"| {label} | {n} | {dt:.3g} | {us:.1f} | {usn:.4f} | {mem:.0f} | {par:.1f} "
+                  f"| {us / par:.2f} | {'yes' if default else 'no'} |")
     md += ["", "## mooring_node latency", "",
            "Measured by `bench/latency.py` (the node against the echo baseline in the same run, "
            "and what each latency option changes): see `latency.md`."]

@@ -75,3 +75,36 @@ def test_one_call_tick_equals_the_python_central_difference(name, dt, tolerance,
     scale = np.maximum(np.abs(ref).max(axis=0), 1e-9)
     assert np.max(np.abs(fast - ref) / scale) < 1e-9
     assert np.allclose(sf.r, sr.r, rtol=0, atol=1e-9 * np.max(np.abs(sr.r)))
+
+
+@pytest.mark.parametrize("name", ["oc4_semisubmersible", "chain_polyester_clump"])
+def test_parallel_lines_equal_one_thread(name):
+    """Issue 12.5: the force kernel with the lines in parallel threads (kernel._accel_lines,
+    numba prange over lines; solver.threads 2, or 0 = auto from PARALLEL_NODES nodes) gives the
+    one-thread kernel's results: each line's arithmetic is the same, node by node.
+    Checked on a platform mooring and on a network whose free points join the lines."""
+    import numba
+    cfg = config.load(CONFIG_DIR / f"{name}.yaml").with_solver(integrator="central_difference",
+                                                               dt=0.0)
+    runs = []
+    for threads in (2, 1):
+        system = MooringSystem(cfg.with_solver(threads=threads))
+        assert system.parallel == (threads == 2 and numba.config.NUMBA_NUM_THREADS > 1)
+        T = []
+        for k in range(120):
+            t = 0.02 * k
+            x = 2.0 * (1 - math.cos(2 * math.pi * t / 5.0))
+            o = system.step(t, Pose.from_euler(x, 0, 0, 0, 0, 0), Twist())
+            T.append(np.concatenate([o.fairlead_tension, o.anchor_tension, o.force]))
+        runs.append((np.array(T), system))
+    (par, sp), (one, so) = runs
+    assert numba.get_num_threads() >= 1 and sp.one_call_ticks == 0
+    assert sp.steps == so.steps
+    assert np.max(np.abs(par - one) / np.maximum(np.abs(one).max(axis=0), 1e-9)) < 1e-12
+
+
+@pytest.mark.parametrize("value", [-1, 1.5, True, "two"])
+def test_solver_threads_must_be_a_count(value):
+    with pytest.raises(config.ConfigError, match=r"solver\.threads: expected an integer >= 0, "
+                                                 f"got {value!r}"):
+        config.load(CONFIG_DIR / "oc4_semisubmersible.yaml").with_solver(threads=value)

@@ -42,8 +42,8 @@ def _system(case: Case):
         cfg = cfgmod.load(case.config)
         changes = {k: v for k, v in (("mode", case.mode), ("dt", case.dt),
                                      ("integrator", case.integrator)) if v is not None}
-        if changes:
-            cfg = cfg.with_solver(**changes)
+        # one thread per case: a study runs its cases side by side, one per core
+        cfg = cfg.with_solver(threads=1, **changes)
         if len(_SYSTEMS) >= _MAX_SYSTEMS:
             _SYSTEMS.pop(next(iter(_SYSTEMS)))
         system = MooringSystem(cfg)

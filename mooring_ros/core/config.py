@@ -194,6 +194,7 @@ class Solver:
     dt: float = 0.0                 # internal time step, s; 0: chosen by tolerance
     tolerance: float = 1e-3         # relative accuracy of the fairlead tensions (0: off)
     static_friction: bool = True    # statics: seabed friction on the laid part (FAST catenary CB)
+    threads: int = 0                # lines' forces: 0 auto, 1 one thread, N lines in parallel
 
 
 @dataclass(frozen=True)
@@ -306,6 +307,7 @@ def _check_solver(s: Solver, path: str) -> None:
             f"{path}.integrator: must be one of {', '.join(INTEGRATORS)}, got {s.integrator!r}")
     _num(s.dt, f"{path}.dt", nonneg=True)
     tol = _num(s.tolerance, f"{path}.tolerance", nonneg=True)
+    _int(s.threads, f"{path}.threads", 0)
     if tol >= 0.5:
         raise ConfigError(f"{path}.tolerance: a relative accuracy below 0.5 (e.g. 1e-3), got "
                           f"{tol!r}")
@@ -575,11 +577,13 @@ def from_dict(data: dict, source: str = "<dict>", base_dir: Path | None = None
         raise ConfigError(f"outputs: expected a list of MoorDyn channel names, got {outputs!r}")
 
     sv = _take(top["solver"], "solver", {"mode": "dynamic", "integrator": "rk4", "dt": 0.0,
-                                         "tolerance": 1e-3, "static_friction": True})
+                                         "tolerance": 1e-3, "static_friction": True,
+                                         "threads": 0})
     solver = Solver(mode=sv["mode"], integrator=sv["integrator"],
                     dt=_num(sv["dt"], "solver.dt", nonneg=True),
                     tolerance=_num(sv["tolerance"], "solver.tolerance", nonneg=True),
-                    static_friction=_bool(sv["static_friction"], "solver.static_friction"))
+                    static_friction=_bool(sv["static_friction"], "solver.static_friction"),
+                    threads=_int(sv["threads"], "solver.threads", 0))
     _check_solver(solver, "solver")
     _check_spans(lines, points, bodies)
     return MooringConfig(name=str(top["name"]), description=str(top["description"]),

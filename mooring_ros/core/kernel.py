@@ -11,57 +11,18 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 EVERY_NODE = np.zeros(0, dtype=np.int64)     # ``sel`` of the kernel: no selection, every node
 
 
-@njit(cache=True, fastmath=False)
-def nodal_forces(r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, buoy, dsub, Uf, Af,
-                 eta_f, rhoV, Lf, z_contact, K, D, free, friction, Kf, Cft, Cfn, p0, g_ptr,
-                 g_nodes, g_load, F, am, q, T, f_bed, th, fmax_t, fmax_n, on, Fg, ct_n, cn_n, sel):
-    """Forces on every node (F), added-mass coefficient (am), tangent (q), segment force (T).
-
-    With ``sel`` not empty only the nodes ``sel`` get their own loads (the others keep only
-    their segments' forces): the line ends and free points, for the end loads of an output.
-
-    Also fills the seabed force (f_bed) and, with friction, the horizontal tangent (th) and the
-    saturation forces of the stick springs (fmax_t, fmax_n, on) for the step's commit.
-
-    The fluid at node n (set by the system from its :class:`~mooring_ros.core.waves.Sea`):
-    velocity ``Uf[n]`` (current + waves), local acceleration ``Af[n]`` and the free-surface
-    elevation ``eta_f[n]`` above the node (in still water: the current, zero and zero).
-
-    ``weight_z`` is the weight in air (N, negative) and ``buoy`` = rho_w g V the buoyancy of a
-    node when submerged. The node's wet fraction w fades linearly from 1 to 0 over the node's
-    size ``dsub`` about the instantaneous free surface eta_f (the still water level z = 0 in
-    still water), so nodes above the water carry their weight in air; the buoyancy, the drag,
-    the fluid inertia and the added mass are all scaled by w (a dry node has none of them, as
-    MoorDyn's submerged fraction). Free points (groups of line-end nodes
-    ``g_nodes[g_ptr[g]:g_ptr[g + 1]]`` that move together) have their own loads in ``Fg``
-    (kept apart from the line-end nodes so that each line's end force is its own): weight in
-    air ``g_load[g, 0]``, buoyancy ``g_load[g, 1]`` fading over the point's size
-    ``g_load[g, 2]`` about the free surface, an isotropic drag ``g_load[g, 3] |u| u`` on the
-    relative fluid velocity u = Uf - v of the group's first node, and the fluid inertia
-    ``g_load[g, 4] Af`` (rho V (1 + Ca): Froude-Krylov plus added mass) on that node's fluid
-    acceleration, both times the point's wet fraction. Seabed stiffness, damping and stick
-    stiffness are per node (``K``, ``D``, ``Kf``: per unit length). ``ct_n`` and ``cn_n`` are
-    scratch arrays (N,): the drag coefficients lumped to the nodes.
-
-    Morison drag (eqs. 4.9-4.10) acts at the nodes, on each node's own relative velocity and
-    its tangent q, over half of each adjacent stretched segment. Evaluated at the segment
-    midpoints instead (on the mean velocity of the two nodes), it would leave the node-to-node
-    zigzag mode (neighbours moving in opposite directions) without any drag; in a slack chain
-    nothing else restrains that mode, and at the default step it kept the ECN chain snapping.
-
-    A wet node gets the drag on its relative velocity Uf - v (eqs. 4.9-4.10 with the fluid
-    velocity) and the fluid inertia rho V Af + a_n (Af - (Af.q) q): Froude-Krylov on the node's
-    displaced volume V (``rhoV[n]`` = rho_w V) plus the normal added mass a_n of eq. 4.11 on
-    the normal fluid acceleration (as MoorDyn with a zero tangential added-mass coefficient).
-    """
-    N = r.shape[0]
-    S = a_idx.shape[0]
-    for n in range(N):
+@njit(cache=True)
+def _line_forces(n0, n1, k0, k1, sel, r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, buoy,
+                 dsub, Uf, Af, eta_f, rhoV, Lf, z_contact, K, D, free, friction, Kf, Cft, Cfn, p0,
+                 F, am, q, T, f_bed, th, fmax_t, fmax_n, on, ct_n, cn_n):
+    """:func:`nodal_forces` on the nodes n0..n1-1 and the segments k0..k1-1 (whole lines: their
+    segments join only their nodes), free points aside."""
+    for n in range(n0, n1):
         F[n, 0] = 0.0
         F[n, 1] = 0.0
         F[n, 2] = 0.0
@@ -71,7 +32,7 @@ def nodal_forces(r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, buoy, dsu
         q[n, 2] = 0.0
         ct_n[n] = 0.0
         cn_n[n] = 0.0
-    for k in range(S):
+    for k in range(k0, k1):
         i = a_idx[k]
         j = i + 1
         dx = r[j, 0] - r[i, 0]
@@ -109,9 +70,9 @@ def nodal_forces(r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, buoy, dsu
         q[j, 2] += tz
         am[i] += c4
         am[j] += c4
-    M = N if sel.shape[0] == 0 else sel.shape[0]
+    M = n1 - n0 if sel.shape[0] == 0 else sel.shape[0]
     for m in range(M):
-        n = m if sel.shape[0] == 0 else sel[m]
+        n = n0 + m if sel.shape[0] == 0 else sel[m]
         qx, qy, qz = q[n, 0], q[n, 1], q[n, 2]
         qn = math.sqrt(qx * qx + qy * qy + qz * qz)
         if qn > 0.0:
@@ -182,6 +143,11 @@ def nodal_forces(r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, buoy, dsu
         F[n, 0] = fx
         F[n, 1] = fy
         F[n, 2] = fz
+
+
+@njit(cache=True)
+def _point_loads(r, v, Uf, Af, eta_f, g_ptr, g_nodes, g_load, Fg):
+    """The free points' own loads (:func:`nodal_forces`)."""
     for g in range(g_ptr.shape[0] - 1):
         Fg[g, 0] = 0.0
         Fg[g, 1] = 0.0
@@ -203,18 +169,61 @@ def nodal_forces(r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, buoy, dsu
         Fg[g, 2] += c * uz + fi * Af[n, 2]
 
 
-@njit(cache=True)
-def solve_mass(F, am, q, mass, free, grp, g_ptr, g_nodes, g_mass, Fg, acc, sel):
-    """acc = M_i^-1 F_i for the blocks m I + a (I - q q^T); zero on prescribed nodes (with
-    ``sel`` not empty: on the nodes ``sel`` and the free points only).
+@njit(cache=True, fastmath=False)
+def nodal_forces(r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, buoy, dsub, Uf, Af,
+                 eta_f, rhoV, Lf, z_contact, K, D, free, friction, Kf, Cft, Cfn, p0, g_ptr,
+                 g_nodes, g_load, F, am, q, T, f_bed, th, fmax_t, fmax_n, on, Fg, ct_n, cn_n, sel):
+    """Forces on every node (F), added-mass coefficient (am), tangent (q), segment force (T).
 
-    The nodes of a free point (``grp[n] >= 0``) share one acceleration: the sum of their forces
-    through the sum of their mass blocks plus the point's own isotropic mass ``g_mass`` (its
-    mass and added mass Ca rho V) under the point's own loads ``Fg`` too, a 3x3 solve per point.
+    With ``sel`` not empty only the nodes ``sel`` get their own loads (the others keep only
+    their segments' forces): the line ends and free points, for the end loads of an output.
+
+    Also fills the seabed force (f_bed) and, with friction, the horizontal tangent (th) and the
+    saturation forces of the stick springs (fmax_t, fmax_n, on) for the step's commit.
+
+    The fluid at node n (set by the system from its :class:`~mooring_ros.core.waves.Sea`):
+    velocity ``Uf[n]`` (current + waves), local acceleration ``Af[n]`` and the free-surface
+    elevation ``eta_f[n]`` above the node (in still water: the current, zero and zero).
+
+    ``weight_z`` is the weight in air (N, negative) and ``buoy`` = rho_w g V the buoyancy of a
+    node when submerged. The node's wet fraction w fades linearly from 1 to 0 over the node's
+    size ``dsub`` about the instantaneous free surface eta_f (the still water level z = 0 in
+    still water), so nodes above the water carry their weight in air; the buoyancy, the drag,
+    the fluid inertia and the added mass are all scaled by w (a dry node has none of them, as
+    MoorDyn's submerged fraction). Free points (groups of line-end nodes
+    ``g_nodes[g_ptr[g]:g_ptr[g + 1]]`` that move together) have their own loads in ``Fg``
+    (kept apart from the line-end nodes so that each line's end force is its own): weight in
+    air ``g_load[g, 0]``, buoyancy ``g_load[g, 1]`` fading over the point's size
+    ``g_load[g, 2]`` about the free surface, an isotropic drag ``g_load[g, 3] |u| u`` on the
+    relative fluid velocity u = Uf - v of the group's first node, and the fluid inertia
+    ``g_load[g, 4] Af`` (rho V (1 + Ca): Froude-Krylov plus added mass) on that node's fluid
+    acceleration, both times the point's wet fraction. Seabed stiffness, damping and stick
+    stiffness are per node (``K``, ``D``, ``Kf``: per unit length). ``ct_n`` and ``cn_n`` are
+    scratch arrays (N,): the drag coefficients lumped to the nodes.
+
+    Morison drag (eqs. 4.9-4.10) acts at the nodes, on each node's own relative velocity and
+    its tangent q, over half of each adjacent stretched segment. Evaluated at the segment
+    midpoints instead (on the mean velocity of the two nodes), it would leave the node-to-node
+    zigzag mode (neighbours moving in opposite directions) without any drag; in a slack chain
+    nothing else restrains that mode, and at the default step it kept the ECN chain snapping.
+
+    A wet node gets the drag on its relative velocity Uf - v (eqs. 4.9-4.10 with the fluid
+    velocity) and the fluid inertia rho V Af + a_n (Af - (Af.q) q): Froude-Krylov on the node's
+    displaced volume V (``rhoV[n]`` = rho_w V) plus the normal added mass a_n of eq. 4.11 on
+    the normal fluid acceleration (as MoorDyn with a zero tangential added-mass coefficient).
     """
-    M = F.shape[0] if sel.shape[0] == 0 else sel.shape[0]
-    for m in range(M):
-        n = m if sel.shape[0] == 0 else sel[m]
+    _line_forces(0, r.shape[0], 0, a_idx.shape[0], sel, r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp,
+                 weight_z, buoy, dsub, Uf, Af, eta_f, rhoV, Lf, z_contact, K, D, free, friction,
+                 Kf, Cft, Cfn, p0, F, am, q, T, f_bed, th, fmax_t, fmax_n, on, ct_n, cn_n)
+    _point_loads(r, v, Uf, Af, eta_f, g_ptr, g_nodes, g_load, Fg)
+
+
+@njit(cache=True)
+def _solve_nodes(n0, n1, sel, F, am, q, mass, free, grp, acc):
+    """:func:`solve_mass` on the nodes n0..n1-1 (or ``sel``) that are not in a free point."""
+    count = n1 - n0 if sel.shape[0] == 0 else sel.shape[0]
+    for m in range(count):
+        n = n0 + m if sel.shape[0] == 0 else sel[m]
         if not free[n] or grp[n] >= 0:
             acc[n, 0] = 0.0
             acc[n, 1] = 0.0
@@ -226,6 +235,11 @@ def solve_mass(F, am, q, mass, free, grp, g_ptr, g_nodes, g_mass, Fg, acc, sel):
         for c in range(3):
             along = q[n, c] * qf
             acc[n, c] = (F[n, c] - along) * inv_t + along * inv_a
+
+
+@njit(cache=True)
+def _solve_points(F, am, q, mass, g_ptr, g_nodes, g_mass, Fg, acc):
+    """:func:`solve_mass` of the free points: one 3x3 solve per point."""
     M = np.empty((3, 3))
     f = np.empty(3)
     for g in range(g_ptr.shape[0] - 1):
@@ -247,6 +261,19 @@ def solve_mass(F, am, q, mass, free, grp, g_ptr, g_nodes, g_mass, Fg, acc, sel):
             n = g_nodes[k]
             for i in range(3):
                 acc[n, i] = a[i]
+
+
+@njit(cache=True)
+def solve_mass(F, am, q, mass, free, grp, g_ptr, g_nodes, g_mass, Fg, acc, sel):
+    """acc = M_i^-1 F_i for the blocks m I + a (I - q q^T); zero on prescribed nodes (with
+    ``sel`` not empty: on the nodes ``sel`` and the free points only).
+
+    The nodes of a free point (``grp[n] >= 0``) share one acceleration: the sum of their forces
+    through the sum of their mass blocks plus the point's own isotropic mass ``g_mass`` (its
+    mass and added mass Ca rho V) under the point's own loads ``Fg`` too, a 3x3 solve per point.
+    """
+    _solve_nodes(0, F.shape[0], sel, F, am, q, mass, free, grp, acc)
+    _solve_points(F, am, q, mass, g_ptr, g_nodes, g_mass, Fg, acc)
 
 
 @njit(cache=True)
@@ -326,15 +353,47 @@ def _accel_sel(r, v, P, G, acc, sel):
     solve_mass(F, am, q, mass, free, grp, g_ptr, g_nodes, g_mass, Fg, acc, sel)
 
 
+@njit(cache=True, parallel=True)
+def _accel_lines(r, v, P, G, acc, node_ptr, seg_ptr):
+    """:func:`_accel` with the lines in parallel threads (numba prange over lines: a line's
+    segments join only its own nodes, so the lines' force passes are independent); the free
+    points after them. The same arithmetic as :func:`_accel`, node by node."""
+    (a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, Uf, Lf, z_contact, K, D, free, friction,
+     Kf, Cft, Cfn, p0, F, am, q, T, f_bed, th, fmax_t, fmax_n, on, mass, ct_n, cn_n) = P
+    (buoy, dsub, grp, g_ptr, g_nodes, g_load, g_mass, Fg, Af, eta_f, rhoV) = G
+    for j in prange(node_ptr.shape[0] - 1):
+        n0, n1 = node_ptr[j], node_ptr[j + 1]
+        _line_forces(n0, n1, seg_ptr[j], seg_ptr[j + 1], EVERY_NODE, r, v, a_idx, l0, EA, cEA,
+                     C2, C3, C4, comp, weight_z, buoy, dsub, Uf, Af, eta_f, rhoV, Lf, z_contact,
+                     K, D, free, friction, Kf, Cft, Cfn, p0, F, am, q, T, f_bed, th, fmax_t,
+                     fmax_n, on, ct_n, cn_n)
+    _point_loads(r, v, Uf, Af, eta_f, g_ptr, g_nodes, g_load, Fg)
+    for j in prange(node_ptr.shape[0] - 1):
+        _solve_nodes(node_ptr[j], node_ptr[j + 1], EVERY_NODE, F, am, q, mass, free, grp, acc)
+    _solve_points(F, am, q, mass, g_ptr, g_nodes, g_mass, Fg, acc)
+
+
+@njit(cache=True)
+def _accel_any(r, v, P, G, acc, lines):
+    """:func:`_accel` (``lines`` None), or with ``lines`` = (node_ptr, seg_ptr)
+    :func:`_accel_lines` (the lines in parallel). A None ``lines`` prunes the parallel branch
+    at compile time: a one-thread system never compiles or loads the parallel kernel."""
+    if lines is None:
+        _accel(r, v, P, G, acc)
+    else:
+        _accel_lines(r, v, P, G, acc, lines[0], lines[1])
+
+
 @njit(cache=True)
 def advance_central_difference(n, h, t, r, v, a, have_a, c0, c1, c2, c3, t0, H, fair, anch,
-                               anchor_pos, P, G, fluid, coef, kt0, kH):
+                               anchor_pos, P, G, fluid, coef, kt0, kH, lines):
     """n steps of integrators.CentralDifference with the fairleads on the Hermite path.
 
     Same arithmetic as the Python scheme driven by MooringSystem.step; returns the last
     acceleration (the scheme's history). With ``fluid`` the fluid kinematics at the nodes are
     interpolated in time (:func:`fluid_at`, window ``coef`` over [kt0, kt0 + kH]) before every
-    force evaluation.
+    force evaluation. With ``lines`` (node_ptr, seg_ptr), not None, the forces are evaluated
+    with the lines in parallel threads (:func:`_accel_lines`).
     """
     Uf, Af, eta_f = P[9], G[8], G[9]
     friction = P[15]
@@ -346,7 +405,7 @@ def advance_central_difference(n, h, t, r, v, a, have_a, c0, c1, c2, c3, t0, H, 
         _boundary(r, v, t, c0, c1, c2, c3, t0, H, fair, anch, anchor_pos)
         if fluid:
             fluid_at(t, coef, kt0, kH, Uf, Af, eta_f)
-        _accel(r, v, P, G, a)
+        _accel_any(r, v, P, G, a, lines)
     for _ in range(n):
         for i in range(r.shape[0]):
             for c in range(3):
@@ -357,7 +416,7 @@ def advance_central_difference(n, h, t, r, v, a, have_a, c0, c1, c2, c3, t0, H, 
         _boundary(r1, vp, t, c0, c1, c2, c3, t0, H, fair, anch, anchor_pos)
         if fluid:
             fluid_at(t, coef, kt0, kH, Uf, Af, eta_f)
-        _accel(r1, vp, P, G, a)
+        _accel_any(r1, vp, P, G, a, lines)
         for i in range(r.shape[0]):
             for c in range(3):
                 r[i, c] = r1[i, c]
@@ -723,7 +782,7 @@ def tick_central_difference(n, h, t0, H, r, v, a, have_a, pos, quat, lin, ang, l
                             end_row, released, acc, f_end, end_body, rest, w_first, wrench,
                             f_fair, f_anchor, fair_t, anch_t, first, first_seg, last_seg,
                             released2, on_seabed, tolerance, anch_lt, fair_lt, angle, vertical,
-                            uplift):
+                            uplift, lines):
     """One output step of a single body in still water in one call, as MooringSystem.step's
     general path does it in pieces: the body's points at the new pose (:func:`rigid_points`:
     ``fl1``, ``flv1``, ``arm``), their cubic Hermite path from the previous ones (``C``: its
@@ -743,7 +802,7 @@ def tick_central_difference(n, h, t0, H, r, v, a, have_a, pos, quat, lin, ang, l
             c3[j, c] = 2 * (p0 - p1) + H * (v0 + v1)
             acc_moving[j, c] = (2 * c2[j, c] + 6 * c3[j, c]) / (H * H)
     advance_central_difference(n, h, t0, r, v, a, have_a, c0, c1, c2, c3, t0, H, fair, anch,
-                               anchor_pos, P, G, False, _NO_COEF, 0.0, 1.0)
+                               anchor_pos, P, G, False, _NO_COEF, 0.0, 1.0, lines)
     total = 0.0
     for i in range(r.shape[0]):
         for c in range(3):

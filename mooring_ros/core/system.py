@@ -17,6 +17,7 @@ import copy
 import math
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 
 from . import catenary, integrators, kernel
@@ -30,6 +31,8 @@ from .waves import NodeKinematics
 
 ANCHOR_UPLIFT_TOLERANCE = math.radians(0.5)   # anchor uplift flag: end-A force above this
 _NO_KIN = np.zeros((4, 0, 7))                  # the compiled step's window without kinematics
+#: systems of at least this many nodes evaluate their lines in parallel (MooringSystem.parallel)
+PARALLEL_NODES = 2000
 #: schemes whose substep loop runs in the compiled kernel (central difference has its own branch)
 _COMPILED = {integrators.RK4: kernel.advance_rk4,
              integrators.RungeKuttaNystrom: kernel.advance_rkn,
@@ -176,6 +179,24 @@ class MooringSystem:
         self.kin = None
         self._fluid_varies = self.sea.has_waves or len(self.sea.current.z) > 1
         self._map_nodes()
+        L = self.lines
+        self._ptr = (np.append(L.first, L.n_nodes).astype(np.int64),
+                     np.append(L.first_seg, len(L.l0)).astype(np.int64))
+        #: central difference evaluates the lines' forces in parallel threads (numba prange):
+        #: solver.threads N > 1, or 0 (auto) from PARALLEL_NODES nodes on more than one line
+        #: where there is more than one core (bench/run.py's scaling table)
+        threads = cfg.solver.threads
+        self.threads = (threads if threads else numba.get_num_threads()
+                        if L.n_nodes >= PARALLEL_NODES else 1)
+        self.parallel = L.n_lines > 1 and min(self.threads, numba.config.NUMBA_NUM_THREADS) > 1
+
+    def _lines_ptr(self) -> tuple[np.ndarray, np.ndarray]:
+        """The lines' node and segment ranges for the parallel force kernel
+        (kernel._accel_lines), or None (one thread) when :attr:`parallel` is off."""
+        if not self.parallel:
+            return None
+        numba.set_num_threads(min(self.threads, numba.config.NUMBA_NUM_THREADS))
+        return self._ptr
 
     @property
     def dt(self) -> float:
@@ -511,8 +532,8 @@ class MooringSystem:
         t = float(t)
         if not math.isfinite(t) or t <= self.t:
             raise ValueError(f"t: {t!r} does not advance past the previous time {self.t!r}")
-        if self._one_call is not None and self.compiled and bodies is None \
-                and coupled is None and self.kin is None:
+        if self._one_call is not None and self.compiled and not self.parallel \
+                and bodies is None and coupled is None and self.kin is None:
             out = self._tick(t, pose, twist, substeps)
             if out is not None:
                 return out
@@ -631,7 +652,7 @@ class MooringSystem:
                 L.end_nodes, self._end_row, released, L._acc, f_end, self._end_body, self._rest,
                 self._w_first, wrench, f_fair, f_anchor, fair_t, anch_t, L.first, L.first_seg,
                 self._last_seg, self.released, self.anchor_on_seabed, ANCHOR_UPLIFT_TOLERANCE,
-                anch_lt, fair_lt, angle, vertical, uplift):
+                anch_lt, fair_lt, angle, vertical, uplift, None):
             return None
         return (k, r, v, a, L.seabed.p0.copy(), fl, vel, arm, acc, wrench, f_fair, f_anchor,
                 fair_t, anch_t, anch_lt, fair_lt, angle, vertical, uplift, P[23].copy())
@@ -733,7 +754,7 @@ class MooringSystem:
                     m, hp, tk, r, v, a, have, path.c0, path.c1, path.c2, path.c3, path.t0,
                     path.h, fair, anch, anchor_pos, P, G, kin is not None,
                     kin.coef if kin is not None else _NO_KIN, kin.t0 if kin else 0.0,
-                    max(kin.t1 - kin.t0, 1e-300) if kin else 1.0)
+                    max(kin.t1 - kin.t0, 1e-300) if kin else 1.0, self._lines_ptr())
                 have = True
             elif compiled is kernel.advance_abm:
                 hv, ha, count_h = integrator.arrays(r.shape[0], hp)
