@@ -13,8 +13,6 @@ import math
 import numpy as np
 from numba import njit, prange
 
-EVERY_NODE = np.zeros(0, dtype=np.int64)     # ``sel`` of the kernel: no selection, every node
-
 
 @njit(cache=True)
 def _line_forces(n0, n1, k0, k1, sel, r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, buoy,
@@ -70,9 +68,8 @@ def _line_forces(n0, n1, k0, k1, sel, r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp
         q[j, 2] += tz
         am[i] += c4
         am[j] += c4
-    M = n1 - n0 if sel.shape[0] == 0 else sel.shape[0]
-    for m in range(M):
-        n = n0 + m if sel.shape[0] == 0 else sel[m]
+    for m in range(sel.shape[0]):
+        n = sel[m]
         qx, qy, qz = q[n, 0], q[n, 1], q[n, 2]
         qn = math.sqrt(qx * qx + qy * qy + qz * qz)
         if qn > 0.0:
@@ -175,8 +172,9 @@ def nodal_forces(r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, buoy, dsu
                  g_nodes, g_load, F, am, q, T, f_bed, th, fmax_t, fmax_n, on, Fg, ct_n, cn_n, sel):
     """Forces on every node (F), added-mass coefficient (am), tangent (q), segment force (T).
 
-    With ``sel`` not empty only the nodes ``sel`` get their own loads (the others keep only
-    their segments' forces): the line ends and free points, for the end loads of an output.
+    Only the nodes ``sel`` get their own loads (the others keep only their segments' forces):
+    every node (LineSet's ``_every``), or the line ends and free points for the end loads of an
+    output.
 
     Also fills the seabed force (f_bed) and, with friction, the horizontal tangent (th) and the
     saturation forces of the stick springs (fmax_t, fmax_n, on) for the step's commit.
@@ -221,9 +219,8 @@ def nodal_forces(r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, buoy, dsu
 @njit(cache=True)
 def _solve_nodes(n0, n1, sel, F, am, q, mass, free, grp, acc):
     """:func:`solve_mass` on the nodes n0..n1-1 (or ``sel``) that are not in a free point."""
-    count = n1 - n0 if sel.shape[0] == 0 else sel.shape[0]
-    for m in range(count):
-        n = n0 + m if sel.shape[0] == 0 else sel[m]
+    for m in range(sel.shape[0]):
+        n = sel[m]
         if not free[n] or grp[n] >= 0:
             acc[n, 0] = 0.0
             acc[n, 1] = 0.0
@@ -266,7 +263,7 @@ def _solve_points(F, am, q, mass, g_ptr, g_nodes, g_mass, Fg, acc):
 @njit(cache=True)
 def solve_mass(F, am, q, mass, free, grp, g_ptr, g_nodes, g_mass, Fg, acc, sel):
     """acc = M_i^-1 F_i for the blocks m I + a (I - q q^T); zero on prescribed nodes (with
-    ``sel`` not empty: on the nodes ``sel`` and the free points only).
+    ``sel`` (every node, or some): on those nodes and the free points only).
 
     The nodes of a free point (``grp[n] >= 0``) share one acceleration: the sum of their forces
     through the sum of their mass blocks plus the point's own isotropic mass ``g_mass`` (its
@@ -336,7 +333,7 @@ def fluid_at(tau, coef, t0, H, Uf, Af, eta_f):
 
 @njit(cache=True)
 def _accel(r, v, P, G, acc):
-    _accel_sel(r, v, P, G, acc, EVERY_NODE)
+    _accel_sel(r, v, P, G, acc, P[32])
 
 
 @njit(cache=True)
@@ -344,7 +341,7 @@ def _accel_sel(r, v, P, G, acc, sel):
     """Accelerations of the nodes (:func:`nodal_forces`, :func:`solve_mass`; ``sel`` as
     theirs) from the arrays of line.LineSet.kernel_args (P) and group_args (G)."""
     (a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, Uf, Lf, z_contact, K, D, free, friction,
-     Kf, Cft, Cfn, p0, F, am, q, T, f_bed, th, fmax_t, fmax_n, on, mass, ct_n, cn_n) = P
+     Kf, Cft, Cfn, p0, F, am, q, T, f_bed, th, fmax_t, fmax_n, on, mass, ct_n, cn_n, _) = P
     (buoy, dsub, grp, g_ptr, g_nodes, g_load, g_mass, Fg, Af, eta_f, rhoV) = G
     nodal_forces(r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, buoy, dsub, Uf, Af,
                  eta_f, rhoV, Lf, z_contact, K, D, free, friction, Kf, Cft, Cfn, p0, g_ptr,
@@ -359,17 +356,18 @@ def _accel_lines(r, v, P, G, acc, node_ptr, seg_ptr):
     segments join only its own nodes, so the lines' force passes are independent); the free
     points after them. The same arithmetic as :func:`_accel`, node by node."""
     (a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, Uf, Lf, z_contact, K, D, free, friction,
-     Kf, Cft, Cfn, p0, F, am, q, T, f_bed, th, fmax_t, fmax_n, on, mass, ct_n, cn_n) = P
+     Kf, Cft, Cfn, p0, F, am, q, T, f_bed, th, fmax_t, fmax_n, on, mass, ct_n, cn_n, every) = P
     (buoy, dsub, grp, g_ptr, g_nodes, g_load, g_mass, Fg, Af, eta_f, rhoV) = G
     for j in prange(node_ptr.shape[0] - 1):
         n0, n1 = node_ptr[j], node_ptr[j + 1]
-        _line_forces(n0, n1, seg_ptr[j], seg_ptr[j + 1], EVERY_NODE, r, v, a_idx, l0, EA, cEA,
+        _line_forces(n0, n1, seg_ptr[j], seg_ptr[j + 1], every[n0:n1], r, v, a_idx, l0, EA, cEA,
                      C2, C3, C4, comp, weight_z, buoy, dsub, Uf, Af, eta_f, rhoV, Lf, z_contact,
                      K, D, free, friction, Kf, Cft, Cfn, p0, F, am, q, T, f_bed, th, fmax_t,
                      fmax_n, on, ct_n, cn_n)
     _point_loads(r, v, Uf, Af, eta_f, g_ptr, g_nodes, g_load, Fg)
     for j in prange(node_ptr.shape[0] - 1):
-        _solve_nodes(node_ptr[j], node_ptr[j + 1], EVERY_NODE, F, am, q, mass, free, grp, acc)
+        n0, n1 = node_ptr[j], node_ptr[j + 1]
+        _solve_nodes(n0, n1, every[n0:n1], F, am, q, mass, free, grp, acc)
     _solve_points(F, am, q, mass, g_ptr, g_nodes, g_mass, Fg, acc)
 
 

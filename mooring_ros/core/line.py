@@ -237,6 +237,7 @@ class LineSet:
             self._buf = kernel.empty_like_nodes(self.n_nodes, len(self.l0))
             self._acc = np.zeros((self.n_nodes, 3))
             self._ct, self._cn = np.zeros(self.n_nodes), np.zeros(self.n_nodes)   # drag scratch
+            self._every = np.arange(self.n_nodes, dtype=np.int64)     # kernel's sel: all nodes
         if getattr(self, "_wz", None) is None:
             self._wz = np.ascontiguousarray(self.w_air)
             self._buoy = np.ascontiguousarray(self.buoy)
@@ -251,7 +252,7 @@ class LineSet:
                             sb.z_contact, sb.K, sb.D, self.free,
                             friction and sb.friction, sb.Kf, sb.Cft, sb.Cfn, sb.p0, self.g_ptr,
                             self.g_nodes, self.g_load, F, am, q, T, f_bed, th, fmax_t, fmax_n,
-                            on, self.Fg, self._ct, self._cn, kernel.EVERY_NODE)
+                            on, self.Fg, self._ct, self._cn, self._every)
         return F, am, q, T
 
     def group_args(self) -> tuple:
@@ -276,7 +277,8 @@ class LineSet:
                 self.a, self.l0, self.EA, self.cEA, self.C2, self.C3, self.C4,
                 self.compression, self._wz, self.fluid_U, sb.Lf, sb.z_contact, sb.K, sb.D,
                 self.free, bool(sb.friction), sb.Kf, float(sb.Cft), float(sb.Cfn), sb.p0, F,
-                am, q, T, f_bed, th, fmax_t, fmax_n, on, self.mass, self._ct, self._cn)
+                am, q, T, f_bed, th, fmax_t, fmax_n, on, self.mass, self._ct, self._cn,
+                self._every)
         return P
 
     def fluid_at(self, tau: float, kin) -> None:
@@ -298,7 +300,7 @@ class LineSet:
         F, am, q, _ = self._evaluate(r, v, True)
         acc = np.empty_like(r)
         kernel.solve_mass(F, am, q, self.mass, self.free, self.grp, self.g_ptr, self.g_nodes,
-                          self.g_mass, self.Fg, acc, kernel.EVERY_NODE)
+                          self.g_mass, self.Fg, acc, self._every)
         return acc
 
     def commit(self, r: np.ndarray, v: np.ndarray | None = None) -> None:
