@@ -58,13 +58,15 @@ def test_compiled_scheme_equals_the_python_scheme(scheme, name, amplitude, perio
     ("oc4_semisubmersible", 0.0, 1e-3, 2.0, 10.0, 0.01),     # default: step control on
     ("oc4_semisubmersible", 0.0025, 0.0, 2.0, 10.0, 0.01),   # a fixed step
     ("ecn_conf1", 2e-4, 0.0, 0.1, 1.58, 0.002),              # seabed friction
+    ("ecn_conf2", 0.0, 1e-3, 0.125, 1.58, 0.01),             # windows, checks, refined steps
     ("oc3_hywind_delta", 0.0, 1e-3, 2.0, 10.0, 0.01),        # a delta bridle network, one body
 ])
 def test_one_call_tick_equals_the_python_central_difference(name, dt, tolerance, amplitude,
                                                             period, dt_out):
-    """Issue 12.3: the tick in one compiled call (body points, Hermite path, central-difference
-    steps, end loads and outputs: kernel.tick_central_difference) against the Python scheme of
-    integrators.CentralDifference driven piece by piece (``compiled = False``)."""
+    """Issue 12.3: the tick in one compiled call per window of the step control (body points,
+    Hermite path, central-difference steps, end loads and outputs:
+    kernel.tick_central_difference) against the Python scheme of integrators.CentralDifference
+    driven piece by piece (``compiled = False``); the snap case refines its step."""
     cfg = config.load(CONFIG_DIR / f"{name}.yaml").with_solver(
         integrator="central_difference", dt=dt, tolerance=tolerance)
     ticks = 300

@@ -775,20 +775,21 @@ def line_ends(T, nodes, first, first_seg, last_seg, released, on_seabed, toleran
 
 
 @njit(cache=True)
-def tick_central_difference(n, h, t0, H, r, v, a, have_a, pos, quat, lin, ang, local, fl0, flv0,
-                            fl1, flv1, arm, C, acc_moving, fair, anch, anchor_pos, P, G, ends,
-                            end_row, released, acc, f_end, end_body, rest, w_first, wrench,
-                            f_fair, f_anchor, fair_t, anch_t, first, first_seg, last_seg,
+def tick_central_difference(n, h, t0, H, ta, s, r, v, a, have_a, pos, quat, lin, ang, local,
+                            fl0, flv0, fl1, flv1, arm, C, acc_moving, fair, anch, anchor_pos, P,
+                            G, ends, end_row, released, acc, f_end, end_body, rest, w_first,
+                            wrench, f_fair, f_anchor, fair_t, anch_t, first, first_seg, last_seg,
                             released2, on_seabed, tolerance, anch_lt, fair_lt, angle, vertical,
                             uplift, lines):
-    """One output step of a single body in still water in one call, as MooringSystem.step's
-    general path does it in pieces: the body's points at the new pose (:func:`rigid_points`:
-    ``fl1``, ``flv1``, ``arm``), their cubic Hermite path from the previous ones (``C``: its
-    coefficients c0..c3, kinematics.Hermite's arithmetic) and its end acceleration
-    (``acc_moving``), ``n`` central-difference steps of ``h`` from (r, v) at ``t0``
-    (:func:`advance_central_difference`, in place, ``a`` its history), then the loads of the end
-    state (:func:`end_loads`, :func:`assemble_ends`, :func:`line_ends`). Returns False when the
-    state became non-finite (the outputs are then meaningless)."""
+    """One output step (or one window of it) of a single body in still water in one call, as
+    MooringSystem.step's general path does it in pieces: the body's points at the new pose
+    (:func:`rigid_points`: ``fl1``, ``flv1``, ``arm``), their cubic Hermite path from the
+    previous ones over [t0, t0 + H] (``C``: its coefficients c0..c3, kinematics.Hermite's
+    arithmetic), ``n`` central-difference steps of ``h`` from (r, v) at ``ta`` to t0 + s H
+    (:func:`advance_central_difference`, in place, ``a`` its history), then the loads of that
+    state (:func:`end_loads`, :func:`assemble_ends`, :func:`line_ends`) with the path's
+    acceleration there (``acc_moving``). Returns False when the state became non-finite (the
+    outputs are then meaningless)."""
     rigid_points(pos, quat, lin, ang, local, fl1, flv1, arm)
     c0, c1, c2, c3 = C[0], C[1], C[2], C[3]
     for j in range(fl1.shape[0]):
@@ -798,8 +799,8 @@ def tick_central_difference(n, h, t0, H, r, v, a, have_a, pos, quat, lin, ang, l
             c1[j, c] = H * v0
             c2[j, c] = 3 * (p1 - p0) - H * (2 * v0 + v1)
             c3[j, c] = 2 * (p0 - p1) + H * (v0 + v1)
-            acc_moving[j, c] = (2 * c2[j, c] + 6 * c3[j, c]) / (H * H)
-    advance_central_difference(n, h, t0, r, v, a, have_a, c0, c1, c2, c3, t0, H, fair, anch,
+            acc_moving[j, c] = (2 * c2[j, c] + 6 * s * c3[j, c]) / (H * H)
+    advance_central_difference(n, h, ta, r, v, a, have_a, c0, c1, c2, c3, t0, H, fair, anch,
                                anchor_pos, P, G, False, _NO_COEF, 0.0, 1.0, lines)
     total = 0.0
     for i in range(r.shape[0]):

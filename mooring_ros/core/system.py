@@ -566,49 +566,61 @@ class MooringSystem:
         return out
 
     def _tick(self, t: float, pose: Pose, twist: Twist | None, substeps: int | None):
-        """The tick in one compiled call (kernel.tick_central_difference): one body carrying
-        every moving node, central difference, no kinematics windows (still water or a uniform
+        """The tick in compiled calls (kernel.tick_central_difference), one per window of the
+        accuracy control (one for the whole tick at a fixed step): one body carrying every
+        moving node, central difference, no kinematics windows (still water or a uniform
         current). The same arithmetic as the general path (the body's points, the Hermite path,
-        the steps, the end loads and the outputs, the accuracy check's runs when it is due),
+        the steps, the end loads and the outputs, the accuracy check's runs when one is due),
         without its Python per piece.
 
-        Returns None, with the system as it was, when the general path has to do this tick: a
-        tick longer than one window of the accuracy control, or a state that became non-finite
-        (the general path meets it again and reports it).
+        Returns None, with the system as it was, when a state became non-finite: the general
+        path then does the tick, meets the same state and reports it.
         """
         twist = twist or Twist()
         check_motion(pose, twist)
         base = self._t_init
         t0, t1 = self.t - base, t - base
-        if self.tolerance > 0.0 and \
-                math.ceil((t1 - t0) / self._h_max - 1e-9) > self.WINDOW:
-            return None
-        n = max(1, int(math.ceil((t1 - t0) / self.dt - 1e-9)), substeps or 0)
+        m = 1
+        if self.tolerance > 0.0:
+            m = max(1, int(math.ceil(max(1, int(math.ceil((t1 - t0) / self._h_max - 1e-9)))
+                                     / self.WINDOW)))
+        per = int(math.ceil((substeps or 0) / m))
         L = self.lines
         motion = tuple(np.asarray(x, dtype=float) for x in (
             pose.position, pose.orientation, twist.linear, twist.angular))
         p0 = L.seabed.p0.copy()
-
-        def run(k):
-            L.seabed.p0[:] = p0
-            res = self._one_call_run(k, t0, t1, motion)
-            if res is None:
-                raise _NonFinite
-            return res, res[12]
-
+        control = (self.level, self.error_estimate, self.accuracy_checks,
+                   self.accuracy_exceeded, self._next_check, self._check_now, self._last_tension)
+        state, ta, steps = (self.r, self.v, self.integrator._a, p0), t0, 0
         try:
-            res, tension = run(n)
-            if self.tolerance > 0.0 and self._due_for_check(tension, t1):
-                res, tension = self._check_accuracy(run, t1, n, res, tension)
+            for w in range(1, m + 1):
+                tb = t1 if w == m else t0 + (t1 - t0) * w / m
+                n = max(1, int(math.ceil((tb - ta) / self.dt - 1e-9)), per)
+
+                def run(k, state=state, ta=ta, tb=tb):
+                    L.seabed.p0[:] = state[3]
+                    res = self._one_call_run(k, state, t0, t1, ta, tb, motion)
+                    if res is None:
+                        raise _NonFinite
+                    return res, res[12]
+
+                res, tension = run(n)
+                if self.tolerance > 0.0 and self._due_for_check(tension, tb):
+                    res, tension = self._check_accuracy(run, tb, n, res, tension)
+                steps += res[0]
+                self._last_tension = tension
+                state, ta = res[1:5], tb
         except _NonFinite:
             L.seabed.p0[:] = p0
+            (self.level, self.error_estimate, self.accuracy_checks, self.accuracy_exceeded,
+             self._next_check, self._check_now, self._last_tension) = control
             return None
         (k, r, v, a, p0_new, fl, vel, arm, acc, wrench, f_fair, f_anchor, fair_t, anch_t,
          anch_lt, fair_lt, angle, vertical, uplift, T) = res
         L.seabed.p0[:] = p0_new
         self._poses[self.body_names[0]] = (pose, twist)
         self.r, self.v, self.integrator._a = r, v, a
-        self.steps += k
+        self.steps += steps
         self.t, self._fl, self._flv, self._pose, self._acc = t, fl, vel, pose, acc
         self.ticks += 1
         self.one_call_ticks += 1
@@ -627,16 +639,16 @@ class MooringSystem:
             out = self._check_failures(out, arm)
         return out
 
-    def _one_call_run(self, k: int, t0: float, t1: float, motion):
-        """The tick from the system's state in ``k`` steps, in one compiled call; the state is
-        left as it was except the seabed's stick origins (the caller restores them). Returns
-        (k, r, v, history, stick origins, the body's points, their velocities and offsets, their
-        end acceleration, the outputs' arrays, the segment tensions), or None when the state
-        became non-finite."""
+    def _one_call_run(self, k: int, start, t0: float, t1: float, ta: float, tb: float, motion):
+        """The window [ta, tb] of the tick [t0, t1] from the state ``start`` (r, v, history) in
+        ``k`` steps, in one compiled call; ``start`` is left as it was, the seabed's stick
+        origins are not (the caller sets them). Returns (k, r, v, history, stick origins, the
+        body's points, their velocities and offsets, their acceleration at tb, the outputs'
+        arrays, the segment tensions), or None when the state became non-finite."""
         L, (local, anchor_pos, released) = self.lines, self._one_call
         K, nl = len(local), L.n_lines
-        r, v = self.r.copy(), self.v.copy()
-        a = self.integrator._a
+        r, v = start[0].copy(), start[1].copy()
+        a = start[2]
         have = a is not None
         a = a.copy() if have else np.empty_like(r)
         fl, vel, arm, acc = (np.empty((K, 3)) for _ in range(4))
@@ -647,12 +659,12 @@ class MooringSystem:
         uplift = np.empty(nl, dtype=bool)
         P, G = L.kernel_args(), L.group_args()
         if not kernel.tick_central_difference(
-                k, (t1 - t0) / k, t0, t1 - t0, r, v, a, have, *motion, local, self._fl,
-                self._flv, fl, vel, arm, C, acc, L.moving, L.fixed, anchor_pos, P, G,
-                L.end_nodes, self._end_row, released, L._acc, f_end, self._end_body, self._rest,
-                self._w_first, wrench, f_fair, f_anchor, fair_t, anch_t, L.first, L.first_seg,
-                self._last_seg, self.released, self.anchor_on_seabed, ANCHOR_UPLIFT_TOLERANCE,
-                anch_lt, fair_lt, angle, vertical, uplift, None):
+                k, (tb - ta) / k, t0, t1 - t0, ta, (tb - t0) / (t1 - t0), r, v, a, have, *motion,
+                local, self._fl, self._flv, fl, vel, arm, C, acc, L.moving, L.fixed, anchor_pos,
+                P, G, L.end_nodes, self._end_row, released, L._acc, f_end, self._end_body,
+                self._rest, self._w_first, wrench, f_fair, f_anchor, fair_t, anch_t, L.first,
+                L.first_seg, self._last_seg, self.released, self.anchor_on_seabed,
+                ANCHOR_UPLIFT_TOLERANCE, anch_lt, fair_lt, angle, vertical, uplift, None):
             return None
         return (k, r, v, a, L.seabed.p0.copy(), fl, vel, arm, acc, wrench, f_fair, f_anchor,
                 fair_t, anch_t, anch_lt, fair_lt, angle, vertical, uplift, P[23].copy())
