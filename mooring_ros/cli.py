@@ -23,6 +23,7 @@ import math
 import sys
 from pathlib import Path
 
+from . import startup  # first: the collector rests while the rest imports (startup.py)
 from . import study_cli
 from .core import config as cfgmod
 from .core import plausibility
@@ -31,14 +32,12 @@ from .core.config import TEARING_STRAIN as BREAKING_STRAIN
 from .core.config import config_path, load_config
 from .core.kinematics import DOFS, Twist, fairlead_kinematics
 from .core.statics import StaticsError
-from .io.channels import ChannelError
-from .core.platform import PlatformError
 from .core.system import MooringSystem, SolverDiverged, StabilityError
-from .io.coupled import ExternalForceError
 from .io.motion import (POINT_AXES, Harmonic, HarmonicMotion, MotionError, MultiBodyMotion,
                         PointHarmonic, PointSeries, RaoMotion, TimeSeriesMotion)
 from .io.results import CsvSink, Progress, run
 
+startup.resume()
 AXES = ("platform", "world")
 _log = logging.getLogger("mooring_ros.cli")
 
@@ -321,7 +320,27 @@ def convert(args: argparse.Namespace) -> int:
     return 0
 
 
+class _FirstRow:
+    """Sink after the CSV's: the start-up is over once the first row is written
+    (:func:`mooring_ros.startup.resume`)."""
+
+    def write(self, out) -> None:
+        startup.resume()
+
+    def close(self) -> None:
+        startup.resume()
+
+
 def simulate(args: argparse.Namespace) -> int:
+    """``mooring_ros simulate``; the collector rests until the first row is written."""
+    startup.pause()
+    try:
+        return _simulate(args)
+    finally:
+        startup.resume()
+
+
+def _simulate(args: argparse.Namespace) -> int:
     cfg = load_config(args.config, environment_args(args))
     changes = {k: v for k, v in (("mode", args.mode), ("integrator", args.integrator),
                                  ("dt", args.dt)) if v is not None}
@@ -331,6 +350,7 @@ def simulate(args: argparse.Namespace) -> int:
         if args.duration is None:
             raise MotionError("--duration: required with --platform (the platform moves "
                               "freely for that long)")
+        startup.resume()
         from .coupled_cli import simulate_coupled
         return simulate_coupled(args, cfg)
     if args.duration is not None and not (args.duration > 0.0):
@@ -359,6 +379,7 @@ def simulate(args: argparse.Namespace) -> int:
     if args.channels:
         from .io.channels import ChannelSink
         sinks.append(ChannelSink(args.channels, system, list(cfg.outputs)))
+    sinks.append(_FirstRow())
     progress = Progress(f"simulate {cfg.name}", float(times[-1]), enabled=not args.quiet,
                         start=float(times[0]))
     run(system, motion, times, sinks, progress, axes=args.wrench_axes, guard=guard)
@@ -368,8 +389,19 @@ def simulate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _user_errors() -> tuple[type[Exception], ...]:
+    """The errors main reports in one line with exit status 2. Those of the optional paths'
+    modules are imported here, when an error is being handled, not on every start-up."""
+    from .core.platform import PlatformError
+    from .io.channels import ChannelError
+    from .io.coupled import ExternalForceError
+    return (cfgmod.ConfigError, MotionError, StabilityError, CatenaryError, SolverDiverged,
+            StaticsError, ChannelError, TearingError, OSError, PlatformError, ExternalForceError)
+
+
 def main(argv: list[str] | None = None) -> int:
     logging.basicConfig(format="mooring_ros: warning: %(message)s", level=logging.WARNING)
+    startup.freeze_at_exit()
     args = build_parser().parse_args(argv)
     if args.command in study_cli.COMMANDS:
         return study_cli.run(args)
@@ -394,9 +426,9 @@ def main(argv: list[str] | None = None) -> int:
             from .viz import rerun_view
             return rerun_view.view(args.bag, save=args.save, spawn=args.spawn,
                                    skip_bad_chunks=args.skip_bad_chunks)
-    except (cfgmod.ConfigError, MotionError, StabilityError, CatenaryError, SolverDiverged,
-            StaticsError, ChannelError, TearingError, OSError, PlatformError,
-            ExternalForceError) as exc:
+    except Exception as exc:
+        if not isinstance(exc, _user_errors()):
+            raise
         print(f"mooring_ros: error: {exc}", file=sys.stderr)
         return 2
     return 1

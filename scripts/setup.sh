@@ -12,4 +12,7 @@ fi
 .venv/bin/python -m pip install --quiet --upgrade pip
 .venv/bin/python -m pip install --quiet -r requirements/ros.txt -r requirements/test.txt
 .venv/bin/python -m pip install --quiet -e .
+# the package's bytecode cache, also where PYTHONDONTWRITEBYTECODE is set (a process then
+# compiles mooring_ros' sources on every start: ~0.08 s of bench/startup.py's start-up)
+.venv/bin/python -m compileall -q mooring_ros
 echo "mooring_ros is installed in .venv ($(.venv/bin/python --version))"

@@ -7,7 +7,8 @@ buoyancy included). The Jacobian is sparse: an unknown only moves the residuals 
 its neighbours along the segments. It is built by finite differences, perturbing at once all
 unknowns of one colour of a distance-2 colouring (no two of them share a residual; a single
 line needs three colours, as the block-tridiagonal solver had), three axes each, and solved
-with a sparse LU (scipy). The forces come from the compiled kernel through ``residual``.
+with a sparse LU (scipy, imported by the solver: a config without free points or shared lines
+never needs it). The forces come from the compiled kernel through ``residual``.
 
 A step is limited to half the shortest segment (touchdown switches make Newton overshoot)
 and backtracked until it beats the largest of the last five residuals (non-monotone: near a
@@ -17,11 +18,12 @@ and its residual.
 """
 from __future__ import annotations
 
-from typing import Callable
+from typing import TYPE_CHECKING, Callable
 
 import numpy as np
-from scipy import sparse
-from scipy.sparse.linalg import spsolve
+
+if TYPE_CHECKING:
+    from scipy import sparse
 
 
 class StaticsError(RuntimeError):
@@ -53,6 +55,7 @@ class NetworkNewton:
     def __init__(self, residual: Callable[[np.ndarray], np.ndarray], unknown: np.ndarray,
                  seg_a: np.ndarray, seg_b: np.ndarray, min_segment: float,
                  label: Callable[[int], str]):
+        from scipy import sparse
         self.residual = residual
         self.unknown = np.asarray(unknown, dtype=np.int64)
         self.n_unknown = int(self.unknown.max()) + 1 if self.unknown.size else 0
@@ -76,6 +79,7 @@ class NetworkNewton:
         return R
 
     def _jacobian(self, r: np.ndarray, R: np.ndarray, h: float) -> sparse.csc_matrix:
+        from scipy import sparse
         rows, cols, vals = [], [], []
         ar, ac = self.adj.row, self.adj.col
         node_colour = self.colour[self.unknown[self.nodes]]
@@ -96,6 +100,8 @@ class NetworkNewton:
                                                          np.concatenate(cols))), shape=(n, n))
 
     def solve(self, r: np.ndarray, tol: float, max_iter: int = 200) -> np.ndarray:
+        from scipy import sparse
+        from scipy.sparse.linalg import spsolve
         r = r.copy()
         if self.n_unknown == 0:
             return r

@@ -64,6 +64,7 @@ class CsvSink:
 
     def write(self, out: Outputs, extra=(), stamp_ns: int | None = None) -> None:
         row = [repr(float(v)) for v in csv_row(out, wave_elevation=True)]
+        first = self._start is None
         if stamp_ns is not None:
             stamp_ns = int(stamp_ns)
             if self._start is None:
@@ -75,6 +76,8 @@ class CsvSink:
                 self._start = float(out.t)
             since = float(out.t) - self._start
         self._w.writerow(row + [repr(since)] + [repr(float(v)) for v in extra])
+        if first:          # the header and the first row (the static equilibrium) at once
+            self._f.flush()
 
     def close(self) -> None:
         self._f.close()
