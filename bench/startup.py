@@ -31,9 +31,11 @@ import DIR's package instead of this one.
 3. **Whole processes, the OC4 case of bench/run.py** (``--whole-runs``, 0 to skip): 200 s,
    surge 5 m at 100 s + 0.5 m at 8 s, heave 3 m at 17.5 s, 0.01 s output steps, through
    ``mooring_ros simulate oc4_semisubmersible --harmonic ...`` (its default solver: the step
-   chosen by ``solver.tolerance``) and through bench/moordyn_driver.py (MoorDyn RK4, dtM
-   0.004 s, its input written by ``moordyn_export.moordyn_input`` beforehand), each its own
-   process from exec to exit, best of ``--whole-runs``, interleaved.
+   chosen by ``solver.tolerance``; and its fastest run within 1 %, central difference at dt
+   0.00275 s) and through bench/moordyn_driver.py (MoorDyn RK4 at dtM 0.006 s, its largest
+   stable step, and 0.004 s; its input written by ``moordyn_export.moordyn_input``
+   beforehand), each its own process from exec to exit, best of ``--whole-runs``,
+   interleaved.
 
 Prints Markdown tables and writes the raw numbers as JSON. Not part of the test suite; the
 numbers depend on the machine and its load (the load average is printed with them).
@@ -56,7 +58,11 @@ BIN = Path(sys.executable).parent
 ARGS = ["--duration", "0.01", "--harmonic", "surge", "1", "10", "--quiet"]
 OC4 = ["--duration", "200", "--harmonic", "surge", "5", "100", "--harmonic", "surge", "0.5", "8",
        "--harmonic", "heave", "3", "17.5"]
-MOORDYN_DT = 0.004
+# MoorDyn RK4's largest stable step on this case (7 ms fails) and the old 4 ms; both within
+# 0.01 % of its converged peak (bench/run.py)
+MOORDYN_DTS = (0.006, 0.004)
+# mooring_ros' fastest row within 1 % (bench/run.py): central difference at 0.9 of its limit
+FIXED_DT = ["--integrator", "central_difference", "--dt", "0.00275"]
 
 PROBE = r"""
 import time
@@ -196,18 +202,22 @@ def whole_processes(runs: int, trees: list[Path], tmp: Path) -> dict:
     cfg = load_config("oc4_semisubmersible")
     assert cfg.initial_pose == (0.0,) * 6
     fl = [list(ln.fairlead) for ln in cfg.lines]      # the body points at the initial pose
-    md_in = tmp / "oc4_moordyn.txt"
-    md_in.write_text(moordyn_input(cfg, fl, MOORDYN_DT, "RK4"))
     cmds = {}
     for k, tree in enumerate(trees):
-        name = "mooring_ros simulate" + (f" ({tree})" if k else "")
-        out = tmp / f"ours{k}.csv"
-        cmds[name] = (tree, [str(BIN / "mooring_ros"), "simulate", "oc4_semisubmersible", *OC4,
-                             "--quiet", "--output", str(out)], out)
-    cmds["MoorDyn driver (RK4, dtM 0.004 s)"] = (
-        ROOT, [sys.executable, str(ROOT / "bench" / "moordyn_driver.py"), str(md_in),
-               "--fairleads", ";".join(",".join(repr(float(c)) for c in p) for p in fl), *OC4,
-               "--output", str(tmp / "moordyn.csv")], tmp / "moordyn.csv")
+        variants = [("default", [])] + ([("central_difference dt 0.00275", FIXED_DT)]
+                                        if k == 0 else [])
+        for v, (label, extra) in enumerate(variants):
+            name = f"mooring_ros simulate, {label}" + (f" ({tree})" if k else "")
+            out = tmp / f"ours{k}_{v}.csv"
+            cmds[name] = (tree, [str(BIN / "mooring_ros"), "simulate", "oc4_semisubmersible",
+                                 *OC4, *extra, "--quiet", "--output", str(out)], out)
+    for dt in MOORDYN_DTS:
+        md_in = tmp / f"oc4_moordyn_{dt}.txt"
+        md_in.write_text(moordyn_input(cfg, fl, dt, "RK4"))
+        cmds[f"MoorDyn driver (RK4, dtM {dt:g} s)"] = (
+            ROOT, [sys.executable, str(ROOT / "bench" / "moordyn_driver.py"), str(md_in),
+                   "--fairleads", ";".join(",".join(repr(float(c)) for c in p) for p in fl),
+                   *OC4, "--output", str(tmp / f"moordyn_{dt}.csv")], tmp / f"moordyn_{dt}.csv")
     times: dict[str, list] = {n: [] for n in cmds}
     for _ in range(runs):
         for name, (tree, cmd, _) in cmds.items():
@@ -292,11 +302,13 @@ def main() -> int:
         for n, v in w.items():
             print(f"| {n} | {min(x[0] for x in v):.2f} | {min(x[1] for x in v):.2f} "
                   f"| {whole['peak_fairlead_tension_after_20s'][n]:.6g} |")
-        names = list(w)
-        for n in names[:-1]:
-            print(f"\nMoorDyn driver / {n}: wall "
-                  f"{min(x[0] for x in w[names[-1]]) / min(x[0] for x in w[n]):.2f}, CPU "
-                  f"{min(x[1] for x in w[names[-1]]) / min(x[1] for x in w[n]):.2f}")
+        md = [n for n in w if n.startswith("MoorDyn")]
+        print()
+        for n in (n for n in w if not n.startswith("MoorDyn")):
+            for m in md:
+                print(f"- {m} / {n}: wall "
+                      f"{min(x[0] for x in w[m]) / min(x[0] for x in w[n]):.2f}, CPU "
+                      f"{min(x[1] for x in w[m]) / min(x[1] for x in w[n]):.2f}")
     return 0
 
 
