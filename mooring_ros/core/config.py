@@ -10,6 +10,7 @@ from __future__ import annotations
 import logging
 import math
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 from pathlib import Path
 from typing import Any
 
@@ -212,7 +213,7 @@ class MooringConfig:
     failures: tuple[Failure, ...] = ()
     outputs: tuple[str, ...] = ()    # MoorDyn OUTPUTS channels (simulate --channels)
 
-    @property
+    @cached_property
     def is_network(self) -> bool:
         """True unless every line is a classic one (fixed end A, end B on the one body)."""
         return (len(self.bodies) > 1 or bool(self.failures)

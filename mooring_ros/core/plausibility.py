@@ -64,6 +64,14 @@ def tearing(cfg: MooringConfig, fairleads: np.ndarray | None, breaking_strain: f
     with an end on a free point cannot be checked line by line (where the point is, is the
     solver's state, not an input), so it is never refused here. ``lines``: the indices of the
     lines to check (default all)."""
+    if ends is None and lines is None and fairleads is not None and not cfg.is_network:
+        # the common case, every line classic: all distances at once, the loop below only
+        # for the message of a line beyond its limit
+        a = np.array([ln.anchor for ln in cfg.lines], dtype=float)
+        d = fairleads - a
+        limit = np.array([ln.length for ln in cfg.lines]) * (1.0 + breaking_strain)
+        if not np.any(np.sqrt(np.einsum("ij,ij->i", d, d)) > limit):
+            return ""
     for j in (range(len(cfg.lines)) if lines is None else lines):
         ln = cfg.lines[j]
         if ends is not None:

@@ -29,11 +29,14 @@ def csv_header(names: Iterable[str], wave_elevation: bool = False) -> list[str]:
 
 
 def csv_row(out: Outputs, wave_elevation: bool = False) -> list[float]:
-    row = [out.t]
-    for ft, at in zip(out.fairlead_tension, out.anchor_tension):
-        row += [ft, at]
-    return (row + list(out.force) + list(out.moment)
-            + ([out.wave_elevation] if wave_elevation else []))
+    """time, per line fairlead and anchor tension, force, moment (and the wave elevation) as
+    Python floats, in CsvSink's column order."""
+    row = [float(out.t)]
+    row += np.stack([out.fairlead_tension, out.anchor_tension], axis=1).ravel().tolist()
+    row += np.concatenate([out.force, out.moment]).tolist()
+    if wave_elevation:
+        row.append(float(out.wave_elevation))
+    return row
 
 
 def stamp_text(ns: int) -> str:
@@ -63,7 +66,7 @@ class CsvSink:
         self._start: float | int | None = None
 
     def write(self, out: Outputs, extra=(), stamp_ns: int | None = None) -> None:
-        row = [repr(float(v)) for v in csv_row(out, wave_elevation=True)]
+        row = list(map(repr, csv_row(out, wave_elevation=True)))
         first = self._start is None
         if stamp_ns is not None:
             stamp_ns = int(stamp_ns)
