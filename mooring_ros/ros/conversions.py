@@ -1,10 +1,12 @@
 """Conversions between ROS messages and the numerical core (Pose, Twist, Outputs)."""
 from __future__ import annotations
 
+from array import array
+
 import numpy as np
 from builtin_interfaces.msg import Time as TimeMsg
 from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
-from geometry_msgs.msg import Point, PointStamped, Vector3, Vector3Stamped, WrenchStamped
+from geometry_msgs.msg import Point, PointStamped, Vector3Stamped, WrenchStamped
 from sensor_msgs.msg import PointCloud2, PointField
 from std_msgs.msg import ColorRGBA, Float64MultiArray, MultiArrayDimension
 from visualization_msgs.msg import Marker, MarkerArray
@@ -62,41 +64,56 @@ def finite_difference_twist(p0: Pose, t0: float, p1: Pose, t1: float) -> Twist:
     return Twist(lin, axis * angle / dt)
 
 
+def put_stamp(dst: TimeMsg, stamp) -> None:
+    """Copy a builtin_interfaces/Time into ``dst`` (an output message's header stamp) as it is:
+    integer seconds and nanoseconds, as :func:`copy_stamp`, without a new message object."""
+    dst.sec, dst.nanosec = int(stamp.sec), int(stamp.nanosec)
+
+
 def wrench_msg(out: Outputs, pose: Pose, frame_id: str, body_axes: bool,
-               stamp: TimeMsg) -> WrenchStamped:
+               stamp: TimeMsg, msg: WrenchStamped | None = None) -> WrenchStamped:
+    """The wrench of ``out`` (in platform axes with ``body_axes``); ``msg``: a message to fill
+    in place (an output message kept from tick to tick) instead of a new one."""
     f, m = out.wrench_in_body(pose) if body_axes else (out.force, out.moment)
-    msg = WrenchStamped()
-    msg.header.stamp = copy_stamp(stamp)
+    msg = WrenchStamped() if msg is None else msg
+    put_stamp(msg.header.stamp, stamp)
     msg.header.frame_id = frame_id
-    msg.wrench.force = Vector3(x=float(f[0]), y=float(f[1]), z=float(f[2]))
-    msg.wrench.torque = Vector3(x=float(m[0]), y=float(m[1]), z=float(m[2]))
+    w = msg.wrench
+    (w.force.x, w.force.y, w.force.z), (w.torque.x, w.torque.y, w.torque.z) = \
+        f.tolist(), m.tolist()
     return msg
 
 
-def tensions_msg(out: Outputs, names: list[str]) -> Float64MultiArray:
+def tensions_msg(out: Outputs, names: list[str],
+                 msg: Float64MultiArray | None = None) -> Float64MultiArray:
     """Rows: lines (labelled 'line:<names>'); columns: 'end:fairlead,anchor'."""
-    msg = Float64MultiArray()
+    msg = Float64MultiArray() if msg is None else msg
     n = len(names)
-    msg.layout.dim = [MultiArrayDimension(label="line:" + ",".join(names), size=n, stride=2 * n),
-                      MultiArrayDimension(label="end:fairlead,anchor", size=2, stride=2)]
-    msg.data = np.column_stack([out.fairlead_tension, out.anchor_tension]).ravel().tolist()
+    if not msg.layout.dim:
+        msg.layout.dim = [MultiArrayDimension(label="line:" + ",".join(names), size=n,
+                                              stride=2 * n),
+                          MultiArrayDimension(label="end:fairlead,anchor", size=2, stride=2)]
+    data = np.empty((n, 2))
+    data[:, 0], data[:, 1] = out.fairlead_tension, out.anchor_tension
+    msg.data = array("d", data.tobytes())
     return msg
 
 
-def fairlead_force_msg(out: Outputs, j: int, frame_id: str, stamp: TimeMsg) -> Vector3Stamped:
-    msg = Vector3Stamped()
-    msg.header.stamp = copy_stamp(stamp)
+def fairlead_force_msg(out: Outputs, j: int, frame_id: str, stamp: TimeMsg,
+                       msg: Vector3Stamped | None = None) -> Vector3Stamped:
+    msg = Vector3Stamped() if msg is None else msg
+    put_stamp(msg.header.stamp, stamp)
     msg.header.frame_id = frame_id
-    f = out.fairlead_force[j]
-    msg.vector = Vector3(x=float(f[0]), y=float(f[1]), z=float(f[2]))
+    v = msg.vector
+    v.x, v.y, v.z = out.fairlead_force[j].tolist()
     return msg
 
 
-def wave_elevation_msg(out: Outputs, pose: Pose, frame_id: str, stamp: TimeMsg
-                       ) -> PointStamped:
+def wave_elevation_msg(out: Outputs, pose: Pose, frame_id: str, stamp: TimeMsg,
+                       msg: PointStamped | None = None) -> PointStamped:
     """The free-surface point above the platform origin: x, y of the origin, z = elevation."""
-    msg = PointStamped()
-    msg.header.stamp = copy_stamp(stamp)
+    msg = PointStamped() if msg is None else msg
+    put_stamp(msg.header.stamp, stamp)
     msg.header.frame_id = frame_id
     msg.point.x, msg.point.y = float(pose.position[0]), float(pose.position[1])
     msg.point.z = float(out.wave_elevation)
@@ -179,20 +196,22 @@ _CLOUD = np.dtype([("x", "<f4"), ("y", "<f4"), ("z", "<f4"), ("tension", "<f4"),
 
 
 def nodes_msg(out: Outputs, first, last, node_line: np.ndarray, frame_id: str,
-              stamp: TimeMsg) -> PointCloud2:
+              stamp: TimeMsg, msg: PointCloud2 | None = None) -> PointCloud2:
     T = node_tension(out, first, last)
     data = np.empty(len(out.nodes), dtype=_CLOUD)
     data["x"], data["y"], data["z"] = out.nodes[:, 0], out.nodes[:, 1], out.nodes[:, 2]
     data["tension"], data["line"] = T, node_line
-    msg = PointCloud2()
-    msg.header.stamp, msg.header.frame_id = copy_stamp(stamp), frame_id
-    msg.height, msg.width = 1, len(data)
-    msg.fields = [PointField(name=n, offset=_CLOUD.fields[n][1],
-                             datatype=PointField.UINT32 if n == "line" else PointField.FLOAT32,
-                             count=1) for n in _CLOUD.names]
-    msg.is_bigendian, msg.point_step = False, _CLOUD.itemsize
-    msg.row_step, msg.is_dense = _CLOUD.itemsize * len(data), True
-    msg.data = data.tobytes()
+    msg = PointCloud2() if msg is None else msg
+    put_stamp(msg.header.stamp, stamp)
+    msg.header.frame_id = frame_id
+    if msg.width != len(data) or not msg.fields:
+        msg.height, msg.width = 1, len(data)
+        msg.fields = [PointField(name=n, offset=_CLOUD.fields[n][1],
+                                 datatype=PointField.UINT32 if n == "line"
+                                 else PointField.FLOAT32, count=1) for n in _CLOUD.names]
+        msg.is_bigendian, msg.point_step = False, _CLOUD.itemsize
+        msg.row_step, msg.is_dense = _CLOUD.itemsize * len(data), True
+    msg.data = array("B", data.tobytes())
     return msg
 
 

@@ -78,6 +78,11 @@ class MooringNode(Node):
             if self.get_parameter("use_sim_time").value:
                 self.create_subscription(Clock, "/clock", self._record_clock, 10)
         self.rerun = self._start_rerun(p["rerun"]) if p["rerun"] else None
+        # build and publish only the outputs someone takes: every one while recording (or
+        # logging to Rerun), else those with a subscriber (the QoS is volatile: a message
+        # published without one reaches nobody); each filled in a message kept per topic
+        self.pipe.wanted = self._wanted
+        self.pipe.reuse_messages = True
         self.gc_between_ticks = p["gc"] == "between_ticks"
         if self.gc_between_ticks:
             # what start-up made (rclpy, numpy, the compiled kernels, the system) stays; no
@@ -160,6 +165,10 @@ class MooringNode(Node):
 
     def _record_clock(self, msg: Clock) -> None:
         self._record("clock", msg, msg.clock)
+
+    def _wanted(self, topic: str) -> bool:
+        return (self.recorder is not None or self.rerun is not None
+                or self.pubs[topic].get_subscription_count() > 0)
 
     def _emit(self, topic: str, msg) -> None:
         if not self.context.ok():          # shutting down (SIGINT/SIGTERM) mid-callback

@@ -15,8 +15,11 @@ from typing import Callable
 import numpy as np
 from builtin_interfaces.msg import Time as TimeMsg
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
-from geometry_msgs.msg import PoseStamped, TwistStamped
+from geometry_msgs.msg import (PointStamped, PoseStamped, TwistStamped, Vector3Stamped,
+                               WrenchStamped)
 from nav_msgs.msg import Odometry
+from sensor_msgs.msg import PointCloud2
+from std_msgs.msg import Float64MultiArray
 
 from ..core import config as cfgmod
 from ..core import plausibility
@@ -34,6 +37,10 @@ REJECT_KINDS = ("non_finite", "bad_quaternion", "bad_stamp", "wrong_frame", "sta
                 "stamp_gap", "missing_twist", "tearing_pose", "below_seabed", "above_water",
                 "implausible_speed", "implausible_acceleration", "solver_diverged",
                 "missing_body_input")
+
+
+def _every(topic: str) -> bool:
+    return True
 
 
 @dataclass
@@ -156,6 +163,14 @@ class Pipeline:
         self.cross_lines = plausibility.cross_lines(cfg) if cfg.is_network else []
         self.pending: list[tuple] = []    # tick input: first-body inputs waiting for the others
         self.on_answer: Callable | None = None   # (out, pose, stamp) of every answered input
+        # which outputs to build and emit: ``wanted(topic)`` (mooring_node: the topics with a
+        # subscriber, all while recording); None: all of them (replay, tests)
+        self.wanted: Callable[[str], bool] | None = None
+        # fill one kept message per topic instead of a new one per tick (mooring_node, whose
+        # emit publishes, i.e. serialises, the message before it returns)
+        self.reuse_messages = False
+        self._messages: dict = {}
+        self._force_topics = [f"mooring/fairlead_force/{n}" for n in self.names]
 
     def _check_point_names(self) -> None:
         """Every coupled point's input topic ``<point>/odom`` must be a ROS name of its own."""
@@ -592,28 +607,55 @@ class Pipeline:
             bodies[b] = (last.pose, last.twist)
         return bodies
 
+    def _message(self, topic: str, cls):
+        """The message to fill for ``topic``: the one kept for it with ``reuse_messages``
+        (``emit`` consumes it before it returns), else None (a new one)."""
+        if not self.reuse_messages:
+            return None
+        msg = self._messages.get(topic)
+        if msg is None:
+            msg = self._messages[topic] = cls()
+        return msg
+
     def _publish(self, out, pose: Pose, stamp) -> None:
+        """The outputs of one tick to ``emit``: those ``wanted`` says someone takes (every
+        one when ``wanted`` is None); the markers every ``markers_every``-th published tick."""
+        want = self.wanted or _every
         frame = self.p["platform_frame"] if self.body_axes else self.p["world_frame"]
         wf = self.p["world_frame"]
         L = self.system.lines
-        self.emit("mooring/wrench", cv.wrench_msg(out, pose, frame, self.body_axes, stamp))
+        msg = self._message
+        if want("mooring/wrench"):
+            self.emit("mooring/wrench", cv.wrench_msg(
+                out, pose, frame, self.body_axes, stamp, msg("mooring/wrench", WrenchStamped)))
         bodies = self.system.body_names
         if len(bodies) > 1:        # one wrench per body, named by body (issue 8)
             for b, name in enumerate(bodies):
+                topic = f"mooring/wrench/{name}"
+                if not want(topic):
+                    continue
                 pb = pose if b == 0 else self.system._poses[name][0]
                 ob = replace(out, force=out.body_force[b], moment=out.body_moment[b])
                 fb = (self.p["platform_frame"] if b == 0 else name) if self.body_axes else wf
-                self.emit(f"mooring/wrench/{name}", cv.wrench_msg(ob, pb, fb, self.body_axes,
-                                                                  stamp))
-        self.emit("mooring/tensions", cv.tensions_msg(out, self.names))
-        for j, name in enumerate(self.names):
-            self.emit(f"mooring/fairlead_force/{name}", cv.fairlead_force_msg(out, j, wf, stamp))
+                self.emit(topic, cv.wrench_msg(ob, pb, fb, self.body_axes, stamp,
+                                               msg(topic, WrenchStamped)))
+        if want("mooring/tensions"):
+            self.emit("mooring/tensions", cv.tensions_msg(
+                out, self.names, msg("mooring/tensions", Float64MultiArray)))
+        for j, topic in enumerate(self._force_topics):
+            if want(topic):
+                self.emit(topic, cv.fairlead_force_msg(out, j, wf, stamp,
+                                                       msg(topic, Vector3Stamped)))
         self.published = getattr(self, "published", 0) + 1
-        if (self.published - 1) % self.p["markers_every"] == 0:
+        if (self.published - 1) % self.p["markers_every"] == 0 and want("mooring/markers"):
             self.emit("mooring/markers", cv.markers_msg(out, L.first, L.last, wf, self.t_color,
                                                         stamp))
-        self.emit("mooring/nodes", cv.nodes_msg(out, L.first, L.last, L.node_line, wf, stamp))
-        self.emit("mooring/wave_elevation", cv.wave_elevation_msg(out, pose, wf, stamp))
+        if want("mooring/nodes"):
+            self.emit("mooring/nodes", cv.nodes_msg(out, L.first, L.last, L.node_line, wf,
+                                                    stamp, msg("mooring/nodes", PointCloud2)))
+        if want("mooring/wave_elevation"):
+            self.emit("mooring/wave_elevation", cv.wave_elevation_msg(
+                out, pose, wf, stamp, msg("mooring/wave_elevation", PointStamped)))
 
     def _warm_up(self) -> None:
         """Compile the solver kernels (numba) now, not on the first input, so that no input
