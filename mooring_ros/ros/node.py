@@ -31,7 +31,7 @@ from .bag import BagError, BagWriter, type_name
 from .conversions import status
 from .params import declare, help_text
 from .pipeline import PARAMS, ParameterError, Pipeline
-from .runner import run_node
+from .runner import InputExecutor, run_node
 
 __all__ = ["MooringNode", "PARAMS", "main"]
 
@@ -262,7 +262,7 @@ HELP = help_text(
 
 def main(args=None) -> int:
     errors = (ParameterError, cfgmod.ConfigError, StabilityError, CatenaryError, OSError)
-    return run_node("mooring_node", MooringNode, errors, args, HELP)
+    return run_node("mooring_node", MooringNode, errors, args, HELP, InputExecutor)
 
 
 if __name__ == "__main__":

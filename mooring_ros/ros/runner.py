@@ -1,12 +1,111 @@
-"""The one ``main`` of every node: init, spin, clean shutdown on SIGINT/SIGTERM, exit codes."""
+"""The one ``main`` of every node: init, spin, clean shutdown on SIGINT/SIGTERM, exit codes;
+and :class:`InputExecutor`, the executor of the nodes that answer inputs (mooring_node)."""
 from __future__ import annotations
 
 import sys
+import time
+from contextlib import ExitStack
 from typing import Callable
 
 import rclpy
 from rclpy._rclpy_pybind11 import RCLError
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.executors import (ExternalShutdownException, SingleThreadedExecutor,
+                             TimeoutException)
+from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
+from rclpy.subscription import Subscription
+
+
+class InputExecutor(SingleThreadedExecutor):
+    """A single-threaded executor whose every wait is on one small wait set: the node's
+    subscriptions, timers and services and the executor's two guard conditions (wake-up,
+    SIGINT). A ready subscription's message is taken and its callback called at once; a ready
+    timer, service or guard condition (and, at least every ``others_period`` seconds, the QoS
+    event handlers) go through :class:`SingleThreadedExecutor`'s own machinery, without
+    waiting, until nothing is ready.
+
+    Same callbacks, same order per entity as ``SingleThreadedExecutor.spin()``; what it saves
+    is the standard executor's per-wake work in Python (a new wait set of every entity of the
+    node, its QoS event handlers included, its callback-group checks and a task per message):
+    about 1 ms of CPU per input of mooring_node on this machine (bench/results/latency.md).
+    Subscription callbacks must be plain functions (not coroutines), as every node here has.
+    """
+
+    def __init__(self, *, context=None, others_period: float = 1.0) -> None:
+        super().__init__(context=context)
+        self.others_period = float(others_period)
+        self._wait_set = None
+        self._wait_shape = None
+
+    def spin(self) -> None:
+        next_others = time.monotonic()
+        while self._context.ok() and not self._is_shutdown:
+            now = time.monotonic()
+            if now >= next_others:
+                self._spin_others()
+                next_others = now + self.others_period
+            if self._spin_inputs(next_others - now):
+                self._spin_others()
+
+    def _spin_inputs(self, timeout_sec: float) -> bool:
+        """Wait up to ``timeout_sec`` on the small wait set; call the ready subscriptions'
+        callbacks. True when anything else (a timer, service or guard condition) is ready."""
+        subs, timers, services = [], [], []
+        for node in self.get_nodes():
+            subs.extend(node.subscriptions)
+            timers.extend(node.timers)
+            services.extend(node.services)
+        guards = [self._guard, self._sigint_gc]
+        shape = (len(subs), len(guards), len(timers), len(services))
+        with ExitStack() as handles:
+            for entity in (*subs, *timers, *services, *guards):
+                handles.enter_context(entity.handle)
+            handles.enter_context(self._context.handle)
+            if shape != self._wait_shape:
+                self._wait_set = _rclpy.WaitSet(shape[0], shape[1], shape[2], 0, shape[3], 0,
+                                                self._context.handle)
+                self._wait_shape = shape
+            ws = self._wait_set
+            ws.clear_entities()
+            for sub in subs:
+                ws.add_subscription(sub.handle)
+            for gc in guards:
+                ws.add_guard_condition(gc.handle)
+            for tmr in timers:
+                ws.add_timer(tmr.handle)
+            for srv in services:
+                ws.add_service(srv.handle)
+            ws.wait(max(0, int(timeout_sec * 1e9)))
+            if self._is_shutdown:
+                return False
+            if not self._context.ok():
+                raise ExternalShutdownException()
+            others = any(ws.get_ready_entities(kind) for kind in ("guard_condition", "service")) \
+                or any(tmr.handle.is_timer_ready() for tmr in timers
+                       if tmr.handle.pointer in ws.get_ready_entities("timer"))
+            ready = ws.get_ready_entities("subscription")
+            taken = []
+            for sub in subs:
+                if sub.handle.pointer in ready:
+                    msg_info = sub.handle.take_message(sub.msg_type, sub.raw)
+                    if msg_info is not None:
+                        taken.append((sub, msg_info))
+        for sub, (msg, info) in taken:
+            if sub._callback_type is Subscription.CallbackType.MessageOnly:
+                sub.callback(msg)
+            else:
+                sub.callback(msg, info)
+        return others
+
+    def _spin_others(self) -> None:
+        """Everything ready now, through the standard executor (no waiting)."""
+        while self._context.ok() and not self._is_shutdown:
+            try:
+                handler, _, _ = self.wait_for_ready_callbacks(timeout_sec=0.0)
+            except TimeoutException:
+                return
+            handler()
+            if handler.exception() is not None:
+                raise handler.exception()
 
 
 def wants_help(args=None) -> bool:
@@ -18,7 +117,7 @@ def wants_help(args=None) -> bool:
 
 
 def run_node(name: str, factory: Callable, errors: tuple, args=None,
-             help_text: str = "") -> int:
+             help_text: str = "", executor_class=SingleThreadedExecutor) -> int:
     """Spin the node made by ``factory``; ``errors`` stop start-up with exit code 2.
     ``-h``/``--help`` print ``help_text`` and exit 0 without starting ROS."""
     if help_text and wants_help(args):
@@ -27,7 +126,7 @@ def run_node(name: str, factory: Callable, errors: tuple, args=None,
     rclpy.init(args=args)
     # the executor first: a signal during the node's start-up (warm-up takes seconds) must not
     # interrupt an executor's construction (rclpy then prints a traceback from its __del__)
-    executor = SingleThreadedExecutor()
+    executor = executor_class()
     node = None
     code = 0
     try:
