@@ -330,3 +330,65 @@ def test_diagnostics_report_the_step_and_warn_when_the_tolerance_is_not_met(tmp_
     status = calm.diagnostics(cv.sec_to_stamp(2.0)).status[0]
     assert status.level == DiagnosticStatus.OK
     assert {kv.key: kv.value for kv in status.values}["accuracy_exceeded"] == "0"
+
+
+def test_odometry_fields_read_from_the_serialized_message_equal_rclpy_deserialization():
+    """mooring_node reads an Odometry's fields from its CDR bytes (conversions.odometry_fields);
+    the reference is rclpy's own deserialization of the same bytes, over frame ids of every
+    length mod 8 (string alignment), non-ASCII ids, extreme stamps and non-finite values."""
+    import math
+    import random
+
+    from nav_msgs.msg import Odometry
+    from rclpy.serialization import deserialize_message, serialize_message
+    rng = random.Random(12)
+    for k in range(400):
+        m = Odometry()
+        m.header.stamp.sec = rng.choice([0, -1, 2 ** 31 - 1, -2 ** 31, rng.randint(0, 2 ** 31)])
+        m.header.stamp.nanosec = rng.choice([0, 999_999_999, 2 ** 32 - 1, rng.randint(0, 10 ** 9)])
+        m.header.frame_id = "".join(rng.choice("wörld_/1") for _ in range(k % 13))
+        m.child_frame_id = "".join(rng.choice("platfom") for _ in range((k // 13) % 11))
+        vals = [rng.uniform(-1e4, 1e4) for _ in range(13)]
+        if k % 5 == 0:
+            vals[k % 13] = rng.choice([math.nan, math.inf, -math.inf, 5e-324])
+        p, q = m.pose.pose.position, m.pose.pose.orientation
+        p.x, p.y, p.z, q.x, q.y, q.z, q.w = vals[:7]
+        v, w = m.twist.twist.linear, m.twist.twist.angular
+        v.x, v.y, v.z, w.x, w.y, w.z = vals[7:]
+        m.pose.covariance = [rng.random() for _ in range(36)]
+        m.twist.covariance = [rng.random() for _ in range(36)]
+        data = serialize_message(m)
+        ref = deserialize_message(data, Odometry)
+        stamp, frame, child, pose, twist = cv.odometry_fields(data)
+        assert (stamp.sec, stamp.nanosec) == (ref.header.stamp.sec, ref.header.stamp.nanosec)
+        assert (frame, child) == (ref.header.frame_id, ref.child_frame_id)
+        rp, rq = ref.pose.pose.position, ref.pose.pose.orientation
+        rv, rw = ref.twist.twist.linear, ref.twist.twist.angular
+        want = (rp.x, rp.y, rp.z, rq.x, rq.y, rq.z, rq.w, rv.x, rv.y, rv.z, rw.x, rw.y, rw.z)
+        assert np.array_equal(np.array(pose + twist), np.array(want), equal_nan=True), k
+    # another encoding (big-endian CDR) or a truncated message: not read, the caller
+    # deserializes instead
+    assert cv.odometry_fields(b"\x00\x00\x00\x00" + data[4:]) is None
+    assert cv.odometry_fields(data[:100]) is None
+
+
+def test_odometry_fields_give_the_outputs_of_the_message():
+    """The node's path (the fields read from the bytes) and replay's (the message) through
+    the same checks: equal outputs, and the same refusals."""
+    from rclpy.serialization import serialize_message
+    a, sent_a, _ = make_pipe()
+    b, sent_b, _ = make_pipe()
+    motion = HarmonicMotion([Harmonic("surge", 0.125, 1.58), Harmonic("pitch", 0.02, 2.0)])
+    for k in range(20):
+        frame = "map" if k == 7 else "world"
+        msg = odometry(motion, 0.02 * k, epoch_stamp(k), frame, "platform")
+        if k == 11:
+            msg.pose.pose.orientation.w = 2.0
+        a.on_odom(msg)
+        b.on_odom_fields(*cv.odometry_fields(serialize_message(msg)))
+    assert a.counters.counts == b.counters.counts
+    assert a.counters.counts["wrong_frame"] == 1 and a.counters.counts["bad_quaternion"] == 1
+    wa = [m for t, m in sent_a if t == "mooring/wrench"]
+    wb = [m for t, m in sent_b if t == "mooring/wrench"]
+    assert len(wa) == len(wb) == 18
+    assert wa == wb

@@ -145,6 +145,49 @@ def test_input_tick_answers_every_input_and_equals_the_offline_simulator(graph, 
     assert len(strips) == 1 and len(strips[0].points) == 31
 
 
+def test_an_output_subscribed_mid_run_gets_every_tick_from_then_on(graph):
+    """mooring_node builds and publishes only the outputs that have a subscriber (all while
+    recording): a subscriber that joins mid-run gets one message per input from its first one
+    on, each equal to the offline simulator's, and the wrench one per input throughout."""
+    g = graph({"config": "ecn_conf1", "wrench_axes": "world"})
+    motion = HarmonicMotion([Harmonic("surge", 0.05, 2.0)])
+    offline = MooringSystem(load("ecn_conf1"))
+    got = []
+    sub = None
+    expected = {}
+    k, seen_at = 0, None
+    # on until the subscriber has had 20 inputs (discovery takes what it takes on a slow machine)
+    while seen_at is None or k < seen_at + 20:
+        t = 20.0 + 0.02 * k
+        msg = odometry(motion, 0.02 * k, cv.sec_to_stamp(t), "world", "platform")
+        g.send_and_wait(msg, t)
+        pose = cv.pose_from_msg(msg.pose.pose)
+        out = offline.step(t, pose, cv.twist_from_msg(msg.twist.twist, pose))
+        expected[cv.stamp_ns(msg.header.stamp)] = out.fairlead_force[0].copy()
+        if k == 10:
+            sub = g.node.create_subscription(Vector3Stamped, "mooring/fairlead_force/chain",
+                                             got.append, 100)
+        if got and seen_at is None:
+            seen_at = k
+        k += 1
+        assert k < 3000, "the late subscriber got nothing"
+    n = k
+    spin_until(g.node, lambda: False, 0.5)
+    try:
+        assert len(g.msgs["wrench"]) == n
+        stamps = [cv.stamp_ns(m.header.stamp) for m in got]
+        ticks = sorted(expected)
+        first = ticks.index(stamps[0])
+        assert first > 10 and stamps == ticks[first:]
+        for m in got:
+            f = expected[cv.stamp_ns(m.header.stamp)]
+            assert [m.vector.x, m.vector.y, m.vector.z] == pytest.approx(
+                f, rel=1e-9, abs=1e-9 * np.linalg.norm(f))
+            assert m.header.frame_id == "world"
+    finally:
+        g.node.destroy_subscription(sub)
+
+
 def test_outputs_carry_the_input_stamp_exactly_live_and_recorded(graph, tmp_path):
     from builtin_interfaces.msg import Time as TimeMsg
     from mooring_ros.ros.bag import read_messages

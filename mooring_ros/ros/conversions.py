@@ -1,7 +1,9 @@
 """Conversions between ROS messages and the numerical core (Pose, Twist, Outputs)."""
 from __future__ import annotations
 
+import struct
 from array import array
+from typing import NamedTuple
 
 import numpy as np
 from builtin_interfaces.msg import Time as TimeMsg
@@ -42,13 +44,55 @@ def pose_from_msg(p) -> Pose:
 
 def twist_from_msg(t, pose: Pose | None = None) -> Twist:
     """geometry_msgs/Twist -> world-axes Twist; with ``pose``, the twist is in body axes."""
-    lin = np.array([t.linear.x, t.linear.y, t.linear.z])
-    ang = np.array([t.angular.x, t.angular.y, t.angular.z])
+    return twist_from_values((t.linear.x, t.linear.y, t.linear.z),
+                             (t.angular.x, t.angular.y, t.angular.z), pose)
+
+
+def twist_from_values(linear, angular, pose: Pose | None = None) -> Twist:
+    """:func:`twist_from_msg` of the twist's linear and angular parts (3 floats each)."""
+    lin, ang = np.array(linear, dtype=float), np.array(angular, dtype=float)
     if pose is not None and np.all(np.isfinite(pose.orientation)) and \
             np.linalg.norm(pose.orientation) > 0:
         R = pose.rotation()
         lin, ang = R @ lin, R @ ang
     return Twist(lin, ang)
+
+
+class Stamp(NamedTuple):
+    """The ``sec`` and ``nanosec`` of a builtin_interfaces/Time read from a serialized
+    message (what :func:`copy_stamp` and :func:`stamp_to_sec` take)."""
+    sec: int
+    nanosec: int
+
+
+_ODOM_HEAD = struct.Struct("<iII")     # stamp sec, nanosec; frame_id's length (with its NUL)
+_ODOM_POSE = struct.Struct("<7d")      # position x y z, orientation x y z w
+_ODOM_TWIST = struct.Struct("<6d")     # linear x y z, angular x y z
+
+
+def odometry_fields(data: bytes):
+    """The fields mooring_node reads from a serialized nav_msgs/Odometry (plain CDR, little
+    endian, as rmw_fastrtps sends it): (stamp, frame_id, child_frame_id, the 7 pose values,
+    the 6 twist values), without building the message (rclpy's conversion of an Odometry
+    costs some 70 us, its two covariance arrays included); None for any other encoding (the
+    caller then deserializes). test_pipeline checks it against rclpy's deserialization."""
+    if data[:4] != b"\x00\x01\x00\x00":        # CDR_LE, options 0
+        return None
+    try:
+        sec, nanosec, n = _ODOM_HEAD.unpack_from(data, 4)
+        # offsets from the payload's start (byte 4), to which the CDR alignment refers
+        frame_id = data[16:15 + n].decode()
+        at = (12 + n + 3) & ~3
+        (m,) = struct.unpack_from("<I", data, 4 + at)
+        child = data[8 + at:7 + at + m].decode()
+        at = (at + 4 + m + 7) & ~7
+        pose = _ODOM_POSE.unpack_from(data, 4 + at)
+        twist = _ODOM_TWIST.unpack_from(data, 4 + at + 8 * (7 + 36))
+    except (struct.error, UnicodeDecodeError):
+        return None
+    if n == 0 or m == 0 or len(data) < 4 + at + 8 * (7 + 36 + 6 + 36):
+        return None
+    return Stamp(sec, nanosec), frame_id, child, pose, twist
 
 
 def finite_difference_twist(p0: Pose, t0: float, p1: Pose, t1: float) -> Twist:

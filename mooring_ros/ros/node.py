@@ -15,9 +15,11 @@ import sys
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import PointStamped, Vector3Stamped, WrenchStamped
+from nav_msgs.msg import Odometry
 from rclpy._rclpy_pybind11 import RCLError
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
+from rclpy.serialization import deserialize_message
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import PointCloud2
 from std_msgs.msg import Float64MultiArray
@@ -28,6 +30,7 @@ from ..core import config as cfgmod
 from ..core.catenary import CatenaryError
 from ..core.system import StabilityError
 from .bag import BagError, BagWriter, type_name
+from . import conversions as cv
 from .conversions import status
 from .params import declare, help_text
 from .pipeline import PARAMS, ParameterError, Pipeline
@@ -61,7 +64,8 @@ class MooringNode(Node):
         self.pubs = {topic: self.create_publisher(cls, topic, qos) for topic, cls in types.items()}
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
         for topic, cls, handler in self.pipe.inputs():   # platform/..., and <body>/... each
-            self.create_subscription(cls, topic, self._in(topic, handler), qos)
+            raw = cls is Odometry        # read from the serialized message (see _in)
+            self.create_subscription(cls, topic, self._in(topic, handler, raw), qos, raw=raw)
         self.create_service(Trigger, "~/reset", self._on_reset)
         if p["tick"] == "timer":
             self.create_timer(1.0 / p["rate"], self._on_timer)
@@ -154,11 +158,23 @@ class MooringNode(Node):
         return status("mooring_ros: recorder", DiagnosticStatus.OK, f"recording to {path}",
                       {"path": path, "messages": written})
 
-    def _in(self, topic: str, handler):
+    def _in(self, topic: str, handler, raw: bool = False):
+        """The callback of input ``topic``. ``raw``: an Odometry taken serialized, whose fields
+        the pipeline reads straight from the bytes (no message built), unless it is recorded
+        (or logged to Rerun) or not in the encoding conversions.odometry_fields reads."""
         def callback(msg, info):
             self.pipe.note_sequence(topic, info.get("publication_sequence_number"))
-            self._record(topic, msg)
-            handler(msg)
+            fields = None
+            if raw:
+                if self.recorder is None and self.rerun is None:
+                    fields = cv.odometry_fields(msg)
+                if fields is None:
+                    msg = deserialize_message(msg, Odometry)
+            if fields is not None:
+                self.pipe.on_odom_fields(*fields, body=handler.keywords["body"])
+            else:
+                self._record(topic, msg)
+                handler(msg)
             if self.gc_between_ticks:
                 gc.collect(0)           # after the tick's outputs are out
         return callback

@@ -6,6 +6,7 @@ Inputs are ROS messages; outputs are ``(topic, message)`` pairs handed to ``emit
 """
 from __future__ import annotations
 
+import math
 import re
 import time
 from dataclasses import dataclass, field, replace
@@ -273,22 +274,34 @@ class Pipeline:
 
     def on_odom(self, msg: Odometry, body: str | None = None) -> None:
         """An Odometry of the first body (``body`` None) or of the other body ``body``."""
+        p, q = msg.pose.pose.position, msg.pose.pose.orientation
+        v, w = msg.twist.twist.linear, msg.twist.twist.angular
+        self.on_odom_fields(msg.header.stamp, msg.header.frame_id, msg.child_frame_id,
+                            (p.x, p.y, p.z, q.x, q.y, q.z, q.w), (v.x, v.y, v.z, w.x, w.y, w.z),
+                            body)
+
+    def on_odom_fields(self, stamp, frame_id: str, child_frame_id: str, pose: tuple,
+                       twist: tuple, body: str | None = None) -> None:
+        """:meth:`on_odom` of an Odometry's fields (stamp, frame ids, the pose's position and
+        orientation x y z w, the twist's linear and angular parts), as
+        :func:`conversions.odometry_fields` reads them from a serialized message."""
         self.last_input_at = self.clock()
-        t = self._stamp(msg.header.stamp)
+        t = self._stamp(stamp)
         if t is None:
             return
-        if not (self._frame("odometry frame_id", msg.header.frame_id, (self.p["world_frame"],))
-                and self._frame("odometry child_frame_id", msg.child_frame_id,
+        if not (self._frame("odometry frame_id", frame_id, (self.p["world_frame"],))
+                and self._frame("odometry child_frame_id", child_frame_id,
                                 (self.frame_of(body),))):
             return
-        pose = cv.pose_from_msg(msg.pose.pose)
-        if not self._finite(pose, msg.twist.twist):
+        if not all(map(math.isfinite, pose + twist)):
+            vals = list(np.array(pose[:3])) + list(np.array(pose[3:])) + list(twist)
+            self._reject("non_finite", f"platform motion has non-finite values {vals}")
             return
-        pose = self._normalised(pose)
+        pose = self._normalised(Pose(np.array(pose[:3]), np.array(pose[3:])))
         if pose is None:
             return
-        self._route(body, t, msg.header.stamp, pose,
-                    cv.twist_from_msg(msg.twist.twist, pose))   # child frame = body
+        self._route(body, t, stamp, pose,
+                    cv.twist_from_values(twist[:3], twist[3:], pose))   # child frame = body
 
     def on_twist(self, msg: TwistStamped, body: str | None = None) -> None:
         self.last_input_at = self.clock()
