@@ -33,62 +33,83 @@ class InputExecutor(SingleThreadedExecutor):
     def __init__(self, *, context=None, others_period: float = 1.0) -> None:
         super().__init__(context=context)
         self.others_period = float(others_period)
-        self._wait_set = None
-        self._wait_shape = None
+        self._entities = None
 
     def spin(self) -> None:
         next_others = time.monotonic()
-        while self._context.ok() and not self._is_shutdown:
-            now = time.monotonic()
-            if now >= next_others:
-                self._spin_others()
-                next_others = now + self.others_period
-            if self._spin_inputs(next_others - now):
-                self._spin_others()
+        try:
+            while self._context.ok() and not self._is_shutdown:
+                now = time.monotonic()
+                if now >= next_others:
+                    self._spin_others()
+                    next_others = now + self.others_period
+                if self._spin_inputs(next_others - now):
+                    self._spin_others()
+        finally:
+            self._release()
+
+    def shutdown(self, timeout_sec: float | None = None) -> bool:
+        self._release()
+        return super().shutdown(timeout_sec)
+
+    def _wait_entities(self):
+        """(subscriptions, timers, services, guard conditions, wait set) of the nodes, their
+        handles held (in use) until :meth:`_release`; built again after a guard condition
+        fired (rclpy wakes the executor when a node gains or loses an entity)."""
+        if self._entities is None:
+            subs, timers, services = [], [], []
+            for node in self.get_nodes():
+                subs.extend(node.subscriptions)
+                timers.extend(node.timers)
+                services.extend(node.services)
+            guards = [self._guard, self._sigint_gc]
+            handles = ExitStack()
+            for entity in (*subs, *timers, *services, *guards):
+                handles.enter_context(entity.handle)
+            handles.enter_context(self._context.handle)
+            ws = _rclpy.WaitSet(len(subs), len(guards), len(timers), 0, len(services), 0,
+                                self._context.handle)
+            self._entities = (subs, timers, services, guards, ws, handles)
+        return self._entities
+
+    def _release(self) -> None:
+        if self._entities is not None:
+            self._entities[-1].close()
+            self._entities = None
 
     def _spin_inputs(self, timeout_sec: float) -> bool:
         """Wait up to ``timeout_sec`` on the small wait set; call the ready subscriptions'
         callbacks. True when anything else (a timer, service or guard condition) is ready."""
-        subs, timers, services = [], [], []
-        for node in self.get_nodes():
-            subs.extend(node.subscriptions)
-            timers.extend(node.timers)
-            services.extend(node.services)
-        guards = [self._guard, self._sigint_gc]
-        shape = (len(subs), len(guards), len(timers), len(services))
-        with ExitStack() as handles:
-            for entity in (*subs, *timers, *services, *guards):
-                handles.enter_context(entity.handle)
-            handles.enter_context(self._context.handle)
-            if shape != self._wait_shape:
-                self._wait_set = _rclpy.WaitSet(shape[0], shape[1], shape[2], 0, shape[3], 0,
-                                                self._context.handle)
-                self._wait_shape = shape
-            ws = self._wait_set
-            ws.clear_entities()
-            for sub in subs:
-                ws.add_subscription(sub.handle)
-            for gc in guards:
-                ws.add_guard_condition(gc.handle)
-            for tmr in timers:
-                ws.add_timer(tmr.handle)
-            for srv in services:
-                ws.add_service(srv.handle)
-            ws.wait(max(0, int(timeout_sec * 1e9)))
-            if self._is_shutdown:
-                return False
-            if not self._context.ok():
-                raise ExternalShutdownException()
-            others = any(ws.get_ready_entities(kind) for kind in ("guard_condition", "service")) \
-                or any(tmr.handle.is_timer_ready() for tmr in timers
-                       if tmr.handle.pointer in ws.get_ready_entities("timer"))
-            ready = ws.get_ready_entities("subscription")
-            taken = []
-            for sub in subs:
-                if sub.handle.pointer in ready:
-                    msg_info = sub.handle.take_message(sub.msg_type, sub.raw)
-                    if msg_info is not None:
-                        taken.append((sub, msg_info))
+        subs, timers, services, guards, ws, _ = self._wait_entities()
+        ws.clear_entities()
+        for sub in subs:
+            ws.add_subscription(sub.handle)
+        for gc in guards:
+            ws.add_guard_condition(gc.handle)
+        for tmr in timers:
+            ws.add_timer(tmr.handle)
+        for srv in services:
+            ws.add_service(srv.handle)
+        ws.wait(max(0, int(timeout_sec * 1e9)))
+        if self._is_shutdown:
+            return False
+        if not self._context.ok():
+            raise ExternalShutdownException()
+        woken = bool(ws.get_ready_entities("guard_condition"))
+        others = woken or bool(services and ws.get_ready_entities("service"))
+        if timers and not others:
+            ready = ws.get_ready_entities("timer")
+            others = any(tmr.handle.is_timer_ready() for tmr in timers
+                         if tmr.handle.pointer in ready)
+        ready = ws.get_ready_entities("subscription")
+        taken = []
+        for sub in subs:
+            if sub.handle.pointer in ready:
+                msg_info = sub.handle.take_message(sub.msg_type, sub.raw)
+                if msg_info is not None:
+                    taken.append((sub, msg_info))
+        if woken:                       # entities may have changed: gather them again
+            self._release()
         for sub, (msg, info) in taken:
             if sub._callback_type is Subscription.CallbackType.MessageOnly:
                 sub.callback(msg)
