@@ -43,7 +43,7 @@ from ..io.coupled import PLATFORM_COLUMNS, ExternalForce, ExternalForceError
 from ..io.results import WRENCH_COLUMNS
 from . import conversions as cv
 from .params import ParameterError, declare, help_text
-from .runner import run_node
+from .runner import InputExecutor, run_node
 
 try:   # not in the ROS PyPI wheels; present on a full ROS install
     from tf2_msgs.msg import TFMessage
@@ -125,9 +125,10 @@ class FloatingPlatformNode(Node):
                                      f"{exc.strerror}") from None
             self._log = csv.writer(self._log_file)
             self._log.writerow(["time", *PLATFORM_COLUMNS, *WRENCH_COLUMNS])
-        period = 0.01 if p["real_time_factor"] <= 0 else min(0.01, 0.25 * self.body.dt /
-                                                             p["real_time_factor"])
-        self.create_timer(period, self._on_timer)
+        # start-up (waiting for mooring_node) and wrench_timeout: a slow poll; the real-time
+        # schedule (real_time_factor > 0): a timer set to each state's due time (_schedule)
+        self.create_timer(0.05, self._on_timer)
+        self.send_timer = self.create_timer(1.0, self._on_send_timer, autostart=False)
         self.create_timer(1.0, self._publish_diagnostics)
         self.get_logger().info(
             f"floating_platform: {model.name} on {cfg.name}; coupling step {self.body.dt:g} s "
@@ -190,6 +191,8 @@ class FloatingPlatformNode(Node):
         self.body.advance(v[:3], v[3:])
         if self.p["real_time_factor"] <= 0:
             self._send()
+        else:
+            self._schedule()
 
     # ------------------------------------------------------------------ outputs
     def _on_timer(self) -> None:
@@ -210,9 +213,28 @@ class FloatingPlatformNode(Node):
                                                f"state again")
                 self._send()
             return
-        rtf = self.p["real_time_factor"]
-        if rtf > 0 and now >= self.wall0 + (self.body.t - self.body.t0) / rtf:
+        if self.p["real_time_factor"] > 0 and self.send_timer.is_canceled():
+            self._schedule()
+
+    def _due(self) -> float:
+        """real_time_factor > 0: the wall-clock time (monotonic) of the current state."""
+        return self.wall0 + (self.body.t - self.body.t0) / self.p["real_time_factor"]
+
+    def _schedule(self) -> None:
+        """Publish the current state at its due time: now if that has passed, else when the
+        send timer (set to the time left) fires."""
+        left = self._due() - time.monotonic()
+        if left <= 0.0:
+            self.send_timer.cancel()
             self._send()
+            return
+        self.send_timer.timer_period_ns = max(1, int(left * 1e9))
+        self.send_timer.reset()
+
+    def _on_send_timer(self) -> None:
+        self.send_timer.cancel()
+        if not self.done and not self.waiting:
+            self._schedule()
 
     def _send(self) -> None:
         t = self.body.t
@@ -292,7 +314,7 @@ HELP = help_text(
 def main(args=None) -> int:
     return run_node("floating_platform", FloatingPlatformNode,
                     (ParameterError, PlatformError, cfgmod.ConfigError, ExternalForceError,
-                     CatenaryError, OSError), args, HELP)
+                     CatenaryError, OSError), args, HELP, InputExecutor)
 
 
 if __name__ == "__main__":

@@ -18,16 +18,17 @@ from rclpy.subscription import Subscription
 class InputExecutor(SingleThreadedExecutor):
     """A single-threaded executor whose every wait is on one small wait set: the node's
     subscriptions, timers and services and the executor's two guard conditions (wake-up,
-    SIGINT). A ready subscription's message is taken and its callback called at once; a ready
-    timer, service or guard condition (and, at least every ``others_period`` seconds, the QoS
-    event handlers) go through :class:`SingleThreadedExecutor`'s own machinery, without
-    waiting, until nothing is ready.
+    SIGINT). A ready timer is called and a ready subscription's message taken and its callback
+    called at once; a ready service or guard condition (and, at least every ``others_period``
+    seconds, the QoS event handlers) go through :class:`SingleThreadedExecutor`'s own
+    machinery, without waiting, until nothing is ready.
 
-    Same callbacks, same order per entity as ``SingleThreadedExecutor.spin()``; what it saves
-    is the standard executor's per-wake work in Python (a new wait set of every entity of the
-    node, its QoS event handlers included, its callback-group checks and a task per message):
-    about 1 ms of CPU per input of mooring_node on this machine (bench/results/latency.md).
-    Subscription callbacks must be plain functions (not coroutines), as every node here has.
+    Same callbacks, same order per wake-up (timers, then subscriptions) as
+    ``SingleThreadedExecutor.spin()``; what it saves is the standard executor's per-wake work
+    in Python (a new wait set of every entity of the node, its QoS event handlers included,
+    its callback-group checks and a task per callback): about 1 ms of CPU per input of
+    mooring_node on this machine (bench/results/latency.md). Timer and subscription callbacks
+    must be plain functions (not coroutines) taking no timer info, as every node here has.
     """
 
     def __init__(self, *, context=None, others_period: float = 1.0) -> None:
@@ -97,10 +98,11 @@ class InputExecutor(SingleThreadedExecutor):
             raise ExternalShutdownException()
         woken = bool(ws.get_ready_entities("guard_condition"))
         others = woken or bool(services and ws.get_ready_entities("service"))
-        if timers and not others:
+        due = []
+        if timers:              # as rclpy: a timer in the ready list is checked again
             ready = ws.get_ready_entities("timer")
-            others = any(tmr.handle.is_timer_ready() for tmr in timers
-                         if tmr.handle.pointer in ready)
+            due = [tmr for tmr in timers
+                   if tmr.handle.pointer in ready and tmr.handle.is_timer_ready()]
         ready = ws.get_ready_entities("subscription")
         taken = []
         for sub in subs:
@@ -110,6 +112,9 @@ class InputExecutor(SingleThreadedExecutor):
                     taken.append((sub, msg_info))
         if woken:                       # entities may have changed: gather them again
             self._release()
+        for tmr in due:                 # timers first, then subscriptions, as rclpy's order
+            tmr.handle.call_timer()
+            tmr.callback()
         for sub, (msg, info) in taken:
             if sub._callback_type is Subscription.CallbackType.MessageOnly:
                 sub.callback(msg)
