@@ -200,6 +200,7 @@ def main(argv: list[str] | None = None) -> int:
         os.environ[k] = env[k]
     import rclpy
     from diagnostic_msgs.msg import DiagnosticArray
+    from rclpy.executors import SingleThreadedExecutor
     from geometry_msgs.msg import WrenchStamped
     from std_msgs.msg import Float64MultiArray
 
@@ -254,6 +255,7 @@ def main(argv: list[str] | None = None) -> int:
     node.create_subscription(DiagnosticArray, "/diagnostics", on_diag, 10)
 
     code = 0
+    executor = None
     try:
         # the motion starts once mooring_node listens, so that nothing is lost (the monitor
         # does not subscribe to platform/odom: the platform side waits for mooring_node's)
@@ -270,8 +272,11 @@ def main(argv: list[str] | None = None) -> int:
         procs.append(subprocess.Popen([py, "-m", second[0]] + _ros_args(second[1]), env=env))
         last = 0.0
         done_at = None
+        # one executor for the run (rclpy.spin_once adds and removes the node every call)
+        executor = SingleThreadedExecutor()
+        executor.add_node(node)
         while True:
-            rclpy.spin_once(node, timeout_sec=0.05)
+            executor.spin_once(timeout_sec=0.05)
             w = state["wrench"]
             now = time.monotonic()
             if w is not None and now - last > 0.5:
@@ -307,6 +312,8 @@ def main(argv: list[str] | None = None) -> int:
             except subprocess.TimeoutExpired:
                 p.kill()
         log.close()
+        if executor is not None:
+            executor.shutdown(timeout_sec=1.0)
         node.destroy_node()
         if rclpy.ok():
             rclpy.shutdown()

@@ -173,7 +173,7 @@ def _replay(bag, spec: str, topic: str | None, output: str | None, csv: str | No
 def replay_live(bag, topic: str | None, rate: float) -> int:
     """Publish the recorded motion with /clock at ``rate`` times real time."""
     import rclpy
-    from rclpy.executors import ExternalShutdownException
+    from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
     from rosgraph_msgs.msg import Clock
 
     from .bag import msg_class
@@ -196,6 +196,7 @@ def replay_live(bag, topic: str | None, rate: float) -> int:
         pubs[t] = node.create_publisher(msg_class(ty), t, 100)
     clock = node.create_publisher(Clock, "/clock", 10)
     sent = 0
+    executor = SingleThreadedExecutor()
     try:
         deadline = time.monotonic() + 30.0
         while pubs[motion_topic].get_subscription_count() == 0 and time.monotonic() < deadline:
@@ -205,6 +206,8 @@ def replay_live(bag, topic: str | None, rate: float) -> int:
                and time.monotonic() < deadline):
             rclpy.spin_once(node, timeout_sec=0.1)
         start_wall, start_bag = None, None
+        executor.add_node(node)
+        spun = time.monotonic()
         for tp, _, t_ns, msg in read_messages(bag, list(pubs)):
             t = t_ns * 1e-9
             if start_wall is None:
@@ -212,14 +215,21 @@ def replay_live(bag, topic: str | None, rate: float) -> int:
             wait = start_wall + (t - start_bag) / rate - time.monotonic()
             if wait > 0:
                 time.sleep(wait)
+            if not rclpy.ok():           # shut down by a signal while sleeping
+                raise ExternalShutdownException()
             clock.publish(Clock(clock=sec_to_stamp(t)))
             pubs[tp].publish(msg)
             sent += 1
-            rclpy.spin_once(node, timeout_sec=0.0)
+            # the node's own services (parameters) now and then: a spin per message would
+            # cost more than the publishing (a wait set of every entity each time)
+            if time.monotonic() - spun > 0.2:
+                executor.spin_once(timeout_sec=0.0)
+                spun = time.monotonic()
         time.sleep(0.5)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:
+        executor.shutdown(timeout_sec=1.0)
         node.destroy_node()
         if rclpy.ok():
             rclpy.shutdown()
