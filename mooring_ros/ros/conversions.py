@@ -51,7 +51,7 @@ def twist_from_msg(t, pose: Pose | None = None) -> Twist:
 def twist_from_values(linear, angular, pose: Pose | None = None) -> Twist:
     """:func:`twist_from_msg` of the twist's linear and angular parts (3 floats each)."""
     lin, ang = np.array(linear, dtype=float), np.array(angular, dtype=float)
-    if pose is not None and np.all(np.isfinite(pose.orientation)) and \
+    if pose is not None and np.isfinite(pose.orientation).all() and \
             np.linalg.norm(pose.orientation) > 0:
         R = pose.rotation()
         lin, ang = R @ lin, R @ ang

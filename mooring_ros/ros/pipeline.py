@@ -172,6 +172,7 @@ class Pipeline:
         self.reuse_messages = False
         self._messages: dict = {}
         self._force_topics = [f"mooring/fairlead_force/{n}" for n in self.names]
+        self._fairlead_labels = [f"line {n!r}: fairlead" for n in self.names]
 
     def _check_point_names(self) -> None:
         """Every coupled point's input topic ``<point>/odom`` must be a ROS name of its own."""
@@ -397,7 +398,7 @@ class Pipeline:
                 return False
         if points is None:
             kind, reason = plausibility.water_column(self.cfg, fl, self.p["max_fairlead_height"])
-            labels = [f"line {n!r}: fairlead" for n in self.names]
+            labels = self._fairlead_labels
         else:
             fl, vel = points
             labels = self.body_points[self.first_body][1]
@@ -586,7 +587,7 @@ class Pipeline:
         breaking_strain), else ''."""
         for name in ("force", "moment", "fairlead_tension", "anchor_tension", "nodes",
                      "segment_tension"):
-            if not np.all(np.isfinite(getattr(out, name))):
+            if not np.isfinite(getattr(out, name)).all():
                 return f"non-finite {name}"
         T = np.maximum(out.fairlead_tension, out.anchor_tension)
         j = int(np.argmax(T / self.max_tension))
