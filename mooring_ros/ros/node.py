@@ -15,9 +15,11 @@ import sys
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import PointStamped, Vector3Stamped, WrenchStamped
+from nav_msgs.msg import Odometry
 from rclpy._rclpy_pybind11 import RCLError
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
+from rclpy.serialization import deserialize_message
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import PointCloud2
 from std_msgs.msg import Float64MultiArray
@@ -28,10 +30,11 @@ from ..core import config as cfgmod
 from ..core.catenary import CatenaryError
 from ..core.system import StabilityError
 from .bag import BagError, BagWriter, type_name
+from . import conversions as cv
 from .conversions import status
 from .params import declare, help_text
 from .pipeline import PARAMS, ParameterError, Pipeline
-from .runner import run_node
+from .runner import InputExecutor, run_node
 
 __all__ = ["MooringNode", "PARAMS", "main"]
 
@@ -61,7 +64,8 @@ class MooringNode(Node):
         self.pubs = {topic: self.create_publisher(cls, topic, qos) for topic, cls in types.items()}
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
         for topic, cls, handler in self.pipe.inputs():   # platform/..., and <body>/... each
-            self.create_subscription(cls, topic, self._in(topic, handler), qos)
+            raw = cls is Odometry        # read from the serialized message (see _in)
+            self.create_subscription(cls, topic, self._in(topic, handler, raw), qos, raw=raw)
         self.create_service(Trigger, "~/reset", self._on_reset)
         if p["tick"] == "timer":
             self.create_timer(1.0 / p["rate"], self._on_timer)
@@ -78,6 +82,11 @@ class MooringNode(Node):
             if self.get_parameter("use_sim_time").value:
                 self.create_subscription(Clock, "/clock", self._record_clock, 10)
         self.rerun = self._start_rerun(p["rerun"]) if p["rerun"] else None
+        # build and publish only the outputs someone takes: every one while recording (or
+        # logging to Rerun), else those with a subscriber (the QoS is volatile: a message
+        # published without one reaches nobody); each filled in a message kept per topic
+        self.pipe.wanted = self._wanted
+        self.pipe.reuse_messages = True
         self.gc_between_ticks = p["gc"] == "between_ticks"
         if self.gc_between_ticks:
             # what start-up made (rclpy, numpy, the compiled kernels, the system) stays; no
@@ -149,17 +158,33 @@ class MooringNode(Node):
         return status("mooring_ros: recorder", DiagnosticStatus.OK, f"recording to {path}",
                       {"path": path, "messages": written})
 
-    def _in(self, topic: str, handler):
+    def _in(self, topic: str, handler, raw: bool = False):
+        """The callback of input ``topic``. ``raw``: an Odometry taken serialized, whose fields
+        the pipeline reads straight from the bytes (no message built), unless it is recorded
+        (or logged to Rerun) or not in the encoding conversions.odometry_fields reads."""
         def callback(msg, info):
             self.pipe.note_sequence(topic, info.get("publication_sequence_number"))
-            self._record(topic, msg)
-            handler(msg)
+            fields = None
+            if raw:
+                if self.recorder is None and self.rerun is None:
+                    fields = cv.odometry_fields(msg)
+                if fields is None:
+                    msg = deserialize_message(msg, Odometry)
+            if fields is not None:
+                self.pipe.on_odom_fields(*fields, body=handler.keywords["body"])
+            else:
+                self._record(topic, msg)
+                handler(msg)
             if self.gc_between_ticks:
                 gc.collect(0)           # after the tick's outputs are out
         return callback
 
     def _record_clock(self, msg: Clock) -> None:
         self._record("clock", msg, msg.clock)
+
+    def _wanted(self, topic: str) -> bool:
+        return (self.recorder is not None or self.rerun is not None
+                or self.pubs[topic].get_subscription_count() > 0)
 
     def _emit(self, topic: str, msg) -> None:
         if not self.context.ok():          # shutting down (SIGINT/SIGTERM) mid-callback
@@ -253,7 +278,7 @@ HELP = help_text(
 
 def main(args=None) -> int:
     errors = (ParameterError, cfgmod.ConfigError, StabilityError, CatenaryError, OSError)
-    return run_node("mooring_node", MooringNode, errors, args, HELP)
+    return run_node("mooring_node", MooringNode, errors, args, HELP, InputExecutor)
 
 
 if __name__ == "__main__":

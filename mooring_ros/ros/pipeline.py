@@ -6,6 +6,7 @@ Inputs are ROS messages; outputs are ``(topic, message)`` pairs handed to ``emit
 """
 from __future__ import annotations
 
+import math
 import re
 import time
 from dataclasses import dataclass, field, replace
@@ -15,8 +16,11 @@ from typing import Callable
 import numpy as np
 from builtin_interfaces.msg import Time as TimeMsg
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
-from geometry_msgs.msg import PoseStamped, TwistStamped
+from geometry_msgs.msg import (PointStamped, PoseStamped, TwistStamped, Vector3Stamped,
+                               WrenchStamped)
 from nav_msgs.msg import Odometry
+from sensor_msgs.msg import PointCloud2
+from std_msgs.msg import Float64MultiArray
 
 from ..core import config as cfgmod
 from ..core import plausibility
@@ -34,6 +38,10 @@ REJECT_KINDS = ("non_finite", "bad_quaternion", "bad_stamp", "wrong_frame", "sta
                 "stamp_gap", "missing_twist", "tearing_pose", "below_seabed", "above_water",
                 "implausible_speed", "implausible_acceleration", "solver_diverged",
                 "missing_body_input")
+
+
+def _every(topic: str) -> bool:
+    return True
 
 
 @dataclass
@@ -156,6 +164,15 @@ class Pipeline:
         self.cross_lines = plausibility.cross_lines(cfg) if cfg.is_network else []
         self.pending: list[tuple] = []    # tick input: first-body inputs waiting for the others
         self.on_answer: Callable | None = None   # (out, pose, stamp) of every answered input
+        # which outputs to build and emit: ``wanted(topic)`` (mooring_node: the topics with a
+        # subscriber, all while recording); None: all of them (replay, tests)
+        self.wanted: Callable[[str], bool] | None = None
+        # fill one kept message per topic instead of a new one per tick (mooring_node, whose
+        # emit publishes, i.e. serialises, the message before it returns)
+        self.reuse_messages = False
+        self._messages: dict = {}
+        self._force_topics = [f"mooring/fairlead_force/{n}" for n in self.names]
+        self._fairlead_labels = [f"line {n!r}: fairlead" for n in self.names]
 
     def _check_point_names(self) -> None:
         """Every coupled point's input topic ``<point>/odom`` must be a ROS name of its own."""
@@ -258,22 +275,34 @@ class Pipeline:
 
     def on_odom(self, msg: Odometry, body: str | None = None) -> None:
         """An Odometry of the first body (``body`` None) or of the other body ``body``."""
+        p, q = msg.pose.pose.position, msg.pose.pose.orientation
+        v, w = msg.twist.twist.linear, msg.twist.twist.angular
+        self.on_odom_fields(msg.header.stamp, msg.header.frame_id, msg.child_frame_id,
+                            (p.x, p.y, p.z, q.x, q.y, q.z, q.w), (v.x, v.y, v.z, w.x, w.y, w.z),
+                            body)
+
+    def on_odom_fields(self, stamp, frame_id: str, child_frame_id: str, pose: tuple,
+                       twist: tuple, body: str | None = None) -> None:
+        """:meth:`on_odom` of an Odometry's fields (stamp, frame ids, the pose's position and
+        orientation x y z w, the twist's linear and angular parts), as
+        :func:`conversions.odometry_fields` reads them from a serialized message."""
         self.last_input_at = self.clock()
-        t = self._stamp(msg.header.stamp)
+        t = self._stamp(stamp)
         if t is None:
             return
-        if not (self._frame("odometry frame_id", msg.header.frame_id, (self.p["world_frame"],))
-                and self._frame("odometry child_frame_id", msg.child_frame_id,
+        if not (self._frame("odometry frame_id", frame_id, (self.p["world_frame"],))
+                and self._frame("odometry child_frame_id", child_frame_id,
                                 (self.frame_of(body),))):
             return
-        pose = cv.pose_from_msg(msg.pose.pose)
-        if not self._finite(pose, msg.twist.twist):
+        if not all(map(math.isfinite, pose + twist)):
+            vals = list(np.array(pose[:3])) + list(np.array(pose[3:])) + list(twist)
+            self._reject("non_finite", f"platform motion has non-finite values {vals}")
             return
-        pose = self._normalised(pose)
+        pose = self._normalised(Pose(np.array(pose[:3]), np.array(pose[3:])))
         if pose is None:
             return
-        self._route(body, t, msg.header.stamp, pose,
-                    cv.twist_from_msg(msg.twist.twist, pose))   # child frame = body
+        self._route(body, t, stamp, pose,
+                    cv.twist_from_values(twist[:3], twist[3:], pose))   # child frame = body
 
     def on_twist(self, msg: TwistStamped, body: str | None = None) -> None:
         self.last_input_at = self.clock()
@@ -369,7 +398,7 @@ class Pipeline:
                 return False
         if points is None:
             kind, reason = plausibility.water_column(self.cfg, fl, self.p["max_fairlead_height"])
-            labels = [f"line {n!r}: fairlead" for n in self.names]
+            labels = self._fairlead_labels
         else:
             fl, vel = points
             labels = self.body_points[self.first_body][1]
@@ -558,7 +587,7 @@ class Pipeline:
         breaking_strain), else ''."""
         for name in ("force", "moment", "fairlead_tension", "anchor_tension", "nodes",
                      "segment_tension"):
-            if not np.all(np.isfinite(getattr(out, name))):
+            if not np.isfinite(getattr(out, name)).all():
                 return f"non-finite {name}"
         T = np.maximum(out.fairlead_tension, out.anchor_tension)
         j = int(np.argmax(T / self.max_tension))
@@ -592,28 +621,55 @@ class Pipeline:
             bodies[b] = (last.pose, last.twist)
         return bodies
 
+    def _message(self, topic: str, cls):
+        """The message to fill for ``topic``: the one kept for it with ``reuse_messages``
+        (``emit`` consumes it before it returns), else None (a new one)."""
+        if not self.reuse_messages:
+            return None
+        msg = self._messages.get(topic)
+        if msg is None:
+            msg = self._messages[topic] = cls()
+        return msg
+
     def _publish(self, out, pose: Pose, stamp) -> None:
+        """The outputs of one tick to ``emit``: those ``wanted`` says someone takes (every
+        one when ``wanted`` is None); the markers every ``markers_every``-th published tick."""
+        want = self.wanted or _every
         frame = self.p["platform_frame"] if self.body_axes else self.p["world_frame"]
         wf = self.p["world_frame"]
         L = self.system.lines
-        self.emit("mooring/wrench", cv.wrench_msg(out, pose, frame, self.body_axes, stamp))
+        msg = self._message
+        if want("mooring/wrench"):
+            self.emit("mooring/wrench", cv.wrench_msg(
+                out, pose, frame, self.body_axes, stamp, msg("mooring/wrench", WrenchStamped)))
         bodies = self.system.body_names
         if len(bodies) > 1:        # one wrench per body, named by body (issue 8)
             for b, name in enumerate(bodies):
+                topic = f"mooring/wrench/{name}"
+                if not want(topic):
+                    continue
                 pb = pose if b == 0 else self.system._poses[name][0]
                 ob = replace(out, force=out.body_force[b], moment=out.body_moment[b])
                 fb = (self.p["platform_frame"] if b == 0 else name) if self.body_axes else wf
-                self.emit(f"mooring/wrench/{name}", cv.wrench_msg(ob, pb, fb, self.body_axes,
-                                                                  stamp))
-        self.emit("mooring/tensions", cv.tensions_msg(out, self.names))
-        for j, name in enumerate(self.names):
-            self.emit(f"mooring/fairlead_force/{name}", cv.fairlead_force_msg(out, j, wf, stamp))
+                self.emit(topic, cv.wrench_msg(ob, pb, fb, self.body_axes, stamp,
+                                               msg(topic, WrenchStamped)))
+        if want("mooring/tensions"):
+            self.emit("mooring/tensions", cv.tensions_msg(
+                out, self.names, msg("mooring/tensions", Float64MultiArray)))
+        for j, topic in enumerate(self._force_topics):
+            if want(topic):
+                self.emit(topic, cv.fairlead_force_msg(out, j, wf, stamp,
+                                                       msg(topic, Vector3Stamped)))
         self.published = getattr(self, "published", 0) + 1
-        if (self.published - 1) % self.p["markers_every"] == 0:
+        if (self.published - 1) % self.p["markers_every"] == 0 and want("mooring/markers"):
             self.emit("mooring/markers", cv.markers_msg(out, L.first, L.last, wf, self.t_color,
                                                         stamp))
-        self.emit("mooring/nodes", cv.nodes_msg(out, L.first, L.last, L.node_line, wf, stamp))
-        self.emit("mooring/wave_elevation", cv.wave_elevation_msg(out, pose, wf, stamp))
+        if want("mooring/nodes"):
+            self.emit("mooring/nodes", cv.nodes_msg(out, L.first, L.last, L.node_line, wf,
+                                                    stamp, msg("mooring/nodes", PointCloud2)))
+        if want("mooring/wave_elevation"):
+            self.emit("mooring/wave_elevation", cv.wave_elevation_msg(
+                out, pose, wf, stamp, msg("mooring/wave_elevation", PointStamped)))
 
     def _warm_up(self) -> None:
         """Compile the solver kernels (numba) now, not on the first input, so that no input
