@@ -40,6 +40,32 @@ def spin_until(node, predicate, timeout: float) -> bool:
     return predicate()
 
 
+def report(diags, name: str, predicate=lambda values: True, level: bytes | None = None):
+    """The latest status called ``name`` among the collected /diagnostics arrays ``diags`` whose
+    values (a dict key -> string) satisfy ``predicate`` (and whose level is ``level``, if
+    given): (status, values), or None."""
+    for d in reversed(diags):
+        for st in d.status:
+            if st.name == name and (level is None or st.level == level):
+                values = {kv.key: kv.value for kv in st.values}
+                if predicate(values):
+                    return st, values
+    return None
+
+
+def wait_report(node, diags, name: str, predicate=lambda values: True, level=None,
+                timeout: float = 120.0):
+    """Spin until a status ``name`` satisfying ``predicate`` (and ``level``) has come (see
+    :func:`report`) and return it; fails the test if none comes within ``timeout`` s. The
+    timeout only bounds a hung graph: the wait ends as soon as the report is there, whatever
+    the machine's speed, so tests wait for the report that covers what they check (its
+    ``sim_time`` at their last input, say) instead of for the next one or two."""
+    assert spin_until(node, lambda: report(diags, name, predicate, level) is not None,
+                      timeout), f"no /diagnostics status {name!r} satisfying the condition " \
+        f"within {timeout} s; the last {name!r}: {report(diags, name)}"
+    return report(diags, name, predicate, level)
+
+
 def stop(proc: subprocess.Popen, timeout: float = 10.0) -> int:
     if proc.poll() is None:
         proc.terminate()
@@ -54,7 +80,7 @@ def stop(proc: subprocess.Popen, timeout: float = 10.0) -> int:
 def live_replay(probe, env: dict, folder: Path, bag, node_params: dict, topic: str, n: int):
     """``mooring_ros replay BAG --publish`` into a mooring_node (``node_params``, on sim time)
     started here: (the replay's CompletedProcess, the node's exit code, the messages of type
-    WrenchStamped it published on ``topic``, waited for until ``n`` or 10 s)."""
+    WrenchStamped it published on ``topic``, waited for until ``n`` (or 120 s: a hung node))."""
     from geometry_msgs.msg import WrenchStamped
     got = []
     sub = probe.create_subscription(WrenchStamped, topic, got.append, 100)
@@ -66,7 +92,7 @@ def live_replay(probe, env: dict, folder: Path, bag, node_params: dict, topic: s
         rep = subprocess.run([sys.executable, "-m", "mooring_ros.cli", "replay", str(bag),
                               "--publish"], env=env, capture_output=True, text=True,
                              timeout=90)
-        spin_until(probe, lambda: len(got) >= n, 10.0)
+        spin_until(probe, lambda: len(got) >= n, 120.0)
     finally:
         probe.destroy_subscription(sub)
         code = stop(node)

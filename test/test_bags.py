@@ -23,6 +23,7 @@ from mooring_ros.ros import conversions as cv  # noqa: E402
 from mooring_ros.ros.platform_motion import odometry  # noqa: E402
 from ros_graph import ROOT, spin_until, start, stop  # noqa: E402
 
+SOLVER = "mooring_ros: solver"          # mooring_node's status on /diagnostics
 OUTPUT_TOPICS = ["/platform/odom", "/mooring/wrench", "/mooring/tensions", "/mooring/nodes", "/mooring/fairlead_force/line1",
                  "/mooring/fairlead_force/line2", "/mooring/fairlead_force/line3", "/clock"]
 
@@ -166,21 +167,34 @@ def _feed(node, pub, motion, t0, n, dt, wait=None):
 
 
 def test_kill_minus_9_keeps_everything_up_to_the_last_chunk(rclpy_node, ros_env, tmp_path):
+    from diagnostic_msgs.msg import DiagnosticArray
+    from geometry_msgs.msg import WrenchStamped
     from mooring_ros.ros.bag import read_messages
     from nav_msgs.msg import Odometry
+    from ros_graph import wait_report
     bag = tmp_path / "killed"
     # in a namespace of its own: a killed participant lingers in discovery for a while
     proc = start("mooring_ros.ros.node", {"config": "ecn_conf1", "record_path": str(bag)},
                  ros_env, tmp_path / "k.log", namespace="/killed")
     pub = rclpy_node.create_publisher(Odometry, "/killed/platform/odom", 100)
+    got, diags = [], []
+    subs = [rclpy_node.create_subscription(WrenchStamped, "/killed/mooring/wrench", got.append,
+                                           100),
+            rclpy_node.create_subscription(DiagnosticArray, "/diagnostics", diags.append, 100)]
     try:
-        assert spin_until(rclpy_node, lambda: pub.get_subscription_count() > 0, 30.0)
+        assert spin_until(rclpy_node, lambda: pub.get_subscription_count() > 0
+                          and subs[0].get_publisher_count() > 0, 60.0)
         _feed(rclpy_node, pub, HarmonicMotion([]), 100.0, 60, 0.01, wait=0.05)
-        time.sleep(2.5)                                  # at least two flushes (1 s period)
+        assert spin_until(rclpy_node, lambda: len(got) >= 60, 120.0)
+        # the node flushes the bag just before each report: the first report after the last
+        # input (the solver at its stamp) follows a flush that holds all 60 inputs and answers
+        wait_report(rclpy_node, diags, SOLVER, lambda v: v["sim_time"] == f"{100.0 + 0.59:.6f}")
         proc.send_signal(signal.SIGKILL)
         proc.wait(10)
     finally:
         rclpy_node.destroy_publisher(pub)
+        for sub in subs:
+            rclpy_node.destroy_subscription(sub)
         stop(proc)
     msgs = list(read_messages(bag))
     odom = [m for t, _, _, m in msgs if t == "/platform/odom"]
@@ -203,7 +217,8 @@ def test_sigterm_finalises_and_unwritable_path_keeps_running(rclpy_node, ros_env
         assert spin_until(rclpy_node, lambda: pub.get_subscription_count() > 0, 30.0)
         assert spin_until(rclpy_node, lambda: sub.get_publisher_count() > 0, 30.0)
         _feed(rclpy_node, pub, HarmonicMotion([]), 10.0, 20, 0.01, wait=0.05)
-        assert spin_until(rclpy_node, lambda: len(got) >= 20, 20.0), (tmp_path / "g.log").read_text()
+        assert spin_until(rclpy_node, lambda: len(got) >= 20, 120.0), \
+            (tmp_path / "g.log").read_text()
         good.send_signal(signal.SIGTERM)
         assert good.wait(20) == 0
         r = rosbags_read(bag)
@@ -215,7 +230,7 @@ def test_sigterm_finalises_and_unwritable_path_keeps_running(rclpy_node, ros_env
         assert spin_until(rclpy_node, lambda: pub.get_subscription_count() > 0, 30.0)
         n = len(got)
         _feed(rclpy_node, pub, HarmonicMotion([]), 20.0, 5, 0.01, wait=0.1)
-        assert spin_until(rclpy_node, lambda: len(got) >= n + 5, 10.0)
+        assert spin_until(rclpy_node, lambda: len(got) >= n + 5, 120.0)
         assert bad.poll() is None
         log = (tmp_path / "b.log").read_text()
         assert "record_path: cannot write '/proc/no_such_dir/bag'" in log
@@ -228,8 +243,12 @@ def test_sigterm_finalises_and_unwritable_path_keeps_running(rclpy_node, ros_env
 
 
 def test_standalone_recorder_records_chosen_topics(rclpy_node, ros_env, tmp_path):
+    from diagnostic_msgs.msg import DiagnosticArray
     from geometry_msgs.msg import WrenchStamped
     from std_msgs.msg import String
+    from ros_graph import wait_report
+    diags = []
+    dsub = rclpy_node.create_subscription(DiagnosticArray, "/diagnostics", diags.append, 100)
     bag = tmp_path / "rec"
     proc = start("mooring_ros.ros.recorder", {"path": str(bag), "topics": "['/probe/wrench']"},
                  ros_env, tmp_path / "r.log")
@@ -245,12 +264,14 @@ def test_standalone_recorder_records_chosen_topics(rclpy_node, ros_env, tmp_path
             pub.publish(m)
             other.publish(String(data="x"))
             spin_until(rclpy_node, lambda: False, 0.02)
-        time.sleep(1.0)
+        # stopped once it has all 25 (its report counts them), however long that took
+        wait_report(rclpy_node, diags, "mooring_recorder", lambda v: v["messages"] == "25")
         proc.send_signal(signal.SIGINT)
         assert proc.wait(20) == 0
     finally:
         rclpy_node.destroy_publisher(pub)
         rclpy_node.destroy_publisher(other)
+        rclpy_node.destroy_subscription(dsub)
         stop(proc)
     r = rosbags_read(bag)
     assert set(r) == {"/probe/wrench"}
@@ -301,7 +322,7 @@ def test_mooring_node_logs_live_to_rerun(rclpy_node, ros_env, tmp_path):
         assert spin_until(rclpy_node, lambda: pub.get_subscription_count() > 0
                           and sub.get_publisher_count() > 0, 30.0), (tmp_path / "rr.log").read_text()
         _feed(rclpy_node, pub, HarmonicMotion([]), 5.0, 10, 0.01, wait=0.05)
-        assert spin_until(rclpy_node, lambda: len(got) >= 10, 20.0)
+        assert spin_until(rclpy_node, lambda: len(got) >= 10, 120.0)
         proc.send_signal(signal.SIGINT)
         assert proc.wait(20) == 0
     finally:
@@ -317,31 +338,69 @@ def test_live_replay_drives_mooring_node_on_bag_time(rclpy_node, ros_env, tmp_pa
     """replay --publish plays the motion with /clock; mooring_node answers on bag time.
 
     Case 7 (harmonic): in the snap case 6 the node's default accuracy control refines the step
-    through every snap, and at 4 times real time a loaded 2-core machine cannot keep up."""
+    through every snap, and at 4 times real time a loaded 2-core machine cannot keep up.
+    At 4 times real time (200 inputs/s) a loaded machine makes the node drop inputs from its
+    full queue (a fifth of them at a load average of 5 on 2 cores): what must hold whatever
+    the speed is that none is lost silently (answered + the node's own dropped_inputs = every
+    input), in stamp order, from the bag's first stamp to its last, with the settled peak of
+    case 7."""
+    from diagnostic_msgs.msg import DiagnosticArray
     from geometry_msgs.msg import WrenchStamped
-    got = []
-    sub = rclpy_node.create_subscription(WrenchStamped, "mooring/wrench", got.append, 1000)
+    from rosgraph_msgs.msg import Clock
+    from mooring_ros.ros.bag import read_messages
+    from ros_graph import report
+    bag = ROOT / "bags" / "ecn_conf2_T3.16_motion"
+    inputs = [cv.stamp_to_sec(m.header.stamp) for _, _, _, m in
+              read_messages(bag, ["/platform/odom"])]
+    assert len(inputs) == 1265
+    got, diags = [], []
+    sub = rclpy_node.create_subscription(WrenchStamped, "mooring/wrench", got.append, 2000)
+    dsub = rclpy_node.create_subscription(DiagnosticArray, "/diagnostics", diags.append, 100)
+    clock = rclpy_node.create_publisher(Clock, "/clock", 10)
     node = start("mooring_ros.ros.node", {"config": "ecn_conf2", "use_sim_time": True},
                  ros_env, tmp_path / "n.log")
     try:
-        assert spin_until(rclpy_node, lambda: sub.get_publisher_count() > 0, 30.0)
-        rep = subprocess.Popen([sys.executable, "-m", "mooring_ros.cli", "replay",
-                                str(ROOT / "bags" / "ecn_conf2_T3.16_motion"), "--publish",
-                                "--rate", "4"], env=ros_env, stdout=subprocess.PIPE,
-                               stderr=subprocess.STDOUT, text=True)
-        end = time.monotonic() + 60
+        assert spin_until(rclpy_node, lambda: sub.get_publisher_count() > 0, 60.0)
+        rep = subprocess.Popen([sys.executable, "-m", "mooring_ros.cli", "replay", str(bag),
+                                "--publish", "--rate", "4"], env=ros_env,
+                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        end = time.monotonic() + 300.0                   # a hung replay, not a slow one
         while rep.poll() is None and time.monotonic() < end:
             spin_until(rclpy_node, lambda: False, 0.1)
         out = rep.communicate(timeout=10)[0]
-        spin_until(rclpy_node, lambda: len(got) >= 1265, 10.0)
+
+        def covers_the_end(values):
+            return values.get("sim_time") == f"{inputs[-1]:.6f}"
+        # the node reports on its (sim) clock, which stopped with the bag: move it on, a second
+        # at a time, until a report covers the last input (never the one a full queue drops)
+        for j in range(240):
+            clock.publish(Clock(clock=cv.sec_to_stamp(inputs[-1] + 1.0 + j)))
+            if spin_until(rclpy_node, lambda: report(diags, SOLVER, covers_the_end), 0.5):
+                break
+        assert report(diags, SOLVER, covers_the_end), (tmp_path / "n.log").read_text()
+        st, values = report(diags, SOLVER, covers_the_end)
+        spin_until(rclpy_node, lambda: len(got) >= int(values["ticks"]), 30.0)
     finally:
         rclpy_node.destroy_subscription(sub)
+        rclpy_node.destroy_subscription(dsub)
+        rclpy_node.destroy_publisher(clock)
         stop(node)
     assert rep.returncode == 0, out
     assert "published 1265 messages from /platform/odom with /clock" in out
+    answered, dropped = int(values["ticks"]), int(values["dropped_inputs"])
+    rejected = {k: v for k, v in values.items() if k.startswith("rejected.") and v != "0"}
+    # a run of drops longer than max_stamp_gap restarts from equilibrium: answered, counted
+    assert set(rejected) <= {"rejected.stamp_gap"}, values
+    assert answered + dropped == 1265, values             # nothing lost silently
+    # a floor that still catches a node that answers little or nothing: at 200 inputs/s it
+    # answered 985 of 1265 (78 %) on 2 cores at a load average of 5, all of them quiet
+    assert answered >= 0.5 * 1265, values
+    assert len(got) == answered                           # every answer published
     stamps = [cv.stamp_to_sec(m.header.stamp) for m in got]
-    assert len(stamps) == 1265 and stamps[0] == 0.0
-    assert stamps[-1] == pytest.approx(8 * 3.16, abs=0.02)
+    assert all(b > a for a, b in zip(stamps, stamps[1:]))     # in stamp order
+    assert set(stamps) <= set(inputs)                     # each one an input's stamp
+    assert stamps[0] == inputs[0] == 0.0
+    assert stamps[-1] == inputs[-1] == pytest.approx(8 * 3.16, abs=0.02)
     settled = [m for m, t in zip(got, stamps) if t >= 3 * 3.16]    # after the start transient
     peak = max(-m.wrench.force.x for m in settled)    # the line pulls towards the anchor (-x)
     assert 20.0 < peak < 30.0            # case 7's loop (thesis Fig. 5.6; 24.6 N offline)

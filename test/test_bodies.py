@@ -299,7 +299,7 @@ def test_node_process_takes_each_body_on_its_own_topic(rclpy_node, ros_env, tmp_
     from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
     from geometry_msgs.msg import WrenchStamped
     from nav_msgs.msg import Odometry
-    from ros_graph import spin_until, start, stop
+    from ros_graph import spin_until, start, stop, wait_report
     node = rclpy_node
     proc = start("mooring_ros.ros.node", {"config": str(SHARED)}, ros_env, tmp_path / "n.log")
     got, diags = [], []
@@ -315,9 +315,9 @@ def test_node_process_takes_each_body_on_its_own_topic(rclpy_node, ros_env, tmp_
         m1 = HarmonicMotion([Harmonic("surge", 0.5, 5.0)], cfg.bodies[0].initial_pose)
         m2 = HarmonicMotion([Harmonic("heave", 0.4, 4.0)], cfg.bodies[1].initial_pose)
         pubs["platform"].publish(_odom(m1, 0.0, "platform"))
-        n = len(diags)
-        assert spin_until(node, lambda: len(diags) > n + 1, 5.0)
-        st = diags[-1].status[0]
+        # the first report after the node took it: one first-body input waits for body 2
+        st, _ = wait_report(node, diags, "mooring_ros: solver",
+                            lambda v: v.get("waiting_inputs") == "1")
         assert st.level == DiagnosticStatus.WARN and "body 'body2' (body2/odom)" in st.message
         assert got == []
         pipe, answers, _ = _pipe()
@@ -329,7 +329,7 @@ def test_node_process_takes_each_body_on_its_own_topic(rclpy_node, ros_env, tmp_
                 pipe.on_odom(_odom(m1, t, "platform"))
             pubs["body2"].publish(_odom(m2, t, "body2"))
             pipe.on_odom(_odom(m2, t, "body2"), body="body2")
-            assert spin_until(node, lambda: len(got) > k, 20.0), (tmp_path / "n.log").read_text()
+            assert spin_until(node, lambda: len(got) > k, 120.0), (tmp_path / "n.log").read_text()
             w = got[-1]
             assert (w.header.stamp.sec, w.header.stamp.nanosec) == \
                 (_odom(m1, t, "platform").header.stamp.sec,

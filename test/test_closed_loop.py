@@ -112,7 +112,7 @@ def test_bad_wrenches_are_rejected_counted_and_the_external_wrench_applies(ros_e
     from diagnostic_msgs.msg import DiagnosticArray
     from geometry_msgs.msg import WrenchStamped
     from nav_msgs.msg import Odometry
-    from ros_graph import spin_until
+    from ros_graph import spin_until, wait_report
     from mooring_ros.ros import conversions as cv
 
     node = rclpy_node
@@ -121,10 +121,12 @@ def test_bad_wrenches_are_rejected_counted_and_the_external_wrench_applies(ros_e
             node.create_subscription(DiagnosticArray, "/diagnostics", diags.append, 100)]
     pub = node.create_publisher(WrenchStamped, "mooring/wrench", 100)
     ext = node.create_publisher(WrenchStamped, "platform/external_wrench", 100)
+    # wrench_timeout 0: the platform never publishes a state again on its own, so every odometry
+    # here answers one of the test's wrenches however slowly a loaded machine runs the test
     plat = start("mooring_ros.ros.floating_platform",
                  {"platform": "oc4_semisubmersible", "config": "oc4_semisubmersible",
-                  "duration": 0.3, "log_csv": str(tmp_path / "p.csv")}, ros_env,
-                 tmp_path / "platform.log")
+                  "duration": 0.3, "wrench_timeout": 0.0, "log_csv": str(tmp_path / "p.csv")},
+                 ros_env, tmp_path / "platform.log")
 
     def wrench(t, fx, frame="world"):
         m = WrenchStamped()
@@ -153,19 +155,22 @@ def test_bad_wrenches_are_rejected_counted_and_the_external_wrench_applies(ros_e
         spin_until(node, lambda: False, 0.5)
         assert len(odoms) == 1                      # still waiting for t = 0
         pub.publish(wrench(0.0, 0.0))
-        assert spin_until(node, lambda: len(odoms) >= 2, 20.0)
-        for k in (1, 2, 3):
+        assert spin_until(node, lambda: len(odoms) >= 2, 120.0)
+        for k in (1, 2, 3):      # each wrench only once the platform waits for it (not stale)
             pub.publish(wrench(0.1 * k, 0.0))
-            spin_until(node, lambda: len(odoms) >= k + 2 or plat.poll() is not None, 20.0)
-        assert plat.wait(30) == 0
-        assert spin_until(node, lambda: any(
-            {kv.key: kv.value for kv in d.status[0].values}.get("rejected.stale_wrench") == "1"
-            for d in diags if d.status and d.status[0].name == "floating_platform"), 10.0)
-        last = [d.status[0] for d in diags if d.status[0].name == "floating_platform"][-1]
-        vals = {kv.key: kv.value for kv in last.values}
+            assert spin_until(node, lambda: len(odoms) >= k + 2 or plat.poll() is not None,
+                              120.0)
+        assert plat.wait(120) == 0
+        # its final report (sent before it exits, acknowledged), whenever it arrives
+        last, vals = wait_report(node, diags, "floating_platform",
+                                 lambda v: v["sim_time"] == "0.300000")
+        assert last.message == "done"
+        assert vals["rejected.stale_wrench"] == "1"
         assert vals["rejected.non_finite_wrench"] == "1"
         assert vals["rejected.non_finite_external"] == "1"
+        assert vals["rejected.wrench_timeout"] == "0"
         assert last.level == last.WARN
+        assert len(odoms) == 4                      # t = 0, 0.1, 0.2, 0.3: no state sent twice
     finally:
         stop(plat)
         for s in subs:

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from conftest import load
-from ros_graph import ROOT, spin_until, start, stop
+from ros_graph import ROOT, report, spin_until, start, stop, wait_report
 
 rclpy = pytest.importorskip("rclpy", reason="ROS 2 wheels: requirements/ros.txt")
 from diagnostic_msgs.msg import DiagnosticArray  # noqa: E402
@@ -29,6 +29,10 @@ from mooring_ros.core.system import MooringSystem  # noqa: E402
 from mooring_ros.io.motion import Harmonic, HarmonicMotion  # noqa: E402
 from mooring_ros.ros import conversions as cv  # noqa: E402
 from mooring_ros.ros.platform_motion import odometry  # noqa: E402
+
+
+SOLVER = "mooring_ros: solver"          # mooring_node's status on /diagnostics
+RECORDER = "mooring_ros: recorder"
 
 
 class Graph:
@@ -61,7 +65,7 @@ class Graph:
         sub = self.pub_odom if input_kind == "odometry" else self.pub_pose
         assert spin_until(node, lambda: sub.get_subscription_count() > 0, 30.0), self.log.read_text()
         assert spin_until(node, lambda: self.pub_odom.get_subscription_count() > 0
-                          or input_kind != "odometry", 5.0)
+                          or input_kind != "odometry", 30.0)
         assert spin_until(node, lambda: all(s.get_publisher_count() > 0 for s in self.subs[:4]),
                           30.0), self.log.read_text()
 
@@ -75,16 +79,18 @@ class Graph:
         self.subs = None
         return stop(self.proc)
 
-    def diag_values(self, timeout=5.0):
-        n = len(self.msgs["diag"])
-        spin_until(self.node, lambda: len(self.msgs["diag"]) > n, timeout)
-        st = self.msgs["diag"][-1].status[0]
-        return st, {kv.key: kv.value for kv in st.values}
+    def diag_values(self, predicate=lambda values: True, name=SOLVER, level=None):
+        """The node's latest status ``name`` that satisfies ``predicate``, waited for."""
+        return wait_report(self.node, self.msgs["diag"], name, predicate, level)
+
+    def diag_at(self, t):
+        """The first report that covers the input at stamp ``t`` (the solver is at ``t``)."""
+        return self.diag_values(lambda v: v["sim_time"] == f"{t:.6f}")
 
     def send_and_wait(self, msg, t):
         n = len(self.msgs["wrench"])
         self.pub_odom.publish(msg)
-        ok = spin_until(self.node, lambda: len(self.msgs["wrench"]) > n, 20.0)
+        ok = spin_until(self.node, lambda: len(self.msgs["wrench"]) > n, 120.0)
         assert ok, f"no answer to the input at t={t}\n" + self.log.read_text()
         return self.msgs["wrench"][-1]
 
@@ -131,7 +137,8 @@ def test_input_tick_answers_every_input_and_equals_the_offline_simulator(graph, 
         assert got == pytest.approx(f, rel=1e-9, abs=1e-9 * np.linalg.norm(f))
         gm = np.array([w.wrench.torque.x, w.wrench.torque.y, w.wrench.torque.z])
         assert gm == pytest.approx(m, rel=1e-9, abs=1e-9 * max(np.linalg.norm(m), 1.0))
-    spin_until(g.node, lambda: len(g.msgs["tensions"]) >= 40 and len(g.msgs["nodes"]) >= 40, 5)
+    assert spin_until(g.node, lambda: len(g.msgs["tensions"]) >= 40
+                      and len(g.msgs["nodes"]) >= 40, 120.0)
     ten = g.msgs["tensions"][-1]
     assert ten.layout.dim[0].label == "line:chain" and ten.layout.dim[1].label == \
         "end:fairlead,anchor"
@@ -160,7 +167,7 @@ def test_outputs_carry_the_input_stamp_exactly_live_and_recorded(graph, tmp_path
         assert (w.header.stamp.sec, w.header.stamp.nanosec) == (st.sec, st.nanosec)
     # the last tick's outputs all out before the node is stopped (a stop mid-callback skips
     # the outputs not yet published, by design)
-    assert spin_until(g.node, lambda: len(g.msgs["nodes"]) >= len(stamps), 10.0)
+    assert spin_until(g.node, lambda: len(g.msgs["nodes"]) >= len(stamps), 120.0)
     spin_until(g.node, lambda: False, 0.5)
     assert g.close() == 0
     rec = {}
@@ -192,19 +199,47 @@ def test_oc4_at_rest_vertical_force_is_sum_of_static_vertical_tensions(graph):
 
 
 def test_timer_mode_keeps_its_rate_on_sim_time(graph):
+    """tick timer at 20 Hz on sim time: /clock advances in 0.01 s steps from 50 s to 52 s, and
+    the node ticks once per 0.05 s of it, at the multiples of its period, stamped with the
+    clock. The test waits for each tick's answer before moving the clock past it (the node's
+    /clock subscription keeps only the latest sample: a node behind by more than a period
+    would see fewer ticks, as any sim-time timer), so this holds on a loaded machine too."""
+    from builtin_interfaces.msg import Time as TimeMsg
+
+    def stamp(ns):
+        return TimeMsg(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
     g = graph({"config": "ecn_conf1", "tick": "timer", "rate": 20.0, "use_sim_time": True})
     still = HarmonicMotion([])
-    n0 = len(g.msgs["wrench"])
-    for k in range(201):                       # 2 s of sim time at 100 Hz
-        t = 50.0 + 0.01 * k
-        g.pub_clock.publish(Clock(clock=cv.sec_to_stamp(t)))
-        g.pub_odom.publish(odometry(still, 0.0, cv.sec_to_stamp(t), "world", "platform"))
-        spin_until(g.node, lambda: False, 0.01)
+    # first the node has an input (its side of discovery may lag the test's): a second of
+    # clock at a time, from 30 s, until a tick answers
+    for j in range(19):
+        ns = 30_000_000_000 + 1_000_000_000 * j
+        g.pub_odom.publish(odometry(still, 0.0, stamp(ns - 500_000_000), "world", "platform"))
+        g.pub_clock.publish(Clock(clock=stamp(ns)))
+        if spin_until(g.node, lambda: len(g.msgs["wrench"]) > 0, 1.0):
+            break
+    assert g.msgs["wrench"], g.log.read_text()
+    ticks = []                                       # the clock values a tick is due at
+    for k in range(201):                             # 2 s of sim time at 100 Hz
+        ns = 50_000_000_000 + 10_000_000 * k         # exact: no rounding of 50 + 0.01 k
+        g.pub_odom.publish(odometry(still, 0.0, stamp(ns), "world", "platform"))
+        g.pub_clock.publish(Clock(clock=stamp(ns)))
+        if k % 5 == 0 and k > 0:                     # a multiple of the 0.05 s period
+            ticks.append(ns)
+            assert spin_until(g.node, lambda: any(cv.stamp_ns(m.header.stamp) == ns
+                                                  for m in g.msgs["wrench"]), 120.0), \
+                (k, [cv.stamp_ns(m.header.stamp) for m in g.msgs["wrench"]], g.log.read_text())
+        else:
+            spin_until(g.node, lambda: False, 0.01)
     spin_until(g.node, lambda: False, 0.5)
-    stamps = np.array([cv.stamp_to_sec(m.header.stamp) for m in g.msgs["wrench"][n0:]])
-    assert 35 <= len(stamps) <= 42, stamps
-    assert np.all(stamps >= 50.0) and np.all(stamps <= 52.0 + 1e-9)
-    assert np.median(np.diff(stamps)) == pytest.approx(0.05, abs=0.011)
+    stamps = [cv.stamp_ns(m.header.stamp) for m in g.msgs["wrench"]]
+    stamps = [s for s in stamps if s >= 50_000_000_000]
+    # at most two ticks before 50.05 s (after the clock's jump from the handshake to 50 s, rcl
+    # moves the timer's next call to the jump's time, so it fires again at the next clock the
+    # node has), then exactly one at each multiple of 0.05 s and none in between
+    first = [s for s in stamps if s < ticks[0]]
+    assert len(first) <= 2, stamps
+    assert stamps[len(first):] == ticks and len(ticks) == 40
 
 
 def test_timer_mode_on_the_wall_clock_accepts_fresh_inputs(graph):
@@ -222,10 +257,9 @@ def test_timer_mode_on_the_wall_clock_accepts_fresh_inputs(graph):
         g.pub_odom.publish(odometry(motion, 0.01 * k, st, "world", "platform"))
         spin_until(g.node, lambda: False, 0.01)
         k += 1
-    st, values = g.diag_values()
+    assert len(g.msgs["wrench"]) > 50
+    st, values = g.diag_values(lambda v: int(v["ticks"]) > 50)     # a report after them
     assert values["rejected.stamp_backwards"] == "0", values
-    assert len(g.msgs["wrench"]) > 50, sorted(values.items())
-    assert int(values["ticks"]) > 50
 
 
 def test_bad_inputs_are_rejected_counted_and_reported(graph):
@@ -249,13 +283,14 @@ def test_bad_inputs_are_rejected_counted_and_reported(graph):
     g.pub_odom.publish(odom(10.03, pose__pose__orientation__w=1.5))
     g.pub_odom.publish(odom(9.0))                                    # backwards
     g.pub_odom.publish(odom(10.04, pose__pose__position__x=3.0))    # pulls the chain apart
-    spin_until(g.node, lambda: False, 1.0)
-    assert len(g.msgs["wrench"]) == n                                # all rejected
     w = g.send_and_wait(odom(10.05), 10.05)                          # still alive
+    # answered in order: the one answer since the bad inputs is this input's; all rejected
+    assert len(g.msgs["wrench"]) == n + 1
+    assert cv.stamp_to_sec(w.header.stamp) == pytest.approx(10.05, abs=1e-9)
     assert math.isfinite(w.wrench.force.x)
     w = g.send_and_wait(odom(20.0), 20.0)                            # a gap: restart
     assert cv.stamp_to_sec(w.header.stamp) == pytest.approx(20.0)
-    st, values = g.diag_values()
+    st, values = g.diag_at(20.0)
     assert values["rejected.non_finite"] == "2"
     assert values["rejected.bad_quaternion"] == "1"
     assert values["rejected.stamp_backwards"] == "1"
@@ -283,24 +318,33 @@ def test_implausible_poses_are_refused_and_the_next_input_is_answered(graph):
     g.pub_odom.publish(odom(5.05, dz=100.0))
     g.pub_odom.publish(odom(5.10, dx=10.0))
     g.pub_odom.publish(odom(5.15, dz=-236.0))
-    spin_until(g.node, lambda: False, 1.0)
-    assert len(g.msgs["wrench"]) == n
     w = g.send_and_wait(odom(5.20), 5.20)
+    assert len(g.msgs["wrench"]) == n + 1                            # the three refused
+    assert cv.stamp_to_sec(w.header.stamp) == pytest.approx(5.20, abs=1e-9)
     assert w.wrench.force.z == pytest.approx(w0.wrench.force.z, rel=1e-3)
-    _, values = g.diag_values()
+    _, values = g.diag_at(5.20)
     assert (values["rejected.above_water"], values["rejected.implausible_speed"],
             values["rejected.below_seabed"], values["rejected.solver_diverged"]) == \
         ("1", "1", "1", "0")
 
 
 def test_diagnostics_go_stale_when_inputs_stop(graph):
+    """OK while inputs come, STALE once they stopped for input_timeout. Inputs keep coming
+    until an OK report is out: on a loaded machine one report may come later than
+    input_timeout after the input before it (and rightly say STALE)."""
     g = graph({"config": "ecn_conf1", "input_timeout": 1.5})
-    g.send_and_wait(odometry(HarmonicMotion([]), 0.0, cv.sec_to_stamp(3.0), "world",
-                             "platform"), 3.0)
-    st, values = g.diag_values()
-    assert st.level == b"\x00", (st.message, values)
-    assert spin_until(g.node, lambda: g.msgs["diag"][-1].status[0].level == b"\x03", 6.0)
-    st = g.msgs["diag"][-1].status[0]
+    k = 0
+    while k < 1200 and not any(s.name == SOLVER and s.level == b"\x00" and s.message ==
+                               "running" for d in g.msgs["diag"] for s in d.status):
+        g.send_and_wait(odometry(HarmonicMotion([]), 0.0, cv.sec_to_stamp(3.0 + 0.01 * k),
+                                 "world", "platform"), 3.0 + 0.01 * k)
+        spin_until(g.node, lambda: False, 0.1)
+        k += 1
+    st, values = g.diag_values(level=b"\x00")
+    assert st.message == "running" and values["rejected.stamp_backwards"] == "0", values
+    n = len(g.msgs["diag"])                                 # inputs stopped: STALE after
+    assert spin_until(g.node, lambda: report(g.msgs["diag"][n:], SOLVER, level=b"\x03"), 120.0)
+    st, values = report(g.msgs["diag"][n:], SOLVER, level=b"\x03")
     assert st.message.startswith("stale: no platform motion for")
     assert float({kv.key: kv.value for kv in st.values}["input_age"]) > 1.5
 
@@ -315,15 +359,14 @@ def test_a_flood_of_inputs_is_processed_or_counted_as_dropped(graph):
     for k in range(n - 1):
         g.pub_odom.publish(odometry(still, 0.0, cv.sec_to_stamp(10.0 + 0.001 * k), "world",
                                     "platform"))
-    spin_until(g.node, lambda: False, 3.0)
-    _, values = g.diag_values()
+    _, values = g.diag_at(10.0 + 0.001 * (n - 2))     # the last input is never dropped
     ticks, dropped = int(values["ticks"]), int(values["dropped_inputs"])
     assert dropped > 0 and ticks + dropped == n, values
     assert g.msgs["diag"][-1].status[0].level == b"\x01"
 
 
 def recorder_status(g):
-    st = [s for s in g.msgs["diag"][-1].status if s.name == "mooring_ros: recorder"]
+    st = [s for s in g.msgs["diag"][-1].status if s.name == RECORDER] if g.msgs["diag"] else []
     return st[0] if st else None
 
 
@@ -333,8 +376,7 @@ def test_an_unwritable_record_path_is_an_error_on_diagnostics(graph, tmp_path):
     w = g.send_and_wait(odometry(HarmonicMotion([]), 0.0, cv.sec_to_stamp(2.0), "world",
                                  "platform"), 2.0)
     assert math.isfinite(w.wrench.force.x)            # simulating
-    g.diag_values()
-    st = recorder_status(g)
+    st, _ = g.diag_values(name=RECORDER)
     assert st.level == b"\x02" and "cannot write" in st.message and "goes on" in st.message
 
 
@@ -348,8 +390,8 @@ def test_a_full_disk_while_recording_is_an_error_on_diagnostics(graph, tmp_path)
     g = graph({"config": "ecn_conf1", "record_path": str(tmp_path / "bag")}, preexec_fn=limit)
     motion = HarmonicMotion([Harmonic("surge", 0.05, 2.0)])
     g.send_and_wait(odometry(motion, 0.0, cv.sec_to_stamp(1.0), "world", "platform"), 1.0)
-    g.diag_values()
-    assert recorder_status(g).level == b"\x00"
+    st, _ = g.diag_values(name=RECORDER)          # the first report: recording
+    assert st.level == b"\x00" and g.proc.poll() is None
     failed = False
     for k in range(1, 400):
         w = g.send_and_wait(odometry(motion, 0.02 * k, cv.sec_to_stamp(1.0 + 0.02 * k), "world",
@@ -359,11 +401,9 @@ def test_a_full_disk_while_recording_is_an_error_on_diagnostics(graph, tmp_path)
             failed = True
             break
         if k % 50 == 0 and "recording stopped" in g.log.read_text():
-            g.diag_values(3.0)               # /diagnostics comes at 1 Hz: wait for the next one
-            st = recorder_status(g)
-            if st is not None and st.level == b"\x02":
-                failed = True
-                break
+            st, _ = g.diag_values(name=RECORDER, level=b"\x02")    # the report after it
+            failed = True
+            break
     assert failed, g.log.read_text()
     assert "recording" in st.message and "the simulation goes on" in st.message
     assert math.isfinite(w.wrench.force.x)
@@ -390,12 +430,12 @@ def test_standalone_recorder_reports_a_full_disk_on_diagnostics(rclpy_node, ros_
     try:
         assert spin_until(rclpy_node, lambda: pub.get_subscription_count() > 0, 30.0), \
             (tmp_path / "r.log").read_text()
-        assert spin_until(rclpy_node, lambda: diag, 10.0)
+        assert spin_until(rclpy_node, lambda: diag, 120.0)
         assert diag[-1].level == b"\x00"
         for k in range(40):                            # 40 x 8 kB of incompressible data
             pub.publish(String(data=os.urandom(4000).hex()))
             spin_until(rclpy_node, lambda: False, 0.02)
-        assert spin_until(rclpy_node, lambda: diag[-1].level == b"\x02", 10.0), \
+        assert spin_until(rclpy_node, lambda: diag[-1].level == b"\x02", 120.0), \
             (tmp_path / "r.log").read_text()
         assert "File too large" in diag[-1].message
         assert proc.poll() is None
@@ -417,7 +457,7 @@ def test_missing_twist_falls_back_to_finite_differences(graph):
         p.pose.orientation.w = 1.0
         n = len(g.msgs["wrench"])
         g.pub_pose.publish(p)
-        assert spin_until(g.node, lambda: len(g.msgs["wrench"]) > n, 20.0), g.log.read_text()
+        assert spin_until(g.node, lambda: len(g.msgs["wrench"]) > n, 120.0), g.log.read_text()
         pose = Pose(np.array([0.01 * k, 0.0, 0.0]))
         ts = cv.stamp_to_sec(p.header.stamp)
         if prev is not None:
@@ -428,7 +468,7 @@ def test_missing_twist_falls_back_to_finite_differences(graph):
         out = offline.step(ts, pose, twist)
         assert twist.linear[0] == pytest.approx(0.5 if k else 0.0)
         assert g.msgs["wrench"][-1].wrench.force.x == pytest.approx(out.force[0], rel=1e-9)
-    _, values = g.diag_values()
+    _, values = g.diag_at(30.0 + 0.02 * 4)
     assert values["rejected.missing_twist"] == "5"
 
 
@@ -439,9 +479,9 @@ def test_reset_service_returns_to_static_equilibrium(graph):
         g.send_and_wait(odometry(motion, 0.05 * k, cv.sec_to_stamp(5.0 + 0.05 * k), "world",
                                  "platform"), k)
     client = g.node.create_client(Trigger, "/mooring_node/reset")
-    assert client.wait_for_service(timeout_sec=10.0)
+    assert client.wait_for_service(timeout_sec=60.0)
     fut = client.call_async(Trigger.Request())
-    assert spin_until(g.node, fut.done, 10.0)
+    assert spin_until(g.node, fut.done, 60.0)
     res = fut.result()
     assert res.success and "static equilibrium" in res.message
     pose = Pose.from_euler(0.125 * math.sin(2 * math.pi * 0.45 / 1.58), 0, 0)
@@ -496,7 +536,7 @@ def test_integer_for_a_float_parameter_is_accepted(graph):
     g = graph({"config": "ecn_conf1", "tick": "timer", "rate": 50, "max_stamp_gap": 2})
     g.pub_odom.publish(odometry(HarmonicMotion([]), 0.0, cv.sec_to_stamp(1.0), "world",
                                 "platform"))
-    assert spin_until(g.node, lambda: len(g.msgs["wrench"]) > 0, 20.0), g.log.read_text()
+    assert spin_until(g.node, lambda: len(g.msgs["wrench"]) > 0, 120.0), g.log.read_text()
 
 
 def test_params_file_starts_the_node(ros_env, tmp_path):

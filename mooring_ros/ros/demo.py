@@ -238,6 +238,7 @@ def main(argv: list[str] | None = None) -> int:
 
     def on_wrench(m):
         state["wrench"] = m
+        state["answered_at"] = time.monotonic()
         queue_w.append(m)
         drain()
 
@@ -270,6 +271,7 @@ def main(argv: list[str] | None = None) -> int:
         procs.append(subprocess.Popen([py, "-m", second[0]] + _ros_args(second[1]), env=env))
         last = 0.0
         done_at = None
+        state["answered_at"] = time.monotonic()
         while True:
             rclpy.spin_once(node, timeout_sec=0.05)
             w = state["wrench"]
@@ -287,7 +289,10 @@ def main(argv: list[str] | None = None) -> int:
                 sys.stderr.flush()
                 if t >= args.duration - 1e-6 and done_at is None:
                     done_at = now
-            if procs[1].poll() is not None and done_at is None:
+            # the motion's publisher has exited: wait for mooring_node's answers to what it
+            # sent (a loaded machine may leave the node seconds behind), until they stop
+            if procs[1].poll() is not None and done_at is None and \
+                    now - state["answered_at"] > STALL:
                 done_at = now
             if done_at is not None and now - done_at > 1.0:
                 break
@@ -312,6 +317,9 @@ def main(argv: list[str] | None = None) -> int:
             rclpy.shutdown()
     sys.stderr.write(f"\nmooring_demo: {state['rows']} outputs logged to {args.log}\n")
     return code if state["rows"] > 0 else 2
+
+
+STALL = 10.0        # s without a new answer after the motion's publisher exited: the end
 
 
 def floating_inputs(args) -> tuple[str, Path]:

@@ -30,6 +30,7 @@ import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import TransformStamped, WrenchStamped
 from nav_msgs.msg import Odometry
+from rclpy.duration import Duration
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from rosgraph_msgs.msg import Clock
@@ -249,6 +250,8 @@ class FloatingPlatformNode(Node):
             self._log = None
         self.get_logger().info(f"floating_platform: done at t = {self.body.t:.6g} s")
         self._publish_diagnostics()
+        # the final report reaches its reliable subscribers before the process goes
+        self.pub_diag.wait_for_all_acked(Duration(seconds=5.0))
         raise SystemExit(0)
 
     def _publish_diagnostics(self) -> None:

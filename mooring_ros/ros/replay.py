@@ -173,6 +173,7 @@ def _replay(bag, spec: str, topic: str | None, output: str | None, csv: str | No
 def replay_live(bag, topic: str | None, rate: float) -> int:
     """Publish the recorded motion with /clock at ``rate`` times real time."""
     import rclpy
+    from rclpy.duration import Duration
     from rclpy.executors import ExternalShutdownException
     from rosgraph_msgs.msg import Clock
 
@@ -216,6 +217,10 @@ def replay_live(bag, topic: str | None, rate: float) -> int:
             pubs[tp].publish(msg)
             sent += 1
             rclpy.spin_once(node, timeout_sec=0.0)
+        # every reliable subscriber has the samples before the writers go (a loaded machine may
+        # not have sent the last ones yet); bounded, for a subscriber that went away
+        for pub in pubs.values():
+            pub.wait_for_all_acked(Duration(seconds=10.0))
         time.sleep(0.5)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
