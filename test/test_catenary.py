@@ -188,3 +188,44 @@ def test_quasi_static_without_seabed_stiffness_hangs_free():
     fAH, fAV, fBH, fBV, _ = moorpy_catenary(XF, ln.fairlead[2] - ln.anchor[2], ln.length,
                                             ln.type.EA, float(qs.lines.w_seg[0]), CB=-1e4)
     assert out.fairlead_tension[0] == pytest.approx(math.hypot(fBH, fBV), rel=1e-6)
+
+
+def _laid_chain(**extra):
+    """OC4's chain (Jonkman 2014) from its anchor on the seabed, no `seabed` section."""
+    from mooring_ros.core import config
+    return config.from_dict(dict({
+        "name": "laid", "environment": {"depth": 200.0},
+        "line_types": {"chain": {"mass_per_length": 113.35, "EA": 7.536e8, "diameter": 0.0766}},
+        "lines": [{"name": "l", "type": "chain", "length": 835.5, "segments": 40,
+                   "anchor": [-837.6, 0, -200], "fairlead": [-40.868, 0, -14]}]}, **extra))
+
+
+def test_a_config_without_seabed_section_has_moordyns_seabed():
+    """Without a `seabed` section the line rests on MoorDyn's default seabed (kBot 3e6 Pa/m,
+    cBot 3e5 Pa s/m on D l) instead of sinking through z = -depth: no node below the seabed by
+    more than the penetration of a node under its own weight, w / (kBot D) (4.6 mm), statically
+    and after 5 s of dynamics at rest, and the static fairlead tension that of MoorPy's elastic
+    catenary on a frictionless seabed. `seabed: none` still means no seabed (the chain then
+    hangs 12 m into the ground, 21 % tighter)."""
+    from moorpy.Catenary import catenary as moorpy_catenary
+    from mooring_ros.core.kinematics import Pose
+    from mooring_ros.core.system import MooringSystem
+    cfg = _laid_chain()
+    assert (cfg.seabed.stiffness_per_area, cfg.seabed.damping_per_area) == (3.0e6, 3.0e5)
+    assert not cfg.seabed.has_friction
+    w = (113.35 - 1025.0 * math.pi * 0.0766 ** 2 / 4) * 9.81          # N/m in water
+    penetration = w / (3.0e6 * 0.0766)
+    system = MooringSystem(cfg)
+    out = system.step(0.0, Pose())
+    z = out.nodes[:, 2]
+    assert z.min() >= -200.0 - penetration
+    assert np.sum(z < -200.0 + penetration) >= 10                    # a laid length, resting
+    _, _, fBH, fBV, _ = moorpy_catenary(837.6 - 40.868, 200.0 - 14.0, 835.5, 7.536e8, w,
+                                        CB=0.0)
+    assert out.fairlead_tension[0] == pytest.approx(math.hypot(fBH, fBV), rel=2e-3)
+    for t in np.arange(0.1, 5.0 + 1e-9, 0.1):
+        out = system.step(t, Pose())
+    assert out.nodes[:, 2].min() >= -200.0 - penetration
+    free = MooringSystem(_laid_chain(seabed="none")).step(0.0, Pose())
+    assert free.nodes[:, 2].min() < -210.0
+    assert free.fairlead_tension[0] > 1.2 * math.hypot(fBH, fBV)

@@ -67,6 +67,12 @@ def _raw(name="ecn_conf1"):
      "lines[0].anchor: z = -9.0 is below the seabed"),
     (lambda d: d["seabed"].__setitem__("stifness", 3.0),
      "seabed.stifness: unknown key"),
+    (lambda d: d.__setitem__("seabed", {"damping": 0.1}),
+     "seabed: gives no stiffness (keys damping): give stiffness"),
+    (lambda d: d.__setitem__("seabed", None),
+     "seabed: expected a mapping or 'none' (no seabed), got None"),
+    (lambda d: d.__setitem__("seabed", "soft"),
+     "seabed: expected a mapping or 'none' (no seabed), got 'soft'"),
     (lambda d: d["solver"].__setitem__("integrator", "euler"),
      "solver.integrator: must be one of central_difference, rkn, abm, rk4, got 'euler'"),
     (lambda d: d["environment"].__setitem__("depth", float("nan")),
@@ -83,6 +89,21 @@ def test_bad_values_name_field_and_value(mutate, message):
     with pytest.raises(config.ConfigError) as err:
         config.from_dict(d)
     assert message in str(err.value)
+
+
+def test_seabed_section_absent_none_or_zero():
+    """No section: MoorDyn's default seabed (kBot 3e6 Pa/m, cBot 3e5 Pa s/m per area, as the
+    MoorDyn reader maps them), no friction; `seabed: none` and a stiffness of 0: no seabed."""
+    d = _raw()
+    d.pop("seabed")
+    sb = config.from_dict(copy.deepcopy(d)).seabed
+    assert (sb.stiffness, sb.damping, sb.stiffness_per_area, sb.damping_per_area) == \
+        (0.0, 0.0, 3.0e6, 3.0e5)
+    assert sb.has_contact and not sb.has_friction
+    assert sb.stiffness_for(0.0766) == pytest.approx(2.2980e5)       # N/m^2 on OC4's chain
+    for none in ("none", "None", {"stiffness": 0.0}, {"stiffness_per_area": 0}):
+        sb = config.from_dict(dict(copy.deepcopy(d), seabed=none)).seabed
+        assert not sb.has_contact and sb.stiffness_for(0.0766) == 0.0, none
 
 
 def test_unreadable_and_invalid_files(tmp_path):

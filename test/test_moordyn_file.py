@@ -338,3 +338,26 @@ def test_convert_errors_exit_2(tmp_path, capsys):
     assert cli.main(["convert", str(bad), "--output", str(tmp_path / "x.yaml")]) == 2
     assert "sys.dat:13: point 4: unknown attachment 'Rubber'" in capsys.readouterr().err
     assert not (tmp_path / "x.yaml").exists()
+
+
+def test_seabed_options_left_out_are_moordyns_defaults(tmp_path):
+    """MoorDyn's seabed is always there (input file documentation, Options: kBot 3.0e6 Pa/m,
+    cBot 3.0e5 Pa s/m when not given): a file without kBot or cBot gets that seabed, one with
+    only kBot gets MoorDyn's cBot with it, kBot 0 is no seabed, and an overlay's `seabed: none`
+    removes the file's seabed."""
+    bare = OC4.replace("3e6       kBot\n", "").replace("3e5       cBot\n", "")
+    for text, expect in ((bare, (3e6, 3e5)), (OC4.replace("3e5       cBot\n", ""), (3e6, 3e5)),
+                         (OC4.replace("3e6       kBot", "1e6       kBot"), (1e6, 3e5)),
+                         (OC4.replace("3e6       kBot", "0         kBot"), (0.0, 3e5))):
+        cfg = config.from_dict(moordyn_file.parse(text, "sys.dat").config)
+        assert (cfg.seabed.stiffness_per_area, cfg.seabed.damping_per_area) == expect
+        assert cfg.seabed.stiffness == 0.0 and not cfg.seabed.has_friction
+    assert not config.from_dict(moordyn_file.parse(
+        OC4.replace("3e6       kBot", "0         kBot"), "sys.dat").config).seabed.has_contact
+    _write(tmp_path, OC4)
+    ov = tmp_path / "overlay.yaml"
+    ov.write_text("moordyn_file: sys.dat\nseabed: none\n")
+    assert config.load(ov).seabed == config.Seabed()
+    ov.write_text("moordyn_file: sys.dat\nseabed: {stiffness_per_area: 5.0e+6}\n")
+    sb = config.load(ov).seabed
+    assert (sb.stiffness_per_area, sb.damping_per_area) == (5e6, 3e5)

@@ -207,7 +207,7 @@ def test_anchor_uplift_flag():
 def test_unconverged_statics_name_the_point():
     """A chain between two free points with no seabed has no static equilibrium: the error
     names where the residual is and its size, never a silent state."""
-    data = {"name": "adrift", "environment": {"depth": 100.0},
+    data = {"name": "adrift", "environment": {"depth": 100.0}, "seabed": "none",
             "line_types": {"chain": {"mass_per_length": 100.0, "EA": 1e9, "diameter": 0.1}},
             "points": [{"name": "p", "type": "free", "position": [0, 0, -50]},
                        {"name": "q", "type": "free", "position": [50, 0, -50]},

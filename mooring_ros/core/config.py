@@ -20,6 +20,10 @@ from .network import DEFAULT_BODY, POINT_KINDS, Body, Failure, Point
 
 INTEGRATORS = ("central_difference", "rkn", "abm", "rk4")
 MODES = ("dynamic", "quasi-static")
+# MoorDyn's own seabed when its input file sets none (MoorDyn input file documentation, Options:
+# kBot (3.0e6) Pa/m and cBot (3.0e5) Pa s/m, a pressure on the line's d l): the seabed of a config
+# without a `seabed` section, per area as the MoorDyn-file reader maps kBot and cBot
+MOORDYN_SEABED = {"stiffness_per_area": 3.0e6, "damping_per_area": 3.0e5}
 TEARING_STRAIN = 0.05   # mooring_node's default breaking_strain (its tearing check), and simulate's
 _log = logging.getLogger("mooring_ros.config")
 
@@ -246,6 +250,33 @@ class MooringConfig:
 
 # --------------------------------------------------------------------------- loading
 
+def _seabed(value: Any) -> Seabed:
+    """The ``seabed`` section: absent, MoorDyn's default seabed; ``none``, no seabed; else a
+    mapping that gives its stiffness (``stiffness`` or ``stiffness_per_area``; 0: no seabed)."""
+    if value is _ABSENT:
+        return Seabed(**MOORDYN_SEABED)
+    if isinstance(value, str) and value.strip().lower() == "none":
+        return Seabed()
+    if not isinstance(value, dict):
+        raise ConfigError(f"seabed: expected a mapping or 'none' (no seabed), got {value!r}")
+    s = _take(value, "seabed", {"stiffness": 0.0, "damping": 0.0,
+                                "friction_tangential": 0.0, "friction_normal": 0.0,
+                                "friction_stiffness": 0.0, "stiffness_per_area": 0.0,
+                                "damping_per_area": 0.0})
+    if "stiffness" not in value and "stiffness_per_area" not in value:
+        raise ConfigError(f"seabed: gives no stiffness (keys {', '.join(value) or 'none'}): "
+                          "give stiffness (Ksc per length, N/m^2) or stiffness_per_area "
+                          "(MoorDyn's kBot, N/m^3), 0 or `seabed: none` for no seabed, or leave "
+                          "the section out for MoorDyn's default seabed (kBot 3e6, cBot 3e5)")
+    seabed = Seabed(**{k: _num(v, f"seabed.{k}", nonneg=True) for k, v in s.items()})
+    if seabed.stiffness > 0.0 and seabed.stiffness_per_area > 0.0:
+        raise ConfigError("seabed: give stiffness (per length) or stiffness_per_area, not both")
+    if seabed.has_friction and not seabed.has_contact:
+        raise ConfigError("seabed.stiffness: friction needs a contact stiffness > 0, got "
+                          f"{seabed.stiffness!r}")
+    return seabed
+
+
 def _take(d: dict, path: str, allowed: dict[str, Any]) -> dict[str, Any]:
     """Check that ``d`` is a mapping with only ``allowed`` keys; return it with defaults."""
     if not isinstance(d, dict):
@@ -265,6 +296,7 @@ def _take(d: dict, path: str, allowed: dict[str, Any]) -> dict[str, Any]:
 
 
 _REQUIRED = object()
+_ABSENT = object()        # a section not given at all (not even empty)
 
 
 def _num(value: Any, path: str, *, positive: bool = False, nonneg: bool = False) -> float:
@@ -479,7 +511,7 @@ def from_dict(data: dict, source: str = "<dict>", base_dir: Path | None = None
     Relative paths in it (a wave record) are relative to ``base_dir`` (the config file's
     folder when loaded from a file; else the working directory)."""
     top = _take(data, source, {"name": _REQUIRED, "description": "", "environment": {},
-                               "seabed": {}, "line_types": _REQUIRED, "lines": _REQUIRED,
+                               "seabed": _ABSENT, "line_types": _REQUIRED, "lines": _REQUIRED,
                                "solver": {}, "initial_pose": None, "bodies": None,
                                "points": [], "failures": [], "outputs": []})
     e = _take(top["environment"], "environment",
@@ -490,16 +522,7 @@ def from_dict(data: dict, source: str = "<dict>", base_dir: Path | None = None
                       rho_w=_num(e["rho_w"], "environment.rho_w", nonneg=True),
                       depth=depth, waves=_waves(e["waves"], depth, base_dir),
                       **_current(e["current"], depth))
-    s = _take(top["seabed"], "seabed", {"stiffness": 0.0, "damping": 0.0,
-                                        "friction_tangential": 0.0, "friction_normal": 0.0,
-                                        "friction_stiffness": 0.0, "stiffness_per_area": 0.0,
-                                        "damping_per_area": 0.0})
-    seabed = Seabed(**{k: _num(v, f"seabed.{k}", nonneg=True) for k, v in s.items()})
-    if seabed.stiffness > 0.0 and seabed.stiffness_per_area > 0.0:
-        raise ConfigError("seabed: give stiffness (per length) or stiffness_per_area, not both")
-    if seabed.has_friction and not seabed.has_contact:
-        raise ConfigError("seabed.stiffness: friction needs a contact stiffness > 0, got "
-                          f"{seabed.stiffness!r}")
+    seabed = _seabed(top["seabed"])
 
     if not isinstance(top["line_types"], dict) or not top["line_types"]:
         raise ConfigError(f"line_types: expected a non-empty mapping, got {top['line_types']!r}")

@@ -24,7 +24,8 @@ next header. What is read and how it maps (MoorDyn's units and conventions):
 - FAILURE -> ``failures``; OUTPUTS -> ``outputs`` (``simulate --channels``).
 - OPTIONS: dtM -> ``solver.dt``; tScheme RK4 -> ``rk4`` (others warned); g, rho/rhoW, WtrDpth
   -> ``environment``; kBot/kb, cBot/cb (Pa/m, Pa s/m on Diam l) -> ``seabed.stiffness_per_area``
-  and ``damping_per_area``; FrictionCoefficient -> both friction coefficients, MU_KT ->
+  and ``damping_per_area`` (left out: MoorDyn's defaults 3.0e6 and 3.0e5, as MoorDyn, which
+  always has a seabed; kBot 0: none); FrictionCoefficient -> both friction coefficients, MU_KT ->
   ``friction_normal``, MU_KA -> ``friction_tangential``; dtIC, TmaxIC, CdScaleIC, threshIC are
   read but have no use (statics is a Newton solve here, not a dynamic relaxation); others are
   accepted with a warning that names them. Water kinematics: ``Currents 1`` (MoorDyn-C's
@@ -54,7 +55,7 @@ from pathlib import Path
 import yaml
 
 from . import moordyn_waves
-from .config import ConfigError
+from .config import MOORDYN_SEABED, ConfigError
 
 COMMENT = re.compile(r"[!#%]")
 SECTIONS = (  # (key phrases, section id); the first match wins, so LINE TYPES precedes LINES
@@ -243,8 +244,8 @@ def parse(text: str, source: str = "<moordyn>", environment: dict | None = None,
         cfg["failures"] = _failure(r, got["failure"], points, cfg["lines"])
     if "outputs" in got:
         cfg["outputs"] = _outputs(got["outputs"])
-    if seabed:
-        cfg["seabed"] = seabed
+    if seabed:          # MoorDyn's defaults for the options the file leaves out (none: the
+        cfg["seabed"] = dict(MOORDYN_SEABED, **seabed)   # config's default, the same seabed)
     cfg["solver"] = solver
     return Parsed(cfg, r.warnings)
 
@@ -655,6 +656,9 @@ def overlay(data: dict, path: Path, environment: dict | None = None) -> dict:
         logging.getLogger("mooring_ros.config").warning(w)
     cfg = parsed.config
     cfg["environment"].update(extra)
+    if isinstance(data.get("seabed"), str) and data["seabed"].strip().lower() == "none":
+        cfg["seabed"] = "none"                  # no seabed, whatever the MoorDyn file says
+        data = {k: v for k, v in data.items() if k != "seabed"}
     for key in ("seabed", "solver"):
         if key in data:
             if not isinstance(data[key], dict):
