@@ -202,7 +202,8 @@ def test_binary_motion_csv_and_decreasing_times(tmp_path, capsys):
     assert cli.main(["simulate", "ecn_conf1", "--motion", str(motion), "--output",
                      str(tmp_path / "o.csv")]) == 2
     err = capsys.readouterr().err
-    assert "line 3 has time 0.1 after 0.2" in err and "np.float64" not in err
+    assert "line 3: column time: 0.1 does not increase (after 0.2 on line 2)" in err
+    assert "np.float64" not in err
 
 
 def test_binary_config_file(tmp_path, capsys):

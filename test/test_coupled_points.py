@@ -120,9 +120,11 @@ def test_simulate_moves_a_coupled_point_by_its_file_and_harmonics(tmp_path, capl
     (["--motion", "point4=m.csv", "--harmonic", "point4:y", "1", "10"],
      "--motion and --harmonic: give one or the other for coupled point 'point4'"),
     (["--motion", "point4=body.csv"],
-     "--motion: body.csv (coupled point 'point4') header must be time,x,y,z, got "
-     "time,x,y,z,roll,pitch,yaw"),
-    (["--motion", "point4=short.csv"], "--motion: short.csv line 3: expected 4 values, got 3"),
+     "--motion: 'body.csv' (coupled point 'point4'): line 1: header must be time,x,y,z, got "
+     "time,x,y,z,roll,pitch,yaw (column 'roll' is not one of them)"),
+    (["--motion", "point4=short.csv"],
+     "--motion: 'short.csv' (coupled point 'point4'): line 3: expected 4 values (time,x,y,z), "
+     "got 3"),
 ])
 def test_simulate_bad_coupled_point_flags_exit_2_naming_flag_and_value(flags, message, tmp_path,
                                                                        capsys, monkeypatch):

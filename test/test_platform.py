@@ -72,7 +72,7 @@ def test_cli_errors_exit_2_with_message(tmp_path, capsys):
                  "1,x,0,0,0,0,0\n")
     assert cli.main(base + ["--platform", "oc4_semisubmersible", "--external-force",
                             str(f)]) == 2
-    assert "line 3: force_x must be a finite number, got 'x'" in capsys.readouterr().err
+    assert "line 3: column force_x: not a number: 'x'" in capsys.readouterr().err
 
 
 # ------------------------------------------------------------------ rigid body

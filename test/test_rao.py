@@ -72,7 +72,7 @@ def test_rao_csv_errors(tmp_path):
         RaoMotion.from_csv(f, sea)
     f.write_text(",".join(RAO_COLUMNS) + "\n" + ",".join(["0.1"] * 13) + "\n"
                  + ",".join(["0.05"] * 13) + "\n")
-    with pytest.raises(MotionError, match="increasing"):
+    with pytest.raises(MotionError, match="line 3: column frequency: 0.05 does not increase"):
         RaoMotion.from_csv(f, sea)
 
 

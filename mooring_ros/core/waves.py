@@ -42,13 +42,14 @@ surface value, or uniform. The current adds to the wave velocity (at the stretch
 """
 from __future__ import annotations
 
-import csv
 import math
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 from numba import njit
+
+from .table import read_table
 
 SPECTRA = ("jonswap", "pierson_moskowitz")
 DISCRETISATIONS = ("equal_frequency", "equal_energy")
@@ -185,39 +186,18 @@ def irregular(kind: str, hs: float, tp: float, gamma: float = 3.3, direction_deg
 
 
 def read_record(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
-    """A CSV elevation record with header ``time,elevation`` (s, m), uniformly sampled."""
-    p = Path(path)
-    try:
-        with p.open(newline="") as f:
-            rows = list(csv.reader(f))
-    except OSError as exc:
-        raise WaveError(f"waves.file: cannot read {str(p)!r}: {exc.strerror}") from None
-    if not rows or [h.strip() for h in rows[0]] != ["time", "elevation"]:
-        raise WaveError(f"waves.file: {p.name} header must be time,elevation, got "
-                        f"{','.join(rows[0]) if rows else '(empty file)'}")
-    data = []
-    for n, row in enumerate(rows[1:], start=2):
-        if not row:
-            continue
-        try:
-            vals = [float(v) for v in row]
-        except ValueError:
-            vals = []
-        if len(vals) != 2 or not all(math.isfinite(v) for v in vals):
-            raise WaveError(f"waves.file: {p.name} line {n}: expected two finite numbers, got "
-                            f"{','.join(row)}")
-        data.append(vals)
-    if len(data) < 4:
-        raise WaveError(f"waves.file: {p.name} needs at least 4 samples, got {len(data)}")
-    a = np.array(data)
+    """A CSV elevation record with header ``time,elevation`` (s, m), uniformly sampled, at
+    least 4 samples (:func:`~mooring_ros.core.table.read_table`)."""
+    a, lines = read_table(path, ("time", "elevation"), "waves.file", error=WaveError,
+                          min_rows=4, with_lines=True)
     dt = np.diff(a[:, 0])
     step = float(dt[0])
-    bad = np.flatnonzero(~(np.abs(dt - step) <= 1e-6 * abs(step)) | (dt <= 0.0))
+    bad = np.flatnonzero(~(np.abs(dt - step) <= 1e-6 * abs(step)))
     if bad.size:
         k = int(bad[0])
-        raise WaveError(f"waves.file: {p.name} line {k + 3}: time {float(a[k + 1, 0]):g} after "
-                        f"{float(a[k, 0]):g}; the record must be uniformly sampled (step "
-                        f"{step:g} s)")
+        raise WaveError(f"waves.file: {str(Path(path))!r}: line {lines[k + 1]}: time "
+                        f"{float(a[k + 1, 0]):g} after {float(a[k, 0]):g}; the record must be "
+                        f"uniformly sampled (step {step:g} s)")
     return a[:, 0], a[:, 1]
 
 

@@ -7,7 +7,6 @@ position and velocity instead.
 """
 from __future__ import annotations
 
-import csv
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -15,6 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from ..core.kinematics import DOFS, Pose, Twist, euler_rates_to_omega
+from ..core.table import read_table
 
 CSV_COLUMNS = ("time", "x", "y", "z", "roll", "pitch", "yaw")
 
@@ -83,52 +83,10 @@ class HarmonicMotion:
 
 
 def read_series(path: str | Path, columns: tuple[str, ...], what: str = "") -> np.ndarray:
-    """The rows of a motion CSV with header ``columns`` (UTF-8, finite numbers, at least two
-    rows, increasing time) as an array; errors name ``--motion``, the file, the line and, if
-    given, ``what`` the file is for."""
-    p = Path(path)
-    of = f" ({what})" if what else ""
-    try:
-        with p.open(newline="", encoding="utf-8") as f:
-            rows = list(csv.reader(f))
-    except OSError as exc:
-        raise MotionError(f"--motion: cannot read {str(p)!r}{of}: {exc.strerror}") from None
-    except UnicodeDecodeError as exc:
-        raise MotionError(f"--motion: {str(p)!r} is not a UTF-8 text file (byte "
-                          f"0x{exc.object[exc.start]:02x} at offset {exc.start}); expected a "
-                          f"CSV with header {','.join(columns)}") from None
-    except csv.Error as exc:
-        raise MotionError(f"--motion: {str(p)!r} is not a readable CSV: {exc}") from None
-    if not rows:
-        raise MotionError(f"--motion: {str(p)!r} is empty")
-    header = [h.strip() for h in rows[0]]
-    if tuple(header) != columns:
-        raise MotionError(f"--motion: {p.name}{of} header must be {','.join(columns)}, got "
-                          f"{','.join(header)}")
-    data = []
-    for n, row in enumerate(rows[1:], start=2):
-        if not row:
-            continue
-        if len(row) != len(columns):
-            raise MotionError(f"--motion: {p.name} line {n}: expected {len(columns)} values, "
-                              f"got {len(row)}")
-        try:
-            vals = [float(v) for v in row]
-        except ValueError:
-            raise MotionError(f"--motion: {p.name} line {n}: not a number in "
-                              f"{','.join(row)}") from None
-        if not all(math.isfinite(v) for v in vals):
-            raise MotionError(f"--motion: {p.name} line {n}: non-finite value in "
-                              f"{','.join(row)}")
-        data.append(vals)
-    if len(data) < 2:
-        raise MotionError(f"--motion: {p.name} needs at least two samples")
-    a = np.array(data)
-    if np.any(np.diff(a[:, 0]) <= 0.0):
-        k = int(np.argmax(np.diff(a[:, 0]) <= 0.0))
-        raise MotionError(f"--motion: {p.name} time must increase; line {k + 3} has "
-                          f"time {float(a[k + 1, 0])!r} after {float(a[k, 0])!r}")
-    return a
+    """The rows of a motion CSV with header ``columns`` (:func:`~mooring_ros.core.table.
+    read_table`: UTF-8, finite numbers, increasing time; here at least two rows); errors name
+    ``--motion``, the file, the line, the column and, if given, ``what`` the file is for."""
+    return read_table(path, columns, "--motion", error=MotionError, min_rows=2, about=what)
 
 
 class TimeSeriesMotion:
@@ -291,32 +249,11 @@ class RaoMotion:
 
     @classmethod
     def from_csv(cls, path: str | Path, sea, initial=(0.0,) * 6) -> "RaoMotion":
-        p = Path(path)
-        try:
-            with p.open(newline="") as f:
-                rows = list(csv.reader(f))
-        except OSError as exc:
-            raise MotionError(f"--rao: cannot read {str(p)!r}: {exc.strerror}") from None
-        header = tuple(h.strip() for h in rows[0]) if rows else ()
-        if header != RAO_COLUMNS:
-            raise MotionError(f"--rao: {p.name} header must be {','.join(RAO_COLUMNS)}, got "
-                              f"{','.join(header) or '(empty file)'}")
-        data = []
-        for n, row in enumerate(rows[1:], start=2):
-            if not row:
-                continue
-            try:
-                vals = [float(v) for v in row]
-            except ValueError:
-                vals = []
-            if len(vals) != len(RAO_COLUMNS) or not all(math.isfinite(v) for v in vals):
-                raise MotionError(f"--rao: {p.name} line {n}: expected {len(RAO_COLUMNS)} finite "
-                                  f"numbers, got {','.join(row)}")
-            data.append(vals)
-        a = np.array(data)
-        if len(a) < 2 or np.any(np.diff(a[:, 0]) <= 0.0) or a[0, 0] < 0.0:
-            raise MotionError(f"--rao: {p.name}: needs at least two rows of increasing "
-                              "frequency >= 0 (Hz)")
+        a, lines = read_table(path, RAO_COLUMNS, "--rao", error=MotionError, min_rows=2,
+                              with_lines=True)
+        if a[0, 0] < 0.0:
+            raise MotionError(f"--rao: {str(Path(path))!r}: line {lines[0]}: column frequency: "
+                              f"must be >= 0 (Hz), got {float(a[0, 0])!r}")
         return cls(sea, a, initial)
 
     def coordinates(self, t: float) -> tuple[np.ndarray, np.ndarray]:
