@@ -173,6 +173,7 @@ def _replay(bag, spec: str, topic: str | None, output: str | None, csv: str | No
 def replay_live(bag, topic: str | None, rate: float) -> int:
     """Publish the recorded motion with /clock at ``rate`` times real time."""
     import rclpy
+    from rclpy.duration import Duration
     from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
     from rosgraph_msgs.msg import Clock
 
@@ -225,6 +226,10 @@ def replay_live(bag, topic: str | None, rate: float) -> int:
             if time.monotonic() - spun > 0.2:
                 executor.spin_once(timeout_sec=0.0)
                 spun = time.monotonic()
+        # every reliable subscriber has the samples before the writers go (a loaded machine may
+        # not have sent the last ones yet); bounded, for a subscriber that went away
+        for pub in pubs.values():
+            pub.wait_for_all_acked(Duration(seconds=10.0))
         time.sleep(0.5)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
