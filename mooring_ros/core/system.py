@@ -314,11 +314,10 @@ class MooringSystem:
         self._w_first = np.ascontiguousarray(L.weight[L.first, 2])
         self._point_rows = np.array([ms[0] if ms else -1 for ms in
                                      L.groups[:len(L.free_points)]], dtype=np.int64)
-        # the one-call tick (_tick): one body carrying every moving node, no free points,
-        # central difference in the compiled kernel, in a sea without kinematics windows
+        # the one-call tick (_tick): one body carrying every moving node, no free points, in a
+        # sea without kinematics windows (step checks the scheme: it may be swapped later)
         one = (len(bodies) == 1 and bodies[0][1] is None and not len(rows)
-               and self.mode == "dynamic" and not self._fluid_varies
-               and isinstance(self.integrator, integrators.CentralDifference))
+               and self.mode == "dynamic" and not self._fluid_varies)
         self._one_call = (bodies[0][2], np.ascontiguousarray(L.fixed_pos),
                           self.released.ravel()) if one else None
 
@@ -533,7 +532,8 @@ class MooringSystem:
         if not math.isfinite(t) or t <= self.t:
             raise ValueError(f"t: {t!r} does not advance past the previous time {self.t!r}")
         if self._one_call is not None and self.compiled and not self.parallel \
-                and bodies is None and coupled is None and self.kin is None:
+                and bodies is None and coupled is None and self.kin is None \
+                and isinstance(self.integrator, integrators.CentralDifference):
             out = self._tick(t, pose, twist, substeps)
             if out is not None:
                 return out
