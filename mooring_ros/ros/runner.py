@@ -12,6 +12,7 @@ from rclpy._rclpy_pybind11 import RCLError
 from rclpy.executors import (ExternalShutdownException, SingleThreadedExecutor,
                              TimeoutException)
 from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
+from rclpy.signals import uninstall_signal_handlers
 from rclpy.subscription import Subscription
 
 
@@ -168,6 +169,10 @@ def run_node(name: str, factory: Callable, errors: tuple, args=None,
         print(f"{name}: error: {exc}", file=sys.stderr)
         code = 2
     finally:
+        # first stop rclpy's signal thread: on SIGINT it shuts the context down while this
+        # thread, woken by its guard condition, already tears down (a segfault in about one
+        # stop in 25 here, in the middle of the recorder's last write); uninstalling joins it
+        uninstall_signal_handlers()
         executor.shutdown(timeout_sec=1.0)
         if node is not None:
             node.destroy_node()
