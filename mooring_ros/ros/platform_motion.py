@@ -8,6 +8,7 @@ runs on the motion's time at ``real_time_factor`` times wall-clock speed.
 from __future__ import annotations
 
 import sys
+import time
 
 import numpy as np
 import rclpy  # noqa: F401
@@ -34,7 +35,8 @@ PARAMS = {
     "real_time_factor": (1.0, "motion time per wall-clock time"),
     "duration": (0.0, "stop after this much motion time, s (0 = run until stopped)"),
     "wait_for_subscriber": (True, "hold the motion at its start until platform/odom has a "
-                                  "subscriber, so that nothing is lost"),
+                                  "subscriber (and, with publish_clock, /clock one too, for "
+                                  "up to 2 s more), so that nothing is lost"),
     "publish_clock": (False, "publish /clock with the motion time (use with use_sim_time)"),
     "world_frame": ("world", "frame id of the pose"),
     "platform_frame": ("platform", "child frame id (the twist is in it)"),
@@ -87,13 +89,27 @@ class PlatformMotion(Node):
         self.pub = self.create_publisher(Odometry, "platform/odom", 10)
         self.pub_clock = self.create_publisher(Clock, "/clock", 10) if p["publish_clock"] else None
         self.start = None
+        self._odom_matched = None        # when platform/odom had its first subscriber
         self.timer = self.create_timer(1.0 / (p["rate"] * p["real_time_factor"]), self._tick)
+
+    def _subscribed(self) -> bool:
+        """platform/odom has a subscriber and /clock (when published) one too, or has had 2 s
+        to be matched (a graph may have no sim-time node; a recorder's /clock subscription is
+        matched apart from its platform/odom one, often a little later)."""
+        if self.pub.get_subscription_count() == 0:
+            return False
+        if self.pub_clock is None or self.pub_clock.get_subscription_count() > 0:
+            return True
+        now = time.monotonic()
+        if self._odom_matched is None:
+            self._odom_matched = now
+        return now - self._odom_matched > 2.0
 
     def motion_time(self) -> float:
         return self.t0 + self.k / self.p["rate"]
 
     def _tick(self) -> None:
-        if self.p["wait_for_subscriber"] and self.k == 0 and self.pub.get_subscription_count() == 0:
+        if self.p["wait_for_subscriber"] and self.k == 0 and not self._subscribed():
             return
         t = self.motion_time()
         if self.p["duration"] > 0 and t - self.t0 > self.p["duration"] + 1e-9:
