@@ -39,6 +39,12 @@ from mooring_ros.io.motion import Harmonic, HarmonicMotion  # noqa: E402
 
 COUPLING = 0.01
 ECN_PERIOD = 1.58
+# The ECN snap case is chaotic: its slack-snap cycles differ from period to period and any change
+# of the step reorders them, so its loop peak scatters by about +-1.3 % between converged runs
+# even over 40 periods (test_accuracy, test_ecn_dynamics). It is compared over 17 settled periods
+# with the peak within 2 % (the mean within 1 %), a tolerance above that scatter; OC4 within 1 %.
+ECN_PERIODS = 20
+PEAK_TOL = {"oc4": 1.0, "ecn": 2.0}
 
 
 def case(name: str, quick: bool):
@@ -50,7 +56,7 @@ def case(name: str, quick: bool):
     else:
         cfg = config.load(ROOT / "config" / "ecn_conf2.yaml")
         motion = HarmonicMotion([Harmonic("surge", 0.125, 1.58)])
-        duration, settle = 8 * ECN_PERIOD, 3 * ECN_PERIOD
+        duration, settle = (8 if quick else ECN_PERIODS) * ECN_PERIOD, 3 * ECN_PERIOD
     times = np.arange(0, int(round(duration / COUPLING)) + 1) * COUPLING
     return cfg, motion, times, settle
 
@@ -99,18 +105,20 @@ def sweep(label, runner, steps, ref, times, settle):
     return rows
 
 
-def retime(name: str, quick: bool, row, repeats: int = 3) -> float:
-    """Best-of-``repeats`` real-time factor of one row (the machine's other load only slows)."""
+def retime(name: str, quick: bool, rows, repeats: int = 5) -> list[float]:
+    """Best-of-``repeats`` real-time factor of each row, the rows run in turn in every round:
+    this machine's speed drifts by up to about 1.8 times from minute to minute (other virtual
+    machines on its host), and interleaving gives each code the same fast and slow spells."""
     cfg, motion, times, _ = case(name, quick)
-    label, dt = row[0], row[1]
-    best = 0.0
+    best = [0.0] * len(rows)
     for _ in range(repeats):
-        if label.startswith("mooring_ros"):
-            _, wall = ours(cfg, motion, times, label.split()[-1], dt,
-                           1e-3 if "default" in label else 0.0)
-        else:
-            _, _, wall = run_moordyn(cfg, motion, times, dt, label.split()[-1])
-        best = max(best, (times[-1] - times[0]) / wall)
+        for j, (label, dt) in enumerate(r[:2] for r in rows):
+            if label.startswith("mooring_ros"):
+                _, wall = ours(cfg, motion, times, label.split()[-1], dt,
+                               1e-3 if "default" in label else 0.0)
+            else:
+                _, _, wall = run_moordyn(cfg, motion, times, dt, label.split()[-1])
+            best[j] = max(best[j], (times[-1] - times[0]) / wall)
     return best
 
 
@@ -121,7 +129,7 @@ def bench_case(name: str, quick: bool):
     print(f"{name}: reference runs", file=sys.stderr)
     ref_ours = metrics(ours(cfg, motion, times, "central_difference",
                             limit["central_difference"] / 16)[0], times, settle)
-    md_ref_dt = 5e-5 if name == "ecn" else 2.5e-4
+    md_ref_dt = 2.5e-5 if name == "ecn" else 2.5e-4
     T, _, _ = run_moordyn(cfg, motion, times, md_ref_dt, "RK4")
     ref_md = metrics(T, times, settle)
     rows = sweep("mooring_ros default central_difference",
@@ -141,9 +149,9 @@ def bench_case(name: str, quick: bool):
     return rows, ref_ours, ref_md
 
 
-def best_at_accuracy(rows, prefix, tol=1.0):
+def best_at_accuracy(rows, prefix, peak_tol=1.0, mean_tol=1.0):
     ok = [r for r in rows if r[0].startswith(prefix) and np.isfinite(r[2])
-          and abs(r[3]) <= tol and abs(r[4]) <= tol]
+          and abs(r[3]) <= peak_tol and abs(r[4]) <= mean_tol]
     return max(ok, key=lambda r: r[2]) if ok else None
 
 
@@ -260,9 +268,10 @@ def main() -> int:
           f"({os.cpu_count()} cores; {time.strftime('%Y-%m-%d')}; "
           f"run time {time.monotonic() - started:.0f} s). Real-time factor (RTF) = simulated "
           "time / wall time of the stepping; errors of the peak and mean fairlead tension "
-          "against each code's own converged reference (mooring_ros: central difference at 1/16 of its stable step; MoorDyn: RK4 at dtM = 0.05 ms (ECN) or 0.25 ms (OC4)).", ""]
+          "against each code's own converged reference (mooring_ros: central difference at 1/16 of its stable step; MoorDyn: RK4 at dtM = 0.025 ms (ECN) or 0.25 ms (OC4)).", ""]
     titles = {"oc4": "Case 1: OC4 semisubmersible, 3 x 80 elements, 200 s",
-              "ecn": "Case 2: ECN Conf. 2, 30 elements, 1.58 s, 8 periods (snap loads)"}
+              "ecn": f"Case 2: ECN Conf. 2, 30 elements, 1.58 s, "
+                     f"{8 if args.quick else ECN_PERIODS} periods (snap loads)"}
     summary = []
     for name, (rows, ref_o, ref_m) in results.items():
         md += [f"## {titles[name]}", "",
@@ -272,16 +281,20 @@ def main() -> int:
                "|---|---|---|---|---|---|"]
         for label, dt, rtf, pe, me, note in rows:
             md.append(f"| {label} | {dt:.3g} | {rtf:.2f} | {pe:+.2f} % | {me:+.2f} % | {note} |")
-        a, b = best_at_accuracy(rows, "mooring_ros"), best_at_accuracy(rows, "MoorDyn")
-        if a and b:      # the two compared rows timed again, best of three each
-            a = a[:2] + (retime(name, args.quick, a),) + a[3:]
-            b = b[:2] + (retime(name, args.quick, b),) + b[3:]
+        a = best_at_accuracy(rows, "mooring_ros", PEAK_TOL[name])
+        b = best_at_accuracy(rows, "MoorDyn", PEAK_TOL[name])
+        if a and b:      # the two compared rows timed again, in turn, best of five each
+            ra, rb = retime(name, args.quick, [a, b])
+            a, b = a[:2] + (ra,) + a[3:], b[:2] + (rb,) + b[3:]
         ratio = a[2] / b[2] if a and b else math.nan
         summary.append((titles[name], a, b, ratio))
         md.append("")
-    md += ["## At equal accuracy (peak and mean error within 1 %)", "",
-           "The fastest row of each code within 1 %, timed again: best of three runs.", "",
-           "| case | fastest mooring_ros | RTF | fastest MoorDyn | RTF | ratio (target >= 2) |",
+    md += ["## At equal accuracy", "",
+           "The fastest row of each code within 1 % in peak and mean (OC4), within 2 % in peak "
+           "and 1 % in mean (ECN's snap case: chaotic, its loop peak scatters by about +-1.3 % "
+           "between converged runs), timed again: the two rows in turn, best of five runs "
+           "each.", "",
+           "| case | fastest mooring_ros | RTF | fastest MoorDyn | RTF | ratio (issue 12: 5) |",
            "|---|---|---|---|---|---|"]
     for title, a, b, ratio in summary:
         md.append(f"| {title} | {a[0] + f' dt {a[1]:.3g}' if a else 'none'} | "
