@@ -195,8 +195,9 @@ def _cost(cfg, motion, seconds: float, integrator: str | None = None, ticks_of: 
     tracemalloc.start()
     system = MooringSystem(cfg.with_solver(dt=dt, tolerance=0.0))
     system.parallel_default = system.parallel
-    if parallel is not None:
+    if parallel is not None:      # (forced on: on all of numba's threads, whatever the size)
         system.parallel = parallel
+        system.threads = numba.config.NUMBA_NUM_THREADS if parallel else 1
     tick = ticks_of * dt if ticks_of else COUPLING
     system.step(0.0, *motion(0.0))
     system.step(tick, *motion(tick))            # (compiles the scheme's kernel if need be)

@@ -110,3 +110,29 @@ def test_solver_threads_must_be_a_count(value):
     with pytest.raises(config.ConfigError, match=r"solver\.threads: expected an integer >= 0, "
                                                  f"got {value!r}"):
         config.load(CONFIG_DIR / "oc4_semisubmersible.yaml").with_solver(threads=value)
+
+
+def test_automatic_threads_do_not_follow_another_systems_count():
+    """solver.threads 0 (auto) on a system of PARALLEL_NODES nodes or more takes numba's thread
+    count, whatever count another system set before (numba.set_num_threads is process-wide: a
+    one-thread system forced parallel used to leave every later automatic system on one
+    thread)."""
+    import numba
+    from mooring_ros.core import system as system_mod
+    cfg = config.load(CONFIG_DIR / "oc4_semisubmersible.yaml")
+    pose = Pose.from_euler(*cfg.initial_pose)
+    small = MooringSystem(cfg.with_solver(integrator="central_difference", threads=0))
+    assert small.threads == 1 and not small.parallel
+    small.parallel = True                        # forced on with its one thread
+    small.step(0.0, pose, Twist())
+    small.step(0.01, pose, Twist())
+    assert numba.get_num_threads() == 1
+    per_line = -(-system_mod.PARALLEL_NODES // 3)
+    big_cfg = cfg.with_segments(per_line).with_solver(integrator="central_difference", threads=0)
+    big = MooringSystem(big_cfg)
+    assert big.lines.n_nodes >= system_mod.PARALLEL_NODES
+    assert big.threads == numba.config.NUMBA_NUM_THREADS
+    assert big.parallel == (numba.config.NUMBA_NUM_THREADS > 1)
+    big.step(0.0, pose, Twist())
+    big.step(0.01, pose, Twist())
+    assert numba.get_num_threads() == numba.config.NUMBA_NUM_THREADS

@@ -185,8 +185,10 @@ class MooringSystem:
         #: central difference evaluates the lines' forces in parallel threads (numba prange):
         #: solver.threads N > 1, or 0 (auto) from PARALLEL_NODES nodes on more than one line
         #: where there is more than one core (bench/run.py's scaling table)
+        #: (auto takes numba's thread count, not get_num_threads(): that is the count the last
+        #: parallel system set, process-wide, 1 after a forced one-thread system)
         threads = cfg.solver.threads
-        self.threads = (threads if threads else numba.get_num_threads()
+        self.threads = (threads if threads else numba.config.NUMBA_NUM_THREADS
                         if L.n_nodes >= PARALLEL_NODES else 1)
         self.parallel = L.n_lines > 1 and min(self.threads, numba.config.NUMBA_NUM_THREADS) > 1
 
@@ -195,7 +197,7 @@ class MooringSystem:
         (kernel._accel_lines), or None (one thread) when :attr:`parallel` is off."""
         if not self.parallel:
             return None
-        numba.set_num_threads(min(self.threads, numba.config.NUMBA_NUM_THREADS))
+        numba.set_num_threads(max(1, min(self.threads, numba.config.NUMBA_NUM_THREADS)))
         return self._ptr
 
     @property
