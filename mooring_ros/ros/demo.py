@@ -205,6 +205,7 @@ def main(argv: list[str] | None = None) -> int:
     from std_msgs.msg import Float64MultiArray
 
     from . import conversions as cv
+    from .runner import teardown
 
     py = sys.executable
     procs = [subprocess.Popen([py, "-m", MODULES[nodes[0][0]]] + _ros_args(node_params),
@@ -317,11 +318,7 @@ def main(argv: list[str] | None = None) -> int:
             except subprocess.TimeoutExpired:
                 p.kill()
         log.close()
-        if executor is not None:
-            executor.shutdown(timeout_sec=1.0)
-        node.destroy_node()
-        if rclpy.ok():
-            rclpy.shutdown()
+        teardown(executor, node)
     sys.stderr.write(f"\nmooring_demo: {state['rows']} outputs logged to {args.log}\n")
     return code if state["rows"] > 0 else 2
 

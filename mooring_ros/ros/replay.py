@@ -179,6 +179,7 @@ def replay_live(bag, topic: str | None, rate: float) -> int:
 
     from .bag import msg_class
     from .conversions import sec_to_stamp
+    from .runner import teardown
 
     if not rate > 0:
         raise BagError(f"--rate: must be > 0, got {rate!r}")
@@ -234,10 +235,7 @@ def replay_live(bag, topic: str | None, rate: float) -> int:
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:
-        executor.shutdown(timeout_sec=1.0)
-        node.destroy_node()
-        if rclpy.ok():
-            rclpy.shutdown()
+        teardown(executor, node)
     print(f"replay: published {sent} messages from {motion_topic}"
           + "".join(f", {t}" for t in extra) + " with /clock", file=sys.stderr)
     return 0

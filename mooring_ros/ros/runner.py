@@ -169,13 +169,20 @@ def run_node(name: str, factory: Callable, errors: tuple, args=None,
         print(f"{name}: error: {exc}", file=sys.stderr)
         code = 2
     finally:
-        # first stop rclpy's signal thread: on SIGINT it shuts the context down while this
-        # thread, woken by its guard condition, already tears down (a segfault in about one
-        # stop in 25 here, in the middle of the recorder's last write); uninstalling joins it
-        uninstall_signal_handlers()
-        executor.shutdown(timeout_sec=1.0)
-        if node is not None:
-            node.destroy_node()
-        if rclpy.ok():
-            rclpy.shutdown()
+        teardown(executor, node)
     return code
+
+
+def teardown(executor, node) -> None:
+    """The end of every process that ran rclpy (the nodes, replay --publish, the demo's
+    monitor): rclpy's signal thread stopped first (on SIGINT it shuts the context down while
+    this thread, woken by its guard condition, already tears down: a segfault in about one stop
+    in 25 here, in the middle of the recorder's last write; uninstalling joins it), then the
+    executor, the node and the context. ``executor`` and ``node`` may be None (not made yet)."""
+    uninstall_signal_handlers()
+    if executor is not None:
+        executor.shutdown(timeout_sec=1.0)
+    if node is not None:
+        node.destroy_node()
+    if rclpy.ok():
+        rclpy.shutdown()
