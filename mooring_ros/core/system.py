@@ -186,18 +186,19 @@ class MooringSystem:
         #: solver.threads N > 1, or 0 (auto) from PARALLEL_NODES nodes on more than one line
         #: where there is more than one core (bench/run.py's scaling table)
         #: (auto takes numba's thread count, not get_num_threads(): that is the count the last
-        #: parallel system set, process-wide, 1 after a forced one-thread system)
-        threads = cfg.solver.threads
-        self.threads = (threads if threads else numba.config.NUMBA_NUM_THREADS
-                        if L.n_nodes >= PARALLEL_NODES else 1)
-        self.parallel = L.n_lines > 1 and min(self.threads, numba.config.NUMBA_NUM_THREADS) > 1
+        #: parallel system set, process-wide, 1 after a forced one-thread system); at most
+        #: NUMBA_NUM_THREADS
+        threads = cfg.solver.threads or (numba.config.NUMBA_NUM_THREADS
+                                         if L.n_nodes >= PARALLEL_NODES else 1)
+        self.threads = min(threads, numba.config.NUMBA_NUM_THREADS)
+        self.parallel = L.n_lines > 1 and self.threads > 1
 
     def _lines_ptr(self) -> tuple[np.ndarray, np.ndarray]:
         """The lines' node and segment ranges for the parallel force kernel
         (kernel._accel_lines), or None (one thread) when :attr:`parallel` is off."""
         if not self.parallel:
             return None
-        numba.set_num_threads(max(1, min(self.threads, numba.config.NUMBA_NUM_THREADS)))
+        numba.set_num_threads(self.threads)
         return self._ptr
 
     @property
