@@ -40,9 +40,25 @@ def test_euler_rates_to_angular_velocity_by_finite_difference():
 def test_bad_motion_is_rejected_by_field(pose, twist, message):
     s = MooringSystem(load("ecn_conf1"))
     s.step(0.0, Pose())
+    s.step(0.1, Pose())
+    assert s.one_call_ticks == 1           # the compiled tick, which checks the motion itself
+    r = s.r.copy()
     with pytest.raises(ValueError, match=message):
-        s.step(0.1, pose, twist)
-    assert s.t == 0.0                      # nothing was advanced
+        s.step(0.2, pose, twist)
+    assert s.t == 0.1 and np.array_equal(s.r, r)    # nothing was advanced
+    s.step(0.2, Pose())
+    assert s.one_call_ticks == 2
+
+
+def test_motion_of_lists_and_other_floats_steps_as_arrays():
+    """A pose of lists or float32 arrays is the same motion as one of float64 arrays."""
+    ref, other = MooringSystem(load("ecn_conf1")), MooringSystem(load("ecn_conf1"))
+    for t in (0.0, 0.05, 0.1):
+        x = 0.01 * t
+        a = ref.step(t, Pose(np.array([x, 0.0, 0.0])), Twist(np.array([0.01, 0.0, 0.0])))
+        b = other.step(t, Pose([x, 0, 0], np.array([0, 0, 0, 1], dtype=np.float32)),
+                       Twist([0.01, 0.0, 0.0], np.zeros(3, dtype=np.float32)))
+        assert np.array_equal(a.fairlead_force, b.fairlead_force)
 
 
 def test_time_must_advance():

@@ -788,8 +788,12 @@ def tick_central_difference(n, h, t0, H, ta, s, r, v, a, have_a, pos, quat, lin,
     arithmetic), ``n`` central-difference steps of ``h`` from (r, v) at ``ta`` to t0 + s H
     (:func:`advance_central_difference`, in place, ``a`` its history), then the loads of that
     state (:func:`end_loads`, :func:`assemble_ends`, :func:`line_ends`) with the path's
-    acceleration there (``acc_moving``). Returns False when the state became non-finite (the
-    outputs are then meaningless)."""
+    acceleration there (``acc_moving``). Returns TICK_DONE, TICK_NON_FINITE when the state
+    became non-finite (the outputs are then meaningless), or TICK_BAD_MOTION, with nothing
+    changed, when the motion is not finite or the quaternion's norm is not 1 within 1e-3
+    (:func:`motion_ok`: the caller's kinematics.check_motion then names the field)."""
+    if not motion_ok(pos, quat, lin, ang):
+        return TICK_BAD_MOTION
     rigid_points(pos, quat, lin, ang, local, fl1, flv1, arm)
     c0, c1, c2, c3 = C[0], C[1], C[2], C[3]
     for j in range(fl1.shape[0]):
@@ -807,13 +811,29 @@ def tick_central_difference(n, h, t0, H, ta, s, r, v, a, have_a, pos, quat, lin,
         for c in range(3):
             total += r[i, c] + v[i, c]
     if not math.isfinite(total):
-        return False
+        return TICK_NON_FINITE
     end_loads(r, v, P, G, ends, end_row, acc_moving, released, acc, f_end)
     assemble_ends(f_end, arm, end_row, end_body, rest, w_first, wrench, f_fair, f_anchor,
                   fair_t, anch_t)
     line_ends(P[23], r, first, first_seg, last_seg, released2, on_seabed, tolerance, anch_lt,
               fair_lt, angle, vertical, uplift)
-    return True
+    return TICK_DONE
 
 
+@njit(cache=True)
+def motion_ok(pos, quat, lin, ang):
+    """kinematics.check_motion's test of a well-formed motion, compiled: every component
+    finite and the quaternion's norm 1 within 1e-3."""
+    total = 0.0
+    n2 = 0.0
+    for c in range(3):
+        total += pos[c] + lin[c] + ang[c]
+    for c in range(4):
+        total += quat[c]
+        n2 += quat[c] * quat[c]
+    return math.isfinite(total) and abs(math.sqrt(n2) - 1.0) <= 1e-3
+
+
+#: what :func:`tick_central_difference` returns
+TICK_DONE, TICK_NON_FINITE, TICK_BAD_MOTION = 0, 1, 2
 _NO_COEF = np.zeros((4, 0, 7))

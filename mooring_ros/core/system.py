@@ -29,6 +29,7 @@ from .statics import NetworkNewton, StaticsError
 from .waves import NodeKinematics
 
 
+_MOTION = ((3,), (4,), (3,), (3,))    # the shapes of a pose's position, orientation, twist
 ANCHOR_UPLIFT_TOLERANCE = math.radians(0.5)   # anchor uplift flag: end-A force above this
 _NO_KIN = np.zeros((4, 0, 7))                  # the compiled step's window without kinematics
 #: systems of at least this many nodes evaluate their lines in parallel (MooringSystem.parallel)
@@ -321,8 +322,9 @@ class MooringSystem:
         # sea without kinematics windows (step checks the scheme: it may be swapped later)
         one = (len(bodies) == 1 and bodies[0][1] is None and not len(rows)
                and self.mode == "dynamic" and not self._fluid_varies)
-        self._one_call = (bodies[0][2], np.ascontiguousarray(L.fixed_pos),
-                          self.released.ravel()) if one else None
+        K = len(L.moving)          # (the kernel's scratch: the path's coefficients, end loads)
+        self._one_call = (bodies[0][2], np.ascontiguousarray(L.fixed_pos), self.released.ravel(),
+                          np.empty((4, K, 3)), np.empty((2 * L.n_lines, 3))) if one else None
 
     def _still_fluid(self) -> None:
         """The steady current at the nodes, still water level: the fluid of the static state."""
@@ -576,11 +578,18 @@ class MooringSystem:
         the steps, the end loads and the outputs, the accuracy check's runs when one is due),
         without its Python per piece.
 
-        Returns None, with the system as it was, when a state became non-finite: the general
-        path then does the tick, meets the same state and reports it.
+        Returns None, with the system as it was, when a state became non-finite or the motion
+        is not well formed (the kernel checks it as kinematics.check_motion does): the general
+        path then does the tick and reports it, naming the field.
         """
         twist = twist or Twist()
-        check_motion(pose, twist)
+        motion = (pose.position, pose.orientation, twist.linear, twist.angular)
+        if not (type(motion[0]) is type(motion[1]) is type(motion[2]) is type(motion[3])
+                is np.ndarray):
+            return None
+        motion = tuple(np.ascontiguousarray(x, dtype=float) for x in motion)
+        if (motion[0].shape, motion[1].shape, motion[2].shape, motion[3].shape) != _MOTION:
+            return None
         base = self._t_init
         t0, t1 = self.t - base, t - base
         m = 1
@@ -589,8 +598,6 @@ class MooringSystem:
                                      / self.WINDOW)))
         per = int(math.ceil((substeps or 0) / m))
         L = self.lines
-        motion = tuple(np.asarray(x, dtype=float) for x in (
-            pose.position, pose.orientation, twist.linear, twist.angular))
         p0 = L.seabed.p0.copy()
         control = (self.level, self.error_estimate, self.accuracy_checks,
                    self.accuracy_exceeded, self._next_check, self._check_now, self._last_tension)
@@ -647,27 +654,28 @@ class MooringSystem:
         ``k`` steps, in one compiled call; ``start`` is left as it was, the seabed's stick
         origins are not (the caller sets them). Returns (k, r, v, history, stick origins, the
         body's points, their velocities and offsets, their acceleration at tb, the outputs'
-        arrays, the segment tensions), or None when the state became non-finite."""
-        L, (local, anchor_pos, released) = self.lines, self._one_call
+        arrays, the segment tensions), or None when the state became non-finite or the motion
+        is not well formed (nothing changed then)."""
+        L, (local, anchor_pos, released, C, f_end) = self.lines, self._one_call
         K, nl = len(local), L.n_lines
         r, v = start[0].copy(), start[1].copy()
         a = start[2]
         have = a is not None
         a = a.copy() if have else np.empty_like(r)
-        fl, vel, arm, acc = (np.empty((K, 3)) for _ in range(4))
-        C, f_end = np.empty((4, K, 3)), np.empty((2 * nl, 3))
+        fl, vel, arm, acc = np.empty((4, K, 3))
         wrench = np.empty((len(self.body_names), 6))
-        f_fair, f_anchor = np.empty((nl, 3)), np.empty((nl, 3))
-        fair_t, anch_t, anch_lt, fair_lt, angle, vertical = (np.empty(nl) for _ in range(6))
+        f_fair, f_anchor = np.empty((2, nl, 3))
+        fair_t, anch_t, anch_lt, fair_lt, angle, vertical = np.empty((6, nl))
         uplift = np.empty(nl, dtype=bool)
         P, G = L.kernel_args(), L.group_args()
-        if not kernel.tick_central_difference(
+        if kernel.tick_central_difference(
                 k, (tb - ta) / k, t0, t1 - t0, ta, (tb - t0) / (t1 - t0), r, v, a, have, *motion,
                 local, self._fl, self._flv, fl, vel, arm, C, acc, L.moving, L.fixed, anchor_pos,
                 P, G, L.end_nodes, self._end_row, released, L._acc, f_end, self._end_body,
                 self._rest, self._w_first, wrench, f_fair, f_anchor, fair_t, anch_t, L.first,
                 L.first_seg, self._last_seg, self.released, self.anchor_on_seabed,
-                ANCHOR_UPLIFT_TOLERANCE, anch_lt, fair_lt, angle, vertical, uplift, None):
+                ANCHOR_UPLIFT_TOLERANCE, anch_lt, fair_lt, angle, vertical, uplift,
+                None) != kernel.TICK_DONE:
             return None
         return (k, r, v, a, L.seabed.p0.copy(), fl, vel, arm, acc, wrench, f_fair, f_anchor,
                 fair_t, anch_t, anch_lt, fair_lt, angle, vertical, uplift, P[23].copy())
