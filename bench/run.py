@@ -66,10 +66,13 @@ def ours(cfg, motion, times, integrator, dt, tolerance=0.0):
     chosen by ``solver.tolerance``."""
     system = MooringSystem(cfg.with_solver(integrator=integrator, dt=dt, tolerance=tolerance))
     T = np.zeros((len(times), len(cfg.lines)))
-    T[0] = system.step(times[0], *motion(times[0])).fairlead_tension
+    # the motion is the harness's, computed before the clock starts as run_moordyn does for
+    # MoorDyn: only the step is timed (with its rigid-body fairlead kinematics and outputs)
+    inputs = [motion(t) for t in times]
+    T[0] = system.step(times[0], *inputs[0]).fairlead_tension
     start = time.perf_counter()
     for k in range(1, len(times)):
-        T[k] = system.step(times[k], *motion(times[k])).fairlead_tension
+        T[k] = system.step(times[k], *inputs[k]).fairlead_tension
     return T, time.perf_counter() - start
 
 
@@ -204,11 +207,14 @@ def _cost(cfg, motion, seconds: float, integrator: str | None = None, ticks_of: 
     steps0, t = system.steps, tick
     memory = tracemalloc.get_traced_memory()[1]
     tracemalloc.stop()
-    start = time.perf_counter()
-    while time.perf_counter() - start < seconds:
+    wall = 0.0                   # of the steps alone (the harness's motion is not timed)
+    while wall < seconds:
         t += tick
-        system.step(t, *motion(t))
-    per_step = (time.perf_counter() - start) / max(system.steps - steps0, 1)
+        pose, twist = motion(t)
+        start = time.perf_counter()
+        system.step(t, pose, twist)
+        wall += time.perf_counter() - start
+    per_step = wall / max(system.steps - steps0, 1)
     return system, dt, per_step, memory
 
 
