@@ -19,7 +19,10 @@ input"). Each check returns '' when the motion is plausible, else the reason, na
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
+from numba import njit
 
 from .config import MooringConfig
 from .kinematics import Hermite
@@ -144,3 +147,63 @@ def fairlead_rates(t0: float, p0: np.ndarray, v0: np.ndarray, t1: float, p1: np.
     a0 = np.linalg.norm(2.0 * path.c2, axis=1) / path.h ** 2
     a1 = np.linalg.norm(path.end_acceleration(), axis=1)
     return speed, np.maximum(a0, a1)
+
+
+@njit(cache=True)
+def classic_ok(fl, vel, anchors, lengths, breaking_strain, depth, max_height, prev, t0, fl0,
+               vel0, t1, max_speed, max_acc):
+    """True when :func:`tearing`, :func:`water_column` and (``prev``: from the previous input
+    (t0, fl0, vel0) to this one at t1) :func:`fairlead_rates` would all let the fairleads
+    ``fl`` moving at ``vel`` pass, for classic lines (fixed ``anchors``, end B on the body), in
+    one compiled call with the same arithmetic; False when one of them may refuse the input (or
+    a value is not finite): the Python checks then give the reason."""
+    for j in range(fl.shape[0]):
+        dx = fl[j, 0] - anchors[j, 0]
+        dy = fl[j, 1] - anchors[j, 1]
+        dz = fl[j, 2] - anchors[j, 2]
+        if not math.sqrt(dx * dx + dy * dy + dz * dz) <= lengths[j] * (1.0 + breaking_strain):
+            return False
+        z = fl[j, 2]
+        if not (z >= -depth * (1.0 + 1e-9) and z <= max_height):
+            return False
+    if not prev:
+        return True
+    h = t1 - t0
+    for j in range(fl.shape[0]):
+        d2 = s0 = s1 = a0 = a1 = 0.0
+        for c in range(3):
+            d = fl[j, c] - fl0[j, c]
+            c2 = 3 * d - h * (2 * vel0[j, c] + vel[j, c])
+            c3 = 2 * (fl0[j, c] - fl[j, c]) + h * (vel0[j, c] + vel[j, c])
+            e = (2 * c2 + 6 * c3) / (h * h)
+            d2 += d * d
+            s0 += vel0[j, c] * vel0[j, c]
+            s1 += vel[j, c] * vel[j, c]
+            a0 += (2.0 * c2) * (2.0 * c2)
+            a1 += e * e
+        speed = max(math.sqrt(d2) / h, math.sqrt(s0), math.sqrt(s1))
+        acc = max(math.sqrt(a0) / (h * h), math.sqrt(a1))
+        if not (speed <= max_speed and acc <= max_acc):
+            return False
+    return True
+
+
+@njit(cache=True)
+def outputs_ok(force, moment, fairlead_tension, anchor_tension, nodes, segment_tension,
+               max_tension):
+    """True when every output is finite and no line's end tension is above ``max_tension``
+    (mooring_node's check of the solver's outputs before they are published, compiled; False:
+    the node's own check then says what)."""
+    total = 0.0
+    for c in range(3):
+        total += force[c] + moment[c]
+    for n in range(nodes.shape[0]):
+        total += nodes[n, 0] + nodes[n, 1] + nodes[n, 2]
+    for k in range(segment_tension.shape[0]):
+        total += segment_tension[k]
+    for j in range(fairlead_tension.shape[0]):
+        ft, at = fairlead_tension[j], anchor_tension[j]
+        total += ft + at
+        if not (ft <= max_tension[j] and at <= max_tension[j]):
+            return False
+    return math.isfinite(total)

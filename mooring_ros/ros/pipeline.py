@@ -173,6 +173,24 @@ class Pipeline:
         self._messages: dict = {}
         self._force_topics = [f"mooring/fairlead_force/{n}" for n in self.names]
         self._fairlead_labels = [f"line {n!r}: fairlead" for n in self.names]
+        # classic lines (fixed anchors, end B on the body): the plausibility checks in one
+        # compiled call (plausibility.classic_ok), the Python ones only to say why
+        self._classic = None if cfg.is_network else (
+            np.array([ln.anchor for ln in cfg.lines], dtype=float),
+            np.array([ln.length for ln in cfg.lines], dtype=float))
+        # the compiled checks compiled (or loaded from numba's cache) now, as the solver's
+        self._absurd(self._warm_out)
+        if self._classic is not None:
+            fl = np.array([ln.fairlead for ln in cfg.lines], dtype=float)
+            self._classic_ok(fl, np.zeros_like(fl), True, (-1.0, fl, np.zeros_like(fl)), 0.0)
+
+    def _classic_ok(self, fl, vel, prev: bool, last: tuple, t: float) -> bool:
+        p = self.p
+        return plausibility.classic_ok(
+            fl, vel, *self._classic, float(p["breaking_strain"]),
+            float(self.cfg.environment.depth), float(p["max_fairlead_height"]), prev,
+            float(last[0]), last[1], last[2], float(t), float(p["max_fairlead_speed"]),
+            float(p["max_fairlead_acceleration"]))
 
     def _check_point_names(self) -> None:
         """Every coupled point's input topic ``<point>/odom`` must be a ROS name of its own."""
@@ -388,6 +406,11 @@ class Pipeline:
         ``points``: for a network, (positions, velocities) of the first body's own points,
         which the water-column and rate checks then take instead of the lines' end B; the
         tearing check then takes the lines between the first body (``pose``) and fixed points."""
+        if points is None and self._classic is not None:
+            prev = not (self.last_pose is None or gap)
+            last = self.last_fairleads if prev else (t, fl, vel)
+            if self._classic_ok(fl, vel, prev, last, t):
+                return True           # (else the checks below say why)
         if points is not None:
             if self._tears({self.first_body: pose}):
                 return False
@@ -585,6 +608,10 @@ class Pipeline:
     def _absurd(self, out) -> str:
         """Why outputs must not be published (non-finite, or a tension beyond EA x
         breaking_strain), else ''."""
+        if plausibility.outputs_ok(out.force, out.moment, out.fairlead_tension,
+                                   out.anchor_tension, out.nodes, out.segment_tension,
+                                   self.max_tension):
+            return ""
         for name in ("force", "moment", "fairlead_tension", "anchor_tension", "nodes",
                      "segment_tension"):
             if not np.isfinite(getattr(out, name)).all():
@@ -677,7 +704,7 @@ class Pipeline:
         of the node's own system, which the first input then re-initialises."""
         pose = Pose.from_euler(*self.cfg.initial_pose)
         self.system.step(0.0, pose)
-        self.system.step(2.0 * self.system.dt, pose)
+        self._warm_out = self.system.step(2.0 * self.system.dt, pose)
         self.system.t, self.system.steps = None, 0
 
     # ------------------------------------------------------------------ reset, diagnostics
