@@ -583,12 +583,12 @@ class MooringSystem:
         path then does the tick and reports it, naming the field.
         """
         twist = twist or Twist()
-        motion = (pose.position, pose.orientation, twist.linear, twist.angular)
-        if not (type(motion[0]) is type(motion[1]) is type(motion[2]) is type(motion[3])
-                is np.ndarray):
-            return None
-        motion = tuple(np.ascontiguousarray(x, dtype=float) for x in motion)
-        if (motion[0].shape, motion[1].shape, motion[2].shape, motion[3].shape) != _MOTION:
+        try:
+            motion = tuple(np.ascontiguousarray(x, dtype=float) for x in (
+                pose.position, pose.orientation, twist.linear, twist.angular))
+        except (TypeError, ValueError):
+            return None               # (the general path's check_motion names the field)
+        if tuple(x.shape for x in motion) != _MOTION:
             return None
         base = self._t_init
         t0, t1 = self.t - base, t - base

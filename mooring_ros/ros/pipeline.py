@@ -124,7 +124,7 @@ class Pipeline:
         self.cfg = cfg
         self.system = MooringSystem(cfg)
         self.names = self.system.names
-        self._warm_up()
+        warm = self._warm_up()
         self.counters = Counters()
         self.last_pose: tuple[float, Pose, TimeMsg] | None = None
         self.last_twist: tuple[float, TwistStamped] | None = None
@@ -179,7 +179,7 @@ class Pipeline:
             np.array([ln.anchor for ln in cfg.lines], dtype=float),
             np.array([ln.length for ln in cfg.lines], dtype=float))
         # the compiled checks compiled (or loaded from numba's cache) now, as the solver's
-        self._absurd(self._warm_out)
+        self._absurd(warm)
         if self._classic is not None:
             fl = np.array([ln.fairlead for ln in cfg.lines], dtype=float)
             self._classic_ok(fl, np.zeros_like(fl), True, (-1.0, fl, np.zeros_like(fl)), 0.0)
@@ -698,14 +698,16 @@ class Pipeline:
             self.emit("mooring/wave_elevation", cv.wave_elevation_msg(
                 out, pose, wf, stamp, msg("mooring/wave_elevation", PointStamped)))
 
-    def _warm_up(self) -> None:
+    def _warm_up(self):
         """Compile the solver kernels (numba) now, not on the first input, so that no input
         waits seconds behind the compiler (and none is dropped from a full queue). Two steps
-        of the node's own system, which the first input then re-initialises."""
+        of the node's own system, which the first input then re-initialises; returns the
+        second's outputs (for the compiled output check's own warm-up)."""
         pose = Pose.from_euler(*self.cfg.initial_pose)
         self.system.step(0.0, pose)
-        self._warm_out = self.system.step(2.0 * self.system.dt, pose)
+        out = self.system.step(2.0 * self.system.dt, pose)
         self.system.t, self.system.steps = None, 0
+        return out
 
     # ------------------------------------------------------------------ reset, diagnostics
     def reset(self) -> tuple[bool, str]:
