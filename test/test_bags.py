@@ -338,12 +338,13 @@ def test_live_replay_drives_mooring_node_on_bag_time(rclpy_node, ros_env, tmp_pa
     """replay --publish plays the motion with /clock; mooring_node answers on bag time.
 
     Case 7 (harmonic): in the snap case 6 the node's default accuracy control refines the step
-    through every snap, and at 4 times real time a loaded 2-core machine cannot keep up.
-    At 4 times real time (200 inputs/s) a loaded machine makes the node drop inputs from its
-    full queue (a fifth of them at a load average of 5 on 2 cores): what must hold whatever
-    the speed is that none is lost silently (answered + the node's own dropped_inputs = every
-    input), in stamp order, from the bag's first stamp to its last, with the settled peak of
-    case 7."""
+    through every snap. At 4 times real time (200 inputs/s) the node's speed is the machine's:
+    with the default queue a loaded 2-core machine made it drop a fifth of the inputs, a starved
+    one (CI, the node's step 20 times its usual cost) nine tenths. The node's queue here holds the
+    whole bag (qos_depth 2000), so that what it answers does not depend on how fast it runs, only
+    on the graph: every input answered, none lost silently (answered + the node's own
+    dropped_inputs = every input), in stamp order, from the bag's first stamp to its last, with
+    the settled peak of case 7. (Drops from a full queue: test_ros_graph, qos_depth 2.)"""
     from diagnostic_msgs.msg import DiagnosticArray
     from geometry_msgs.msg import WrenchStamped
     from rosgraph_msgs.msg import Clock
@@ -357,8 +358,8 @@ def test_live_replay_drives_mooring_node_on_bag_time(rclpy_node, ros_env, tmp_pa
     sub = rclpy_node.create_subscription(WrenchStamped, "mooring/wrench", got.append, 2000)
     dsub = rclpy_node.create_subscription(DiagnosticArray, "/diagnostics", diags.append, 100)
     clock = rclpy_node.create_publisher(Clock, "/clock", 10)
-    node = start("mooring_ros.ros.node", {"config": "ecn_conf2", "use_sim_time": True},
-                 ros_env, tmp_path / "n.log")
+    node = start("mooring_ros.ros.node", {"config": "ecn_conf2", "use_sim_time": True,
+                                          "qos_depth": 2000}, ros_env, tmp_path / "n.log")
     try:
         assert spin_until(rclpy_node, lambda: sub.get_publisher_count() > 0, 60.0)
         rep = subprocess.Popen([sys.executable, "-m", "mooring_ros.cli", "replay", str(bag),
@@ -389,12 +390,11 @@ def test_live_replay_drives_mooring_node_on_bag_time(rclpy_node, ros_env, tmp_pa
     assert "published 1265 messages from /platform/odom with /clock" in out
     answered, dropped = int(values["ticks"]), int(values["dropped_inputs"])
     rejected = {k: v for k, v in values.items() if k.startswith("rejected.") and v != "0"}
-    # a run of drops longer than max_stamp_gap restarts from equilibrium: answered, counted
-    assert set(rejected) <= {"rejected.stamp_gap"}, values
+    assert not rejected, values
     assert answered + dropped == 1265, values             # nothing lost silently
-    # a floor that still catches a node that answers little or nothing: at 200 inputs/s it
-    # answered 985 of 1265 (78 %) on 2 cores at a load average of 5, all of them quiet
-    assert answered >= 0.5 * 1265, values
+    # the queue holds every input: the node takes them all, however slowly it runs (a drop
+    # here would be the transport's, which reliable delivery into a deep reader does not do)
+    assert dropped == 0 and answered == 1265, values
     assert len(got) == answered                           # every answer published
     stamps = [cv.stamp_to_sec(m.header.stamp) for m in got]
     assert all(b > a for a, b in zip(stamps, stamps[1:]))     # in stamp order
