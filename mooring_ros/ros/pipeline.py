@@ -132,7 +132,8 @@ class Pipeline:
         self.status_message = "waiting for platform motion"
         self.errors: list[str] = []           # solver errors since the last diagnostics
         self.last_fairleads = None            # (t, positions, velocities) of the last input
-        self.max_tension = np.array([ln.type.EA for ln in cfg.lines]) * p["breaking_strain"]
+        with np.errstate(over="ignore"):    # (float max: replay's check off, meant as inf)
+            self.max_tension = np.array([ln.type.EA for ln in cfg.lines]) * p["breaking_strain"]
         self.ticks = 0
         self._exceeded_seen = 0       # accuracy checks above the tolerance, as last reported
         self.step_times: list[float] = []
