@@ -173,3 +173,18 @@ def test_wall_clock_stamps_give_the_same_run_as_times_from_zero():
     # the same steps chosen (within a few ticks), so the same results within the tolerance
     assert abs(ra - rb) <= 0.05 * ra + 2
     np.testing.assert_allclose(b, a, rtol=cfg.solver.tolerance)
+
+
+def test_snap_measure_is_numpys_max_relative_change():
+    """kernel.max_relative_change (the snap test of every tick) against numpy's expression, on
+    random tensions of 1 to 150 lines, a NaN included."""
+    from mooring_ros.core import kernel
+    rng = np.random.default_rng(7)
+    for n in (1, 3, 8, 150):
+        for _ in range(50):
+            a, b = rng.normal(1e5, 5e4, n), rng.normal(1e5, 5e4, n)
+            scale = rng.uniform(1e-3, 1e6, n)
+            want = np.max(np.abs(a - b) / scale)
+            assert kernel.max_relative_change(a, b, scale) == want
+    a[1] = np.nan
+    assert np.isnan(kernel.max_relative_change(a, b, scale))

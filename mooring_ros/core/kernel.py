@@ -834,6 +834,21 @@ def motion_ok(pos, quat, lin, ang):
     return math.isfinite(total) and abs(math.sqrt(n2) - 1.0) <= 1e-3
 
 
+@njit(cache=True)
+def max_relative_change(a, b, scale):
+    """max(|a - b| / scale) over the lines, as np.max(np.abs(a - b) / scale) (NaN when a term is
+    NaN), without numpy's cost per call on arrays of a few lines: the accuracy control's snap
+    measure, evaluated every tick."""
+    m = -np.inf
+    for j in range(a.shape[0]):
+        x = abs(a[j] - b[j]) / scale[j]
+        if x != x:
+            return x
+        if x > m:
+            m = x
+    return m
+
+
 #: what :func:`tick_central_difference` returns
 TICK_DONE, TICK_NON_FINITE, TICK_BAD_MOTION = 0, 1, 2
 _NO_COEF = np.zeros((4, 0, 7))

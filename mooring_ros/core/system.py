@@ -836,8 +836,8 @@ class MooringSystem:
         # the same inputs through another front end check the same ticks)
         if t / self.CHECK_INTERVAL >= self._next_check - 1e-6:
             return True
-        change = np.max(np.abs(tension - self._last_tension) / self._t_scale)
-        return bool(change > self.SNAP_CHANGE)
+        change = kernel.max_relative_change(tension, self._last_tension, self._t_scale)
+        return change > self.SNAP_CHANGE
 
     def _fairlead_tension(self, state, acc: np.ndarray) -> np.ndarray:
         """Tensions at end B of a candidate end state (r, v, p0, ...) of the current tick.
