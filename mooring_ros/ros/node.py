@@ -80,7 +80,8 @@ class MooringNode(Node):
             self.recorder.add_config(config_path(p["config"]).read_bytes())
             self.recorder.add_sea(self.pipe.system.sea, self.pipe.cfg)
             if self.get_parameter("use_sim_time").value:
-                self.create_subscription(Clock, "/clock", self._record_clock, 10)
+                # as deep as the inputs' queue: a node behind its inputs records every clock
+                self.create_subscription(Clock, "/clock", self._record_clock, qos)
         self.rerun = self._start_rerun(p["rerun"]) if p["rerun"] else None
         # build and publish only the outputs someone takes: every one while recording (or
         # logging to Rerun), else those with a subscriber (the QoS is volatile: a message
