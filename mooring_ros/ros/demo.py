@@ -71,6 +71,8 @@ def _ros_args(params: dict) -> list[str]:
 
 
 #: the executables of the graph (console scripts, setup.py) and the modules they run
+#: s the demo waits for mooring_node's topics before it gives up (a hung node, not a slow one)
+NODE_START_TIMEOUT = 300.0
 MODULES = {"mooring_node": "mooring_ros.ros.node",
            "floating_platform": "mooring_ros.ros.floating_platform",
            "platform_motion": "mooring_ros.ros.platform_motion"}
@@ -263,12 +265,23 @@ def main(argv: list[str] | None = None) -> int:
         # does not subscribe to platform/odom: the platform side waits for mooring_node's)
         from nav_msgs.msg import Odometry
         probe = node.create_publisher(Odometry, "platform/odom", 10)
-        deadline = time.monotonic() + 60.0
+        # bounded for a hung node, not a slow one: its start-up (the kernels' warm-up) takes a
+        # few seconds, ten times that on a starved machine, more with numba's cache cold
+        began = time.monotonic()
+        said = began
         while probe.get_subscription_count() == 0 or \
                 any(sub.get_publisher_count() == 0 for sub in subs):
-            if time.monotonic() > deadline or procs[0].poll() is not None:
-                print("mooring_demo: error: mooring_node did not start", file=sys.stderr)
+            now = time.monotonic()
+            if now - began > NODE_START_TIMEOUT or procs[0].poll() is not None:
+                why = "exited" if procs[0].poll() is not None else \
+                    f"not ready within {NODE_START_TIMEOUT:g} s"
+                print(f"mooring_demo: error: mooring_node did not start ({why})",
+                      file=sys.stderr)
                 return 2
+            if now - said > 15.0:
+                said = now
+                print(f"mooring_demo: waiting for mooring_node ({now - began:.0f} s)",
+                      file=sys.stderr)
             rclpy.spin_once(node, timeout_sec=0.1)
         node.destroy_publisher(probe)
         procs.append(subprocess.Popen([py, "-m", second[0]] + _ros_args(second[1]), env=env))
