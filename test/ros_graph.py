@@ -17,6 +17,12 @@ def loopback_env() -> dict:
     return env
 
 
+#: bound of every wait for a process to start, match, answer or stop: it ends a hung process,
+#: never a slow one (a node's start-up and discovery took 3.6 s here, 32 s with the machine
+#: starved by 4 busy loops and the test at nice 10)
+HUNG = 300.0
+
+
 def start(module: str, params: dict, env: dict, log: Path,
           namespace: str | None = None, preexec_fn=None) -> subprocess.Popen:
     args = [sys.executable, "-m", module, "--ros-args"]
@@ -54,7 +60,7 @@ def report(diags, name: str, predicate=lambda values: True, level: bytes | None 
 
 
 def wait_report(node, diags, name: str, predicate=lambda values: True, level=None,
-                timeout: float = 120.0):
+                timeout: float = HUNG):
     """Spin until a status ``name`` satisfying ``predicate`` (and ``level``) has come (see
     :func:`report`) and return it; fails the test if none comes within ``timeout`` s. The
     timeout only bounds a hung graph: the wait ends as soon as the report is there, whatever
@@ -66,7 +72,7 @@ def wait_report(node, diags, name: str, predicate=lambda values: True, level=Non
     return report(diags, name, predicate, level)
 
 
-def stop(proc: subprocess.Popen, timeout: float = 10.0) -> int:
+def stop(proc: subprocess.Popen, timeout: float = 60.0) -> int:
     if proc.poll() is None:
         proc.terminate()
         try:
@@ -80,19 +86,19 @@ def stop(proc: subprocess.Popen, timeout: float = 10.0) -> int:
 def live_replay(probe, env: dict, folder: Path, bag, node_params: dict, topic: str, n: int):
     """``mooring_ros replay BAG --publish`` into a mooring_node (``node_params``, on sim time)
     started here: (the replay's CompletedProcess, the node's exit code, the messages of type
-    WrenchStamped it published on ``topic``, waited for until ``n`` (or 120 s: a hung node))."""
+    WrenchStamped it published on ``topic``, waited for until ``n`` (or HUNG s: a hung node))."""
     from geometry_msgs.msg import WrenchStamped
     got = []
     sub = probe.create_subscription(WrenchStamped, topic, got.append, 100)
     node = start("mooring_ros.ros.node", dict(node_params, use_sim_time=True), env,
                  folder / "n.log")
     try:
-        assert spin_until(probe, lambda: sub.get_publisher_count() > 0, 60.0), \
+        assert spin_until(probe, lambda: sub.get_publisher_count() > 0, HUNG), \
             (folder / "n.log").read_text()
         rep = subprocess.run([sys.executable, "-m", "mooring_ros.cli", "replay", str(bag),
                               "--publish"], env=env, capture_output=True, text=True,
-                             timeout=90)
-        spin_until(probe, lambda: len(got) >= n, 120.0)
+                             timeout=HUNG)
+        spin_until(probe, lambda: len(got) >= n, HUNG)
     finally:
         probe.destroy_subscription(sub)
         code = stop(node)

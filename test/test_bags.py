@@ -21,7 +21,7 @@ from mooring_ros.core.config import config_path  # noqa: E402
 from mooring_ros.io.motion import HarmonicMotion  # noqa: E402
 from mooring_ros.ros import conversions as cv  # noqa: E402
 from mooring_ros.ros.platform_motion import odometry  # noqa: E402
-from ros_graph import ROOT, spin_until, start, stop  # noqa: E402
+from ros_graph import HUNG, ROOT, spin_until, start, stop  # noqa: E402
 
 SOLVER = "mooring_ros: solver"          # mooring_node's status on /diagnostics
 OUTPUT_TOPICS = ["/platform/odom", "/mooring/wrench", "/mooring/tensions", "/mooring/nodes", "/mooring/fairlead_force/line1",
@@ -183,7 +183,7 @@ def test_kill_minus_9_keeps_everything_up_to_the_last_chunk(rclpy_node, ros_env,
             rclpy_node.create_subscription(DiagnosticArray, "/diagnostics", diags.append, 100)]
     try:
         assert spin_until(rclpy_node, lambda: pub.get_subscription_count() > 0
-                          and subs[0].get_publisher_count() > 0, 60.0)
+                          and subs[0].get_publisher_count() > 0, HUNG)
         _feed(rclpy_node, pub, HarmonicMotion([]), 100.0, 60, 0.01, wait=0.05)
         assert spin_until(rclpy_node, lambda: len(got) >= 60, 120.0)
         # the node flushes the bag just before each report: the first report after the last
@@ -214,20 +214,20 @@ def test_sigterm_finalises_and_unwritable_path_keeps_running(rclpy_node, ros_env
     got = []
     sub = rclpy_node.create_subscription(WrenchStamped, "mooring/wrench", got.append, 100)
     try:
-        assert spin_until(rclpy_node, lambda: pub.get_subscription_count() > 0, 30.0)
-        assert spin_until(rclpy_node, lambda: sub.get_publisher_count() > 0, 30.0)
+        assert spin_until(rclpy_node, lambda: pub.get_subscription_count() > 0, HUNG)
+        assert spin_until(rclpy_node, lambda: sub.get_publisher_count() > 0, HUNG)
         _feed(rclpy_node, pub, HarmonicMotion([]), 10.0, 20, 0.01, wait=0.05)
         assert spin_until(rclpy_node, lambda: len(got) >= 20, 120.0), \
             (tmp_path / "g.log").read_text()
         good.send_signal(signal.SIGTERM)
-        assert good.wait(20) == 0
+        assert good.wait(60) == 0
         r = rosbags_read(bag)
         assert len(r["/platform/odom"]) == 20 and len(r["/mooring/wrench"]) == 20
 
         bad = start("mooring_ros.ros.node", {"config": "ecn_conf1",
                                              "record_path": "/proc/no_such_dir/bag"},
                     ros_env, tmp_path / "b.log")
-        assert spin_until(rclpy_node, lambda: pub.get_subscription_count() > 0, 30.0)
+        assert spin_until(rclpy_node, lambda: pub.get_subscription_count() > 0, HUNG)
         n = len(got)
         _feed(rclpy_node, pub, HarmonicMotion([]), 20.0, 5, 0.01, wait=0.1)
         assert spin_until(rclpy_node, lambda: len(got) >= n + 5, 120.0)
@@ -255,7 +255,7 @@ def test_standalone_recorder_records_chosen_topics(rclpy_node, ros_env, tmp_path
     pub = rclpy_node.create_publisher(WrenchStamped, "/probe/wrench", 100)
     other = rclpy_node.create_publisher(String, "/probe/other", 10)
     try:
-        assert spin_until(rclpy_node, lambda: pub.get_subscription_count() > 0, 30.0), \
+        assert spin_until(rclpy_node, lambda: pub.get_subscription_count() > 0, HUNG), \
             (tmp_path / "r.log").read_text()
         for k in range(25):
             m = WrenchStamped()
@@ -267,7 +267,7 @@ def test_standalone_recorder_records_chosen_topics(rclpy_node, ros_env, tmp_path
         # stopped once it has all 25 (its report counts them), however long that took
         wait_report(rclpy_node, diags, "mooring_recorder", lambda v: v["messages"] == "25")
         proc.send_signal(signal.SIGINT)
-        assert proc.wait(20) == 0
+        assert proc.wait(60) == 0
     finally:
         rclpy_node.destroy_publisher(pub)
         rclpy_node.destroy_publisher(other)
@@ -320,11 +320,11 @@ def test_mooring_node_logs_live_to_rerun(rclpy_node, ros_env, tmp_path):
     sub = rclpy_node.create_subscription(WrenchStamped, "mooring/wrench", got.append, 100)
     try:
         assert spin_until(rclpy_node, lambda: pub.get_subscription_count() > 0
-                          and sub.get_publisher_count() > 0, 30.0), (tmp_path / "rr.log").read_text()
+                          and sub.get_publisher_count() > 0, HUNG), (tmp_path / "rr.log").read_text()
         _feed(rclpy_node, pub, HarmonicMotion([]), 5.0, 10, 0.01, wait=0.05)
         assert spin_until(rclpy_node, lambda: len(got) >= 10, 120.0)
         proc.send_signal(signal.SIGINT)
-        assert proc.wait(20) == 0
+        assert proc.wait(60) == 0
     finally:
         rclpy_node.destroy_subscription(sub)
         rclpy_node.destroy_publisher(pub)
@@ -361,7 +361,7 @@ def test_live_replay_drives_mooring_node_on_bag_time(rclpy_node, ros_env, tmp_pa
     node = start("mooring_ros.ros.node", {"config": "ecn_conf2", "use_sim_time": True,
                                           "qos_depth": 2000}, ros_env, tmp_path / "n.log")
     try:
-        assert spin_until(rclpy_node, lambda: sub.get_publisher_count() > 0, 60.0)
+        assert spin_until(rclpy_node, lambda: sub.get_publisher_count() > 0, HUNG)
         rep = subprocess.Popen([sys.executable, "-m", "mooring_ros.cli", "replay", str(bag),
                                 "--publish", "--rate", "4"], env=ros_env,
                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
@@ -380,7 +380,7 @@ def test_live_replay_drives_mooring_node_on_bag_time(rclpy_node, ros_env, tmp_pa
                 break
         assert report(diags, SOLVER, covers_the_end), (tmp_path / "n.log").read_text()
         st, values = report(diags, SOLVER, covers_the_end)
-        spin_until(rclpy_node, lambda: len(got) >= int(values["ticks"]), 30.0)
+        spin_until(rclpy_node, lambda: len(got) >= int(values["ticks"]), HUNG)
     finally:
         rclpy_node.destroy_subscription(sub)
         rclpy_node.destroy_subscription(dsub)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from conftest import load
-from ros_graph import start, stop
+from ros_graph import HUNG, start, stop
 
 pytest.importorskip("rclpy", reason="ROS 2 wheels: requirements/ros.txt")
 
@@ -91,7 +91,7 @@ def test_lockstep_loop_equals_the_offline_coupled_run_over_200_s(ros_env, tmp_pa
 
 def test_help_and_bad_parameters(ros_env, tmp_path):
     p = subprocess.run([sys.executable, "-m", "mooring_ros.ros.floating_platform", "--help"],
-                       capture_output=True, text=True, env=ros_env, timeout=60)
+                       capture_output=True, text=True, env=ros_env, timeout=HUNG)
     assert p.returncode == 0 and "real_time_factor" in p.stdout and "platform/odom" in p.stdout
     for params, message in (({"config": "oc4_semisubmersible"}, "parameter platform: required"),
                             ({"platform": "oc4_semisubmersible", "config": "oc4_semisubmersible",
@@ -100,7 +100,7 @@ def test_help_and_bad_parameters(ros_env, tmp_path):
                             ({"platform": "nope", "config": "oc4_semisubmersible"},
                              "'nope' is neither a file nor a shipped platform")):
         proc = start("mooring_ros.ros.floating_platform", params, ros_env, tmp_path / "bad.log")
-        assert proc.wait(60) == 2
+        assert proc.wait(HUNG) == 2
         assert message in (tmp_path / "bad.log").read_text()
 
 
@@ -112,7 +112,7 @@ def test_bad_wrenches_are_rejected_counted_and_the_external_wrench_applies(ros_e
     from diagnostic_msgs.msg import DiagnosticArray
     from geometry_msgs.msg import WrenchStamped
     from nav_msgs.msg import Odometry
-    from ros_graph import spin_until, wait_report
+    from ros_graph import HUNG, spin_until, wait_report
     from mooring_ros.ros import conversions as cv
 
     node = rclpy_node
@@ -134,7 +134,7 @@ def test_bad_wrenches_are_rejected_counted_and_the_external_wrench_applies(ros_e
         m.wrench.force.x = fx
         return m
     try:
-        assert spin_until(node, lambda: len(odoms) >= 1, 60.0), (tmp_path /
+        assert spin_until(node, lambda: len(odoms) >= 1, HUNG), (tmp_path /
                                                                  "platform.log").read_text()
         assert ext.get_subscription_count() > 0
         e = WrenchStamped()
@@ -201,7 +201,7 @@ def test_closed_loop_demo_in_a_sea_with_a_gust_equals_the_offline_coupled_run(ro
     p = subprocess.run([sys.executable, "-m", "mooring_ros.ros.demo", "--duration", "8",
                         "--real-time-factor", "0", "--gust-time", "3", "--hs", "4", "--tp", "8",
                         "--log", str(tmp_path / "run.csv"), "--record", str(bag)],
-                       env=ros_env, capture_output=True, text=True, timeout=300)
+                       env=ros_env, capture_output=True, text=True, timeout=3 * HUNG)
     assert p.returncode == 0, p.stdout + p.stderr
     assert "surge" in p.stderr and "pitch" in p.stderr and "fairlead line1" in p.stderr
     cfg = load_config(str(tmp_path / "demo_config.yaml"))
@@ -232,4 +232,8 @@ def test_closed_loop_demo_in_a_sea_with_a_gust_equals_the_offline_coupled_run(ro
         stats = make_reader(f).get_summary()
         for cid, n in stats.statistics.channel_message_counts.items():
             counts[stats.channels[cid].topic] = n
-    assert counts["/platform/odom"] == len(ref) and counts["/mooring/wrench"] == len(ref)
+        f.seek(0)
+        odom = {m.log_time for _, _, m in make_reader(f).iter_messages(topics=["/platform/odom"])}
+    # every state once: a state the platform published again (no wrench within its
+    # wrench_timeout, a starved machine) is recorded again with the same stamp, not answered
+    assert len(odom) == len(ref) and counts["/mooring/wrench"] == len(ref)

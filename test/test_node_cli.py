@@ -21,7 +21,7 @@ from mooring_ros.ros.recorder import PARAMS as RECORDER  # noqa: E402
 def test_every_console_script_has_a_real_help(ros_env, script, table, topics):
     exe = shutil.which(script, path=ros_env["PATH"])
     assert exe, f"{script} is not installed (pip install -e .)"
-    p = subprocess.run([exe, "--help"], env=ros_env, capture_output=True, text=True, timeout=60)
+    p = subprocess.run([exe, "--help"], env=ros_env, capture_output=True, text=True, timeout=300)
     assert p.returncode == 0, p.stderr
     out = p.stdout
     assert out.startswith("usage: " + script)

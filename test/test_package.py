@@ -44,7 +44,7 @@ def test_core_imports_no_ros_rerun_or_matplotlib():
             "if m in sys.modules]\n"
             "print(','.join(bad))")
     p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                       cwd=ROOT, env=dict(os.environ, PYTHONPATH=str(ROOT)), timeout=60)
+                       cwd=ROOT, env=dict(os.environ, PYTHONPATH=str(ROOT)), timeout=300)
     assert p.returncode == 0, p.stderr
     assert p.stdout.strip() == ""
 

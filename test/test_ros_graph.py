@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from conftest import load
-from ros_graph import ROOT, report, spin_until, start, stop, wait_report
+from ros_graph import HUNG, ROOT, report, spin_until, start, stop, wait_report
 
 rclpy = pytest.importorskip("rclpy", reason="ROS 2 wheels: requirements/ros.txt")
 from diagnostic_msgs.msg import DiagnosticArray  # noqa: E402
@@ -39,7 +39,7 @@ class Graph:
     """A mooring_node process and the test's publishers and subscriptions."""
 
     def __init__(self, node, env, tmp_path, params, input_kind="odometry", preexec_fn=None):
-        self.node = node
+        self.node, self.input_kind = node, input_kind
         params = dict(params)
         params.setdefault("input", input_kind)
         self.proc = start("mooring_ros.ros.node", params, env, tmp_path / "node.log",
@@ -62,12 +62,16 @@ class Graph:
         self.pub_pose = node.create_publisher(PoseStamped, "platform/pose", 100)
         self.pub_twist = node.create_publisher(TwistStamped, "platform/twist", 100)
         self.pub_clock = node.create_publisher(Clock, "/clock", 100)
-        sub = self.pub_odom if input_kind == "odometry" else self.pub_pose
-        assert spin_until(node, lambda: sub.get_subscription_count() > 0, 30.0), self.log.read_text()
+
+    def wait_matched(self):
+        """Until the node's inputs and outputs are matched (within HUNG s: a hung node)."""
+        node, sub = self.node, (self.pub_odom if self.input_kind == "odometry" else self.pub_pose)
+        assert spin_until(node, lambda: sub.get_subscription_count() > 0, HUNG), \
+            self.log.read_text()
         assert spin_until(node, lambda: self.pub_odom.get_subscription_count() > 0
-                          or input_kind != "odometry", 30.0)
+                          or self.input_kind != "odometry", HUNG)
         assert spin_until(node, lambda: all(s.get_publisher_count() > 0 for s in self.subs[:4]),
-                          30.0), self.log.read_text()
+                          HUNG), self.log.read_text()
 
     def close(self):
         if self.subs is None:
@@ -101,7 +105,8 @@ def graph(rclpy_node, ros_env, tmp_path):
 
     def make(params, input_kind="odometry", preexec_fn=None):
         g = Graph(rclpy_node, ros_env, tmp_path, params, input_kind, preexec_fn)
-        made.append(g)
+        made.append(g)          # stopped at the end even when the wait below fails
+        g.wait_matched()
         return g
     yield make
     for g in made:
@@ -471,7 +476,7 @@ def test_standalone_recorder_reports_a_full_disk_on_diagnostics(rclpy_node, ros_
         lambda m: diag.extend(s for s in m.status if s.name == "mooring_recorder"), 10)
     pub = rclpy_node.create_publisher(String, "/probe/big", 100)
     try:
-        assert spin_until(rclpy_node, lambda: pub.get_subscription_count() > 0, 30.0), \
+        assert spin_until(rclpy_node, lambda: pub.get_subscription_count() > 0, HUNG), \
             (tmp_path / "r.log").read_text()
         assert spin_until(rclpy_node, lambda: diag, 120.0)
         assert diag[-1].level == b"\x00"
@@ -522,9 +527,9 @@ def test_reset_service_returns_to_static_equilibrium(graph):
         g.send_and_wait(odometry(motion, 0.05 * k, cv.sec_to_stamp(5.0 + 0.05 * k), "world",
                                  "platform"), k)
     client = g.node.create_client(Trigger, "/mooring_node/reset")
-    assert client.wait_for_service(timeout_sec=60.0)
+    assert client.wait_for_service(timeout_sec=HUNG)
     fut = client.call_async(Trigger.Request())
-    assert spin_until(g.node, fut.done, 60.0)
+    assert spin_until(g.node, fut.done, HUNG)
     res = fut.result()
     assert res.success and "static equilibrium" in res.message
     pose = Pose.from_euler(0.125 * math.sin(2 * math.pi * 0.45 / 1.58), 0, 0)
@@ -556,7 +561,7 @@ def test_reset_service_returns_to_static_equilibrium(graph):
 ])
 def test_bad_parameters_stop_start_up_with_a_message(ros_env, tmp_path, params, message):
     proc = start("mooring_ros.ros.node", params, ros_env, tmp_path / "bad.log")
-    rc = proc.wait(60)
+    rc = proc.wait(HUNG)
     log = (tmp_path / "bad.log").read_text()
     assert rc == 2, log
     assert message in log and "Traceback" not in log
@@ -565,13 +570,13 @@ def test_bad_parameters_stop_start_up_with_a_message(ros_env, tmp_path, params, 
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
 def test_signals_shut_down_cleanly(ros_env, tmp_path, sig):
     proc = start("mooring_ros.ros.node", {"config": "ecn_conf1"}, ros_env, tmp_path / "s.log")
-    end = time.monotonic() + 60.0            # once it runs (not while Python imports)
+    end = time.monotonic() + HUNG            # once it runs (not while Python imports)
     while "mooring_node: ecn_conf1" not in (tmp_path / "s.log").read_text() and \
             proc.poll() is None and time.monotonic() < end:
         time.sleep(0.1)
     assert proc.poll() is None, (tmp_path / "s.log").read_text()
     proc.send_signal(sig)
-    assert proc.wait(20) == 0, (tmp_path / "s.log").read_text()
+    assert proc.wait(60) == 0, (tmp_path / "s.log").read_text()
     assert "Traceback" not in (tmp_path / "s.log").read_text()
 
 
@@ -589,14 +594,14 @@ def test_params_file_starts_the_node(ros_env, tmp_path):
                      str(ROOT / "config" / "mooring_node.params.yaml")], env=ros_env,
                     stdout=log.open("w"), stderr=sp.STDOUT)
     try:
-        end = time.monotonic() + 60.0
+        end = time.monotonic() + HUNG
         while "oc4_semisubmersible, 3 lines" not in log.read_text() and proc.poll() is None \
                 and time.monotonic() < end:
             time.sleep(0.2)
         assert proc.poll() is None, log.read_text()
         assert "oc4_semisubmersible, 3 lines" in log.read_text()
         proc.send_signal(signal.SIGINT)
-        assert proc.wait(20) == 0
+        assert proc.wait(60) == 0
     finally:
         stop(proc)
 
