@@ -298,8 +298,8 @@ def test_timer_mode_on_the_wall_clock_accepts_fresh_inputs(graph):
     # first ticks; inputs keep coming until 50 wrenches are out (no wall-clock rate asserted:
     # a loaded machine may tick slower than 100 Hz)
     motion = HarmonicMotion([Harmonic("surge", 0.02, 2.0)], ramp=0.5)
-    k = 0
-    while len(g.msgs["wrench"]) <= 50 and k < 1000:
+    k, end = 0, time.monotonic() + HUNG
+    while len(g.msgs["wrench"]) <= 50 and time.monotonic() < end:
         now = g.node.get_clock().now().nanoseconds - 5_000_000
         st = cv.sec_to_stamp(now * 1e-9)
         g.pub_odom.publish(odometry(motion, 0.01 * k, st, "world", "platform"))
