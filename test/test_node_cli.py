@@ -5,6 +5,7 @@ import subprocess
 import pytest
 
 pytest.importorskip("rclpy", reason="ROS 2 wheels: requirements/ros.txt")
+from ros_graph import HUNG  # noqa: E402
 from mooring_ros.ros import params  # noqa: E402
 from mooring_ros.ros.node import PARAMS as NODE  # noqa: E402
 from mooring_ros.ros.platform_motion import PARAMS as MOTION  # noqa: E402
@@ -21,7 +22,7 @@ from mooring_ros.ros.recorder import PARAMS as RECORDER  # noqa: E402
 def test_every_console_script_has_a_real_help(ros_env, script, table, topics):
     exe = shutil.which(script, path=ros_env["PATH"])
     assert exe, f"{script} is not installed (pip install -e .)"
-    p = subprocess.run([exe, "--help"], env=ros_env, capture_output=True, text=True, timeout=300)
+    p = subprocess.run([exe, "--help"], env=ros_env, capture_output=True, text=True, timeout=HUNG)
     assert p.returncode == 0, p.stderr
     out = p.stdout
     assert out.startswith("usage: " + script)

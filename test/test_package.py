@@ -9,6 +9,7 @@ import xml.etree.ElementTree as ET
 import pytest
 
 from conftest import ROOT
+from ros_graph import HUNG
 
 
 def test_package_xml_format_3_with_runtime_dependencies():
@@ -44,7 +45,7 @@ def test_core_imports_no_ros_rerun_or_matplotlib():
             "if m in sys.modules]\n"
             "print(','.join(bad))")
     p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                       cwd=ROOT, env=dict(os.environ, PYTHONPATH=str(ROOT)), timeout=300)
+                       cwd=ROOT, env=dict(os.environ, PYTHONPATH=str(ROOT)), timeout=HUNG)
     assert p.returncode == 0, p.stderr
     assert p.stdout.strip() == ""
 

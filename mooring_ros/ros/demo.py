@@ -70,9 +70,9 @@ def _ros_args(params: dict) -> list[str]:
     return out
 
 
-#: the executables of the graph (console scripts, setup.py) and the modules they run
 #: s the demo waits for mooring_node's topics before it gives up (a hung node, not a slow one)
 NODE_START_TIMEOUT = 300.0
+#: the executables of the graph (console scripts, setup.py) and the modules they run
 MODULES = {"mooring_node": "mooring_ros.ros.node",
            "floating_platform": "mooring_ros.ros.floating_platform",
            "platform_motion": "mooring_ros.ros.platform_motion"}
@@ -271,10 +271,9 @@ def main(argv: list[str] | None = None) -> int:
         said = began
         while probe.get_subscription_count() == 0 or \
                 any(sub.get_publisher_count() == 0 for sub in subs):
-            now = time.monotonic()
-            if now - began > NODE_START_TIMEOUT or procs[0].poll() is not None:
-                why = "exited" if procs[0].poll() is not None else \
-                    f"not ready within {NODE_START_TIMEOUT:g} s"
+            now, exited = time.monotonic(), procs[0].poll() is not None
+            if exited or now - began > NODE_START_TIMEOUT:
+                why = "exited" if exited else f"not ready within {NODE_START_TIMEOUT:g} s"
                 print(f"mooring_demo: error: mooring_node did not start ({why})",
                       file=sys.stderr)
                 return 2
