@@ -203,7 +203,12 @@ def test_closed_loop_demo_in_a_sea_with_a_gust_equals_the_offline_coupled_run(ro
                         "--log", str(tmp_path / "run.csv"), "--record", str(bag)],
                        env=ros_env, capture_output=True, text=True, timeout=3 * HUNG)
     assert p.returncode == 0, p.stdout + p.stderr
-    assert "surge" in p.stderr and "pitch" in p.stderr and "fairlead line1" in p.stderr
+    # the closing status line (not the live one, whose motion waits on a 1 Hz report that a
+    # run this short may end before): the platform's last logged state and the tensions
+    closing = [ln for ln in p.stderr.replace("\r", "\n").splitlines()
+               if ln.startswith("mooring_demo: done, t =")]
+    assert len(closing) == 1, p.stderr
+    assert "surge" in closing[0] and "pitch" in closing[0] and "fairlead line1" in closing[0]
     cfg = load_config(str(tmp_path / "demo_config.yaml"))
     assert cfg.environment.waves.type == "jonswap" and cfg.environment.waves.hs == 4.0
     model = platform_config.load(platform_config.platform_path("oc4_semisubmersible"))
@@ -225,6 +230,11 @@ def test_closed_loop_demo_in_a_sea_with_a_gust_equals_the_offline_coupled_run(ro
     assert np.max(np.abs(np.array(rows)[:, 3] - ref[:, 3])) > 1e-3       # heave, m
     # the gust: 800 kN at 90 m pitches the platform downwind
     assert ref[-1, 5] - ref[30, 5] > 0.01                                  # rad
+    # the closing line states the coupled run's last surge and pitch
+    import re
+    m = re.search(r"surge +(\S+) m, pitch +(\S+) deg", closing[0])
+    assert float(m.group(1)) == pytest.approx(ref[-1, 1], abs=0.006)
+    assert float(m.group(2)) == pytest.approx(np.degrees(ref[-1, 5]), abs=0.006)
     _, summary = read_csv(tmp_path / "run.csv")
     assert len(summary) == len(ref) and np.all(summary[:, 0] == pytest.approx(ref[:, 0]))
     with open(next(bag.glob("*.mcap")), "rb") as f:

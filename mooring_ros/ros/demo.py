@@ -297,13 +297,7 @@ def main(argv: list[str] | None = None) -> int:
             if w is not None and now - last > 0.5:
                 last = now
                 t = cv.stamp_to_sec(w.header.stamp)
-                ten = state["tensions"]
-                names = state["names"] or []
-                tens = ", ".join(f"{n} {ten.data[2 * i] / 1e3:.1f} kN"
-                                 for i, n in enumerate(names)) if ten else ""
-                sys.stderr.write(f"\rmooring_demo: t = {t:7.2f} / {args.duration:.0f} s, "
-                                 f"RTF {state['rtf'] or '-'}, {motion_text(state['platform'])}"
-                                 f"fairlead {tens}   ")
+                sys.stderr.write(f"\rmooring_demo: {status_text(state, args.duration, t)}   ")
                 sys.stderr.flush()
                 if t >= args.duration - 1e-6 and done_at is None:
                     done_at = now
@@ -331,8 +325,48 @@ def main(argv: list[str] | None = None) -> int:
                 p.kill()
         log.close()
         teardown(executor, node)
+    if state["wrench"] is not None:
+        # the closing line: the last answer, and the platform's last logged state (the live
+        # line's motion waits on floating_platform's 1 Hz report, which a short run may end
+        # before; its log has every step once the process has exited)
+        last_q = last_platform_state(getattr(args, "platform_log", None)
+                                     if args.motion == "floating" else None)
+        if last_q is not None:
+            state["platform"] = last_q
+        t = cv.stamp_to_sec(state["wrench"].header.stamp)
+        sys.stderr.write(f"\rmooring_demo: done, {status_text(state, args.duration, t)}")
     sys.stderr.write(f"\nmooring_demo: {state['rows']} outputs logged to {args.log}\n")
     return code if state["rows"] > 0 else 2
+
+
+def status_text(state: dict, duration: float, t: float) -> str:
+    """The status line: sim time ``t`` of the last wrench, real-time factor, platform surge
+    and pitch (when known) and the fairlead tensions of the last tensions message."""
+    ten = state["tensions"]
+    names = state["names"] or []
+    tens = ", ".join(f"{n} {ten.data[2 * i] / 1e3:.1f} kN"
+                     for i, n in enumerate(names)) if ten else ""
+    return (f"t = {t:7.2f} / {duration:.0f} s, RTF {state['rtf'] or '-'}, "
+            f"{motion_text(state['platform'])}fairlead {tens}")
+
+
+def last_platform_state(path) -> dict | None:
+    """The last row of floating_platform's log as ``{"q.surge": .., "q.pitch": ..}`` (the
+    keys of its /diagnostics), or None without a readable log with a data row."""
+    if not path:
+        return None
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.reader(f))
+    except OSError:
+        return None
+    if len(rows) < 2:
+        return None
+    head, last = rows[0], rows[-1]
+    values = dict(zip(head, last))
+    if "platform.x" not in values or "platform.pitch" not in values:
+        return None
+    return {"q.surge": values["platform.x"], "q.pitch": values["platform.pitch"]}
 
 
 STALL = 10.0        # s without a new answer after the motion's publisher exited: the end
