@@ -189,7 +189,7 @@ def test_config_lookup_lives_in_the_core_and_nothing_imports_the_cli(tmp_path):
 
 
 def _readme_defaults():
-    text = (CONFIG_DIR.parent / "README.md").read_text()
+    text = (CONFIG_DIR.parent / "docs" / "configuration.md").read_text()
     part = text[text.index("| key | default | unit | meaning of the default |"):]
     rows = {}
     for line in part.splitlines()[2:]:
@@ -201,7 +201,7 @@ def _readme_defaults():
 
 
 def test_every_config_default_is_in_the_readme_reference():
-    """The README table against the loader: a config with only the required keys loads with
+    """The configuration reference table (docs/configuration.md) against the loader: a config with only the required keys loads with
     the documented defaults, every documented 'required' key is required, and every field of
     the config's dataclasses has a row."""
     from dataclasses import fields
