@@ -54,8 +54,8 @@ def cost(cfg, dt, duration, repeats=1):
         for t in np.arange(1, int(duration / 0.1) + 1) * 0.1 + dt:
             system.step(float(t), *poses[first], bodies=others)
         cpu = time.process_time() - t0
-        best = min(best, cpu / ((system.steps - steps0) * system.lines.n_nodes))
-    return 1e6 * best, system.lines.n_nodes, len(system.lines.free_points)
+        best = min(best, cpu / ((system.steps - steps0) * system.topology.n_nodes))
+    return 1e6 * best, system.topology.n_nodes, len(system.topology.free_points)
 
 
 def main(argv=None):

@@ -172,11 +172,11 @@ def scaling(quick: bool):
     for label, cfg in cases:
         system, dt, per_step, memory = _cost(cfg, motion, 1.0 if quick else 3.0, ticks_of=10,
                                              parallel=False)
-        n = system.lines.n_nodes
+        n = system.topology.n_nodes
         _, _, par_step, _ = _cost(cfg, motion, 1.0 if quick else 3.0, ticks_of=10,
                                   parallel=True)
         out.append((label, n, dt, per_step * 1e6, per_step * 1e6 / n, memory / n,
-                    par_step * 1e6, system.parallel_default))
+                    par_step * 1e6, MooringSystem(cfg.with_solver(tolerance=0.0)).parallel))
         print(f"  {label}: {n} nodes, {per_step * 1e6 / n:.3f} us per node-step, "
               f"{memory / n:.0f} B per node; lines in parallel x{per_step / par_step:.2f}",
               file=sys.stderr)
@@ -188,19 +188,17 @@ def _cost(cfg, motion, seconds: float, integrator: str | None = None, ticks_of: 
     """Wall time per integrator step and traced memory (tracemalloc: numpy's arrays) of a
     system at a fixed step, 0.8 of the scheme's stable limit, without the step control; with
     ``ticks_of`` the output step is that many integrator steps (the per-tick Python spread over
-    them), else the 0.01 s coupling step. ``parallel`` sets MooringSystem.parallel (the lines'
-    forces in parallel threads); None keeps its default."""
+    them), else the 0.01 s coupling step. ``parallel`` forces MooringSystem.parallel (the lines'
+    forces in parallel threads) by solver.threads; None keeps the config's."""
     import tracemalloc
     if integrator:
         cfg = cfg.with_solver(integrator=integrator)
     probe = MooringSystem(cfg.with_solver(dt=0.0, tolerance=0.0))
     dt = 0.8 * probe.dt_limit
     tracemalloc.start()
-    system = MooringSystem(cfg.with_solver(dt=dt, tolerance=0.0))
-    system.parallel_default = system.parallel
-    if parallel is not None:      # (forced on: on all of numba's threads, whatever the size)
-        system.parallel = parallel
-        system.threads = numba.config.NUMBA_NUM_THREADS if parallel else 1
+    # (forced on: on all of numba's threads, whatever the size)
+    threads = {None: cfg.solver.threads, True: numba.config.NUMBA_NUM_THREADS, False: 1}
+    system = MooringSystem(cfg.with_solver(dt=dt, tolerance=0.0, threads=threads[parallel]))
     tick = ticks_of * dt if ticks_of else COUPLING
     system.step(0.0, *motion(0.0))
     system.step(tick, *motion(tick))            # (compiles the scheme's kernel if need be)
@@ -225,7 +223,7 @@ def schemes(quick: bool):
     rows = []
     for name in ("central_difference", "rkn", "abm", "rk4"):
         system, dt, per_step, _ = _cost(cfg, motion, 1.0 if quick else 3.0, name)
-        n = system.lines.n_nodes
+        n = system.topology.n_nodes
         evals = system.integrator.evaluations
         rows.append((name, dt, evals, per_step * 1e6, per_step * 1e6 / n,
                      per_step * 1e6 / n / evals, dt / per_step))

@@ -273,7 +273,7 @@ def _guard(system: MooringSystem, args: argparse.Namespace):
     def guard(t: float, pose, bodies=None, coupled=None) -> None:
         if cfg.is_network:
             poses = {first: pose, **{n: p for n, (p, _) in (bodies or {}).items()}}
-            at = {} if coupled is None else dict(zip(system.lines.coupled_points, coupled[0]))
+            at = {} if coupled is None else dict(zip(system.topology.coupled_points, coupled[0]))
             reason = plausibility.tearing(cfg, None, strain,
                                           plausibility.line_ends(cfg, poses, at))
         else:
@@ -374,7 +374,7 @@ def _simulate(args: argparse.Namespace) -> int:
     system = MooringSystem(cfg)
     guard = _guard(system, args)
     if not args.quiet:
-        system.lines.progress = lambda line: print(f"mooring_ros: {line}", file=sys.stderr)
+        system.set_progress(lambda line: print(f"mooring_ros: {line}", file=sys.stderr))
     sinks = [CsvSink(args.output, system.names)]
     if args.channels:
         from .io.channels import ChannelSink

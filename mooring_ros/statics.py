@@ -55,7 +55,7 @@ class Statics:
 
     def wrench(self, q) -> np.ndarray:
         """Mooring force (N) and moment about the reference point (N m), world axes."""
-        self.system.t = None
+        self.system.reset()
         out = self.system.step(0.0, self.pose(q))
         return np.concatenate([out.force, out.moment])
 
@@ -64,7 +64,7 @@ class Statics:
         fl, _, _ = fairlead_kinematics(pose, Twist(), self.system.body_fairleads)
         res = []
         for j, name in enumerate(self.names):
-            c, _, _ = self.system._static_line(j, fl[j])
+            c = self.system.static_line(j, fl[j])
             res.append(LineStatics(
                 name=name, fairlead_tension=c.fairlead_tension, anchor_tension=c.anchor_tension,
                 fairlead_angle=math.degrees(math.atan2(c.VF, c.HF)),

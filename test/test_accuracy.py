@@ -106,7 +106,8 @@ def test_error_estimate_is_the_error_of_the_tick(name, period, amplitude, at):
     for t in np.arange(0, round(at / 0.01) + 1) * 0.01:
         system.step(t, *motion(t))
     exact = copy.deepcopy(system)
-    exact.dt, system.fixed_dt = system.dt / 64, True
+    exact._set_dt(system.dt / 64)       # (white-box: the step, its control and window forced)
+    system.fixed_dt = True
     system.tolerance, system._check_now = 1e-12, True         # check this tick, keep its step
     system.WINDOW = 10 ** 6                                    # ... as one window
     t1 = at + 0.01

@@ -137,7 +137,7 @@ def test_heaved_down_tlp_starts_with_its_tendons_above_their_anchors():
     from conftest import load
     system = MooringSystem(load("umaine_tlp").with_solver(mode="quasi-static"))
     system.step(0.0, Pose.from_euler(0.0, 0.0, -20.0))
-    for j in range(system.lines.n_lines):
+    for j in range(system.topology.n_lines):
         nodes = system.r[system.line_nodes(j)]
         above = nodes[:, 2] > system.anchors[j, 2] + 1e-6
         assert np.allclose(nodes[above, :2], system.anchors[j, :2], atol=1e-9)

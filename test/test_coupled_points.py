@@ -227,7 +227,9 @@ def test_node_takes_the_coupled_point_on_its_own_topic(tmp_path):
         [o.fairlead_tension, o.anchor_tension]))]) for o in answers])
     np.testing.assert_allclose(node[:, 0], rows[:, 0], rtol=0, atol=1e-9)
     np.testing.assert_allclose(node[:, 1:], rows[:, 1:7], rtol=1e-9)
-    np.testing.assert_allclose(pipe.system._coupled[0][0], xyz[-1], rtol=1e-12)
+    top = pipe.system.topology             # the point's line end is where the last input put it
+    node = top.end_nodes[top.end_points.index("point4")]
+    np.testing.assert_allclose(answers[-1].nodes[node], xyz[-1], rtol=1e-12)
     _, values = _diag(pipe)
     assert values["point.point4.inputs"] == str(len(t)) and values["waiting_for_bodies"] == ""
 
@@ -387,7 +389,7 @@ def test_coupled_point_driven_by_a_csv_matches_moordyn_and_the_node(tmp_path):
 
     system = MooringSystem(cfg)
     first = system.step(0.0, Pose(), coupled=(xyz[:1], vel[:1]))
-    pts = {n: first.point_positions[i] for i, n in enumerate(system.lines.free_points)}
+    pts = {n: first.point_positions[i] for i, n in enumerate(system.topology.free_points)}
     md_file = tmp_path / "md_clump.dat"
     moordyn_ref.with_points(dat, md_file, pts)
     index = {round(float(tk), 6): k for k, tk in enumerate(times)}

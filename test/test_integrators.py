@@ -95,7 +95,7 @@ def test_stable_step_estimate_on_the_ecn_chain(name):
     bad = MooringSystem(cfg.with_solver(tolerance=0.0))   # the scheme alone, no step control
     bad.step(0.0, pose)
     # bypass the check to show that the limit is real (ABM's is set with a margin, see above)
-    bad.dt = (3.0 if name == "abm" else 1.5) * bad.dt_limit
+    bad._set_dt((3.0 if name == "abm" else 1.5) * bad.dt_limit)   # (white-box: unstable)
     bad.r[5, 2] += 1e-4                   # a small disturbance to excite the top mode
     try:
         worst = max(abs(bad.step(0.05 * k, pose).fairlead_tension[0] - T0) / T0

@@ -37,7 +37,7 @@ def _statics(name):
     cfg = config.load(FILES / f"{name}.dat")
     system = MooringSystem(cfg)
     out = _step(system, 0.0, _poses(cfg))
-    pts = {n: out.point_positions[i] for i, n in enumerate(system.lines.free_points)}
+    pts = {n: out.point_positions[i] for i, n in enumerate(system.topology.free_points)}
     return cfg, system, out, pts
 
 
@@ -107,7 +107,7 @@ def test_multi_section_statics_match_moorpy():
     ms = moorpy.System(file=str(FILES / "chain_polyester_clump.dat"))
     ms.initialize()
     ms.solveEquilibrium(tol=1e-5, maxIter=2000)
-    L = system.lines
+    L = system.topology
     for j, line in enumerate(ms.lineList):   # horizontal tension, constant along each line
         k = L.first_seg[j]
         d = out.nodes[L.first[j] + 1] - out.nodes[L.first[j]]
@@ -161,7 +161,7 @@ def test_failure_at_time_releases_the_bridle():
     f0, f1 = before[-1].fairlead_force[1], before[-1].force
     df = after[0].force - f1
     assert np.linalg.norm(df + f0) < 0.2 * np.linalg.norm(f0)   # lost about the bridle's pull
-    node = system.lines.last[1]
+    node = system.topology.last[1]
     assert np.linalg.norm(after[-1].nodes[node] - before[-1].nodes[node]) > 0.1   # it moves
     for o in after:
         assert np.all(np.isfinite(o.nodes)) and np.all(np.isfinite(o.force))
@@ -320,7 +320,7 @@ def test_network_node_outputs():
     assert {"mooring/wrench/body1", "mooring/wrench/body2", "mooring/wrench"} <= topics
     w2 = [m for t, m in emitted if t == "mooring/wrench/body2"][-1]
     out = pipe.last_out
-    R = pipe.system._poses["body2"][0].rotation()
+    R = pipe.system.body_state("body2")[0].rotation()
     f2 = R.T @ out.body_force[1]
     assert w2.header.frame_id == "body2"
     assert (w2.wrench.force.x, w2.wrench.force.z) == pytest.approx((f2[0], f2[2]), rel=1e-9)

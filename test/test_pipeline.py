@@ -54,7 +54,7 @@ def test_bad_nanosec_is_rejected_not_read_as_seconds():
     pipe.on_odom(odometry(still, 0.0, TimeMsg(sec=10, nanosec=1_999_999_999), "world",
                           "platform"))
     assert len(sent) == n and pipe.counters.counts["bad_stamp"] == 1
-    assert pipe.system.t == 10.0
+    assert pipe.system.time == 10.0
 
 
 def test_replay_writes_the_input_stamps_into_the_output_bag(tmp_path):
@@ -149,12 +149,12 @@ def assert_sane(pipe, sent):
 def test_solver_divergence_restarts_at_the_pose_and_every_input_is_answered():
     pipe, sent, warnings = make_pipe("ecn_conf2")
     motion = HarmonicMotion([Harmonic("surge", 0.125, 1.58)])
-    pipe.system.dt = 3.0 * pipe.system.dt_limit     # force the explicit scheme to blow up
+    pipe.system._set_dt(3.0 * pipe.system.dt_limit)   # (white-box) force the explicit scheme to blow up
     stamps = [cv.sec_to_stamp(0.05 * k) for k in range(40)]
     levels = []
     for k, st in enumerate(stamps):
         pipe.on_odom(odometry(motion, 0.05 * k, st, "world", "platform"))
-        assert pipe.system.t == pytest.approx(0.05 * k)     # no rollback behind the input
+        assert pipe.system.time == pytest.approx(0.05 * k)     # no rollback behind the input
         assert np.all(np.isfinite(pipe.system.r))
         levels.append(pipe.diagnostics(st).status[0].level)
     assert pipe.counters.counts["solver_diverged"] >= 1
@@ -163,7 +163,7 @@ def test_solver_divergence_restarts_at_the_pose_and_every_input_is_answered():
     assert DiagnosticStatus.ERROR in levels
     assert any("restarted from static equilibrium" in w for w in warnings)
     # with a sane step again: answered, and no ERROR once the divergence has been reported
-    pipe.system.dt = 0.8 * pipe.system.dt_limit
+    pipe.system._set_dt(0.8 * pipe.system.dt_limit)
     for k in range(40, 45):
         pipe.on_odom(odometry(motion, 0.05 * k, cv.sec_to_stamp(0.05 * k), "world",
                               "platform"))

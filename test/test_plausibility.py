@@ -61,7 +61,7 @@ def test_classic_ok_decides_as_the_python_checks(config):
 def test_outputs_ok_refuses_what_the_node_refuses():
     pipe = Pipeline({**{k: v for k, (v, _) in PARAMS.items()}, "config": "oc4_semisubmersible"},
                     lambda *a: None, lambda *a: None)
-    out = pipe.system.step(0.0, pipe.system._pose)
+    out = pipe.system.step(0.0, pipe.system.body_state(pipe.system.topology.body_names[0])[0])
     assert pipe._absurd(out) == ""
     for field, value in (("nodes", np.nan), ("segment_tension", np.inf),
                          ("fairlead_tension", 1.01 * pipe.max_tension[1]),

@@ -125,7 +125,7 @@ def test_a_line_of_100000_segments_starts_from_its_static_equilibrium():
     one = replace(one, lines=one.lines[:1])
     lines_seen = []
     system = MooringSystem(one)
-    system.lines.progress = lines_seen.append
+    system.set_progress(lines_seen.append)
     out = system.step(0.0, Pose())
     assert system.lines.n_nodes == 100001
     assert system.lines.static_iterations <= 20

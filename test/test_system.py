@@ -45,7 +45,7 @@ def test_bad_motion_is_rejected_by_field(pose, twist, message):
     r = s.r.copy()
     with pytest.raises(ValueError, match=message):
         s.step(0.2, pose, twist)
-    assert s.t == 0.1 and np.array_equal(s.r, r)    # nothing was advanced
+    assert s.time == 0.1 and np.array_equal(s.r, r)    # nothing was advanced
     s.step(0.2, Pose())
     assert s.one_call_ticks == 2
 

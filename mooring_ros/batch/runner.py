@@ -48,7 +48,7 @@ def _system(case: Case):
             _SYSTEMS.pop(next(iter(_SYSTEMS)))
         system = MooringSystem(cfg)
         _SYSTEMS[key] = system
-    system.t = None            # the next step starts from static equilibrium
+    system.reset()             # the next step starts from static equilibrium
     return system
 
 

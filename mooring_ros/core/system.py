@@ -94,6 +94,62 @@ class Outputs:
         return R.T @ self.force, R.T @ self.moment
 
 
+@dataclass(frozen=True)
+class Topology:
+    """The lines' nodes and the names of what they join (fixed at construction).
+
+    Line ``j`` owns the nodes ``first[j] .. last[j]`` (end A at ``first[j]``, end B at
+    ``last[j]``) and the segments from ``first_seg[j]``; ``node_line[n]`` is the line of node
+    n; ``end_nodes[2j]``/``[2j + 1]`` are line j's end A/B nodes and ``end_points`` the names of
+    their points. The arrays are read-only.
+    """
+
+    line_names: tuple
+    first: np.ndarray
+    last: np.ndarray
+    first_seg: np.ndarray
+    node_line: np.ndarray
+    end_nodes: np.ndarray
+    end_points: tuple
+    coupled_points: tuple
+    free_points: tuple
+    body_names: tuple
+    n_nodes: int
+
+    @property
+    def n_lines(self) -> int:
+        return len(self.line_names)
+
+    def line_nodes(self, j: int) -> slice:
+        """The rows of line ``j``'s nodes."""
+        return slice(int(self.first[j]), int(self.last[j]) + 1)
+
+    @staticmethod
+    def of(names, lines: LineSet) -> "Topology":
+        def frozen(a):
+            a = np.array(a, dtype=np.int64)
+            a.flags.writeable = False
+            return a
+        return Topology(tuple(names), frozen(lines.first), frozen(lines.last),
+                        frozen(lines.first_seg), frozen(lines.node_line),
+                        frozen(lines.end_nodes), tuple(lines.end_point),
+                        tuple(lines.coupled_points), tuple(lines.free_points),
+                        tuple(lines.bodies), int(lines.n_nodes))
+
+
+class SolverState:
+    """A snapshot of a :class:`MooringSystem` (opaque: :meth:`MooringSystem.restore`)."""
+
+    __slots__ = ("_data", "_owner_cfg")
+
+    def __init__(self, data: dict):
+        self._data, self._owner_cfg = data, data["cfg"]
+
+    @property
+    def time(self) -> float | None:
+        return self._data["_t"]
+
+
 class MooringSystem:
     def __init__(self, cfg: MooringConfig):
         self.cfg = cfg
@@ -140,7 +196,7 @@ class MooringSystem:
         on_bed = np.abs(self.anchors[:, 2] + depth) <= 1e-6 * depth
         self.anchor_on_seabed = on_bed & np.array(
             [cfg.point(ln.end_a).kind == "fixed" for ln in cfg.lines])
-        self.t = None
+        self._t = None
         self.r = np.zeros((self.lines.n_nodes, 3))
         self.v = np.zeros_like(self.r)
         self._guess = [None] * self.lines.n_lines
@@ -167,6 +223,7 @@ class MooringSystem:
         self.failed: list[tuple[float, str]] = []
         self._events: list[str] = []
         self.body_names = [b.name for b in cfg.bodies]
+        self._topology = Topology.of(self.names, self.lines)
         self._poses = {b.name: (Pose.from_euler(*b.initial_pose), Twist()) for b in cfg.bodies}
         self._last_seg = self.lines.first_seg + np.array([ln.segments for ln in cfg.lines]) - 1
         self._loads = None            # end loads of a tick's end state (see _fairlead_tension)
@@ -175,7 +232,7 @@ class MooringSystem:
                          np.zeros((len(self.lines.coupled_points), 3)))
         # the sea (waves.py): time zero is the first state of a run (the first initialize);
         # waves or a depth-varying current are evaluated at the nodes per kinematics window
-        self.sea = cfg.environment.sea()
+        self._sea = cfg.environment.sea()
         self.sea_t0 = None
         self.kin = None
         self._fluid_varies = self.sea.has_waves or len(self.sea.current.z) > 1
@@ -207,9 +264,75 @@ class MooringSystem:
         """The internal step in use, s."""
         return self._h_max / 2 ** self.level
 
-    @dt.setter
-    def dt(self, value: float) -> None:
+    def _set_dt(self, value: float) -> None:
+        """Force the step (white-box tests only: no stability check)."""
         self._h_max, self.level = float(value), 0
+
+    # ------------------------------------------------------------------ public state
+    @property
+    def started(self) -> bool:
+        """Whether there is a state: False after construction or :meth:`reset` (the next
+        :meth:`step` is then the static equilibrium)."""
+        return self._t is not None
+
+    @property
+    def time(self) -> float | None:
+        """The time of the last state, s (None before the first step)."""
+        return self._t
+
+    @property
+    def t(self):
+        raise AttributeError("MooringSystem.t: use .time (read-only), .started or .reset()")
+
+    @property
+    def sea(self):
+        """The sea the lines are in (:class:`~mooring_ros.core.waves.Sea`), read-only."""
+        return self._sea
+
+    @property
+    def topology(self) -> Topology:
+        """The lines' node ranges and the names of their points and bodies (read-only)."""
+        return self._topology
+
+    def body_state(self, name: str) -> tuple[Pose, Twist]:
+        """The last pose and twist of body ``name`` (its initial pose before any step)."""
+        try:
+            return self._poses[name]
+        except KeyError:
+            raise ValueError(f"body: unknown body {name!r} (defined: "
+                             f"{', '.join(self.body_names)})") from None
+
+    def set_progress(self, callback) -> None:
+        """``callback(line)`` gets a status line during a static solve longer than a second."""
+        self.lines.progress = callback
+
+    def reset(self) -> None:
+        """Back to "not started": the next :meth:`step` is the static equilibrium at its pose.
+        The counters (steps, ticks, accuracy checks) start again from zero."""
+        self._t = None
+        self.steps = self.ticks = self.refined_ticks = self.one_call_ticks = 0
+        self.accuracy_checks = self.accuracy_exceeded = 0
+        self.error_estimate = 0.0
+
+    def snapshot(self) -> SolverState:
+        """An opaque deep copy of the whole solver state (as MoorDyn's SaveState): the nodes,
+        the integrator's history, the step control, the seabed's stick origins, the kinematics
+        windows, released lines and pending failures, the bodies' last states, the counters.
+        :meth:`restore` returns to it; a run restored from it continues bit for bit as the run
+        that took it."""
+        return SolverState(copy.deepcopy(self.__dict__, self._shared()))
+
+    def restore(self, state: SolverState) -> None:
+        """Back to the state of :meth:`snapshot` ``state`` (which stays valid: it may be
+        restored again)."""
+        if not isinstance(state, SolverState) or state._owner_cfg is not self.cfg:
+            raise ValueError("restore: not a snapshot of this system")
+        self.__dict__.update(copy.deepcopy(state._data, self._shared()))
+        self._map_nodes()          # (views into the restored arrays)
+
+    def _shared(self) -> dict:
+        """What a snapshot shares with the system instead of copying: the config, the sea."""
+        return {id(x): x for x in (self.cfg, self._sea, self.cfg.seabed)}
 
     # ------------------------------------------------------------------ set-up
     def _limits(self, integrator: str) -> np.ndarray:
@@ -248,6 +371,11 @@ class MooringSystem:
         pts[:, 2] = A[2] + z[:n]
         pts[-1] = fairlead
         return res, pts, T[n:]
+
+    def static_line(self, j: int, fairlead: np.ndarray) -> catenary.CatenaryResult:
+        """The elastic catenary of line ``j`` (single-line systems) from its anchor to the
+        world point ``fairlead`` (thesis 4.4.2), warm-started from this line's last solve."""
+        return self._static_line(j, np.asarray(fairlead, dtype=float))[0]
 
     def _moving(self, pose: Pose, twist: Twist | None, bodies: dict | None,
                 coupled) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -335,10 +463,10 @@ class MooringSystem:
 
     def wave_elevation(self, pose: Pose) -> float:
         """Free-surface elevation above the origin of ``pose`` at the current time, m."""
-        if not self.sea.has_waves or self.t is None:
+        if not self.sea.has_waves or self._t is None:
             return 0.0
         p = pose.position
-        return float(self.sea.elevation(p[0], p[1], self.t - self.sea_t0))
+        return float(self.sea.elevation(p[0], p[1], self._t - self.sea_t0))
 
     def initialize(self, t: float, pose: Pose, twist: Twist | None = None,
                    bodies: dict | None = None, coupled=None) -> Outputs:
@@ -349,7 +477,7 @@ class MooringSystem:
         shape); the waves act from then on (``environment.waves.ramp`` starts them smoothly).
         """
         fl, vel, arm = self._moving(pose, twist, bodies, coupled)
-        if self.t is None:
+        if self._t is None:
             self.sea_t0 = float(t)
         L = self.lines
         # with a current that varies with depth, a second solve in the current at the nodes of
@@ -373,7 +501,7 @@ class MooringSystem:
         self.v[L.moving] = vel
         L.seabed.reset(self.r)
         self.integrator.reset()
-        self.t = float(t)
+        self._t = float(t)
         self._fl, self._flv = fl, vel
         self._pose = pose
         self._acc = np.zeros_like(fl)
@@ -383,11 +511,11 @@ class MooringSystem:
             # time is that plus the initial time less the sea's time zero
             self.kin = NodeKinematics(self.sea, L.n_nodes,
                                       self.cfg.environment.waves.kinematics_dt,
-                                      self.sea_t0 - self.t)
+                                      self.sea_t0 - self._t)
             self.kin.start(0.0, self.r)
             L.fluid_at(0.0, self.kin)
         self.level = 0
-        self._t_init, self._next_check = self.t, 1
+        self._t_init, self._next_check = self._t, 1
         out = self._outputs(arm)
         # tension scale of the accuracy estimate: the static fairlead tension of each line
         self._t_scale = np.maximum(out.fairlead_tension, 1e-6 * max(out.fairlead_tension.max(),
@@ -454,7 +582,7 @@ class MooringSystem:
         for n, p in zip(L.moving, fl):
             known[int(n)] = p
         points = {p.name: p for p in self.cfg.points}
-        have = self.t is not None
+        have = self._t is not None
         for g, ms in enumerate(L.groups):
             if not ms:
                 continue
@@ -531,11 +659,11 @@ class MooringSystem:
         into steps of at most ``dt``, or into ``substeps`` steps when that is more (never into
         steps beyond the stable limit). Failures due in the interval happen at its end.
         """
-        if self.t is None:
+        if self._t is None:
             return self.initialize(t, pose, twist, bodies, coupled)
         t = float(t)
-        if not math.isfinite(t) or t <= self.t:
-            raise ValueError(f"t: {t!r} does not advance past the previous time {self.t!r}")
+        if not math.isfinite(t) or t <= self._t:
+            raise ValueError(f"t: {t!r} does not advance past the previous time {self._t!r}")
         if self._one_call is not None and self.compiled and not self.parallel \
                 and bodies is None and coupled is None and self.kin is None \
                 and isinstance(self.integrator, integrators.CentralDifference):
@@ -544,16 +672,16 @@ class MooringSystem:
                 return out
         fl, vel, arm = self._moving(pose, twist, bodies, coupled)
         if self.mode == "quasi-static":
-            self.t, self._fl, self._flv, self._pose = t, fl, vel, pose
+            self._t, self._fl, self._flv, self._pose = t, fl, vel, pose
             return self._outputs(arm)
 
         # the lines are integrated on the time since the initial state: inputs stamped on the
         # wall clock (about 1.8e9 s, resolved to 2.4e-7 s) would put round-off of a thousandth
         # of a step into every substep's time
         base = self._t_init
-        path = Hermite(self.t - base, self._fl, self._flv, t - base, fl, vel)
+        path = Hermite(self._t - base, self._fl, self._flv, t - base, fl, vel)
         acc = path.end_acceleration()
-        t0, t = self.t - base, t - base
+        t0, t = self._t - base, t - base
         if self.tolerance > 0.0:
             state = self._controlled(path, t0, t, substeps or 0)
         else:
@@ -591,7 +719,7 @@ class MooringSystem:
         if tuple(x.shape for x in motion) != _MOTION:
             return None
         base = self._t_init
-        t0, t1 = self.t - base, t - base
+        t0, t1 = self._t - base, t - base
         m = 1
         if self.tolerance > 0.0:
             m = max(1, int(math.ceil(max(1, int(math.ceil((t1 - t0) / self._h_max - 1e-9)))
@@ -631,7 +759,7 @@ class MooringSystem:
         self._poses[self.body_names[0]] = (pose, twist)
         self.r, self.v, self.integrator._a = r, v, a
         self.steps += steps
-        self.t, self._fl, self._flv, self._pose, self._acc = t, fl, vel, pose, acc
+        self._t, self._fl, self._flv, self._pose, self._acc = t, fl, vel, pose, acc
         self.ticks += 1
         self.one_call_ticks += 1
         self.refined_ticks += int(self.level > 0)
@@ -720,7 +848,7 @@ class MooringSystem:
         if self.kin is not None:
             self.kin.restore(state[5])
             self.kin.forget()
-        self.t, self._fl, self._flv, self._pose, self._acc = t, fl, vel, pose, acc
+        self._t, self._fl, self._flv, self._pose, self._acc = t, fl, vel, pose, acc
         return self._outputs(arm)
 
     def _advance(self, start, path: Hermite, t0: float, t: float, n: int, integrator):
@@ -915,7 +1043,7 @@ class MooringSystem:
             js = [self.names.index(x) for x in f.lines]
             ends = [(j, 0 if self.cfg.lines[j].end_a == f.point else 1) for j in js]
             ten = [out.anchor_tension[j] if e == 0 else out.fairlead_tension[j] for j, e in ends]
-            by_time = f.time is not None and self.t >= f.time - 1e-12
+            by_time = f.time is not None and self._t >= f.time - 1e-12
             by_ten = f.tension is not None and max(ten) > f.tension
             if by_time or by_ten:
                 due.append((f, ends, ten, "time" if by_time else "tension"))
@@ -936,8 +1064,8 @@ class MooringSystem:
             cause = (f"at t = {f.time:g} s" if why == "time" else
                      f"tension {max(ten):.6g} N above {f.tension:.6g} N")
             msg = (f"failure {f.name!r}: {what} released from point {f.point!r} at "
-                   f"t = {self.t:.6g} s ({cause})")
-            self.failed.append((self.t, msg))
+                   f"t = {self._t:.6g} s ({cause})")
+            self.failed.append((self._t, msg))
             events.append(msg)
         self._map_nodes()
         out = self._outputs(arm)
@@ -950,7 +1078,7 @@ class MooringSystem:
         if self.mode == "quasi-static":
             return self._quasi_static_outputs(arm)
         if self.kin is not None:
-            L.fluid_at(self.t - self._t_init, self.kin)
+            L.fluid_at(self._t - self._t_init, self.kin)
         if self._loads is not None and self._loads[0] is self.r:
             f_end, tension = self._loads[1], self._loads[2]     # (the tick's last check)
         else:
@@ -963,7 +1091,7 @@ class MooringSystem:
                              self._rest, self._w_first,
                              wrench, f_fair, f_anchor, fair_t, anch_t)
         return self._finish(Outputs(
-            t=self.t, fairlead_tension=fair_t, anchor_tension=anch_t, fairlead_force=f_fair,
+            t=self._t, fairlead_tension=fair_t, anchor_tension=anch_t, fairlead_force=f_fair,
             anchor_force=f_anchor, force=wrench[0, :3].copy(), moment=wrench[0, 3:].copy(),
             nodes=self.r.copy(), segment_tension=tension.copy(), body_force=wrench[:, :3],
             body_moment=wrench[:, 3:], wave_elevation=self.wave_elevation(self._pose)))
@@ -1020,7 +1148,7 @@ class MooringSystem:
 
     def _pack(self, f_fair, f_anchor, arm, nodes, tension) -> Outputs:
         force, moment = f_fair.sum(axis=0), cross(arm, f_fair).sum(axis=0)
-        return self._finish(Outputs(t=self.t,
+        return self._finish(Outputs(t=self._t,
                                     fairlead_tension=np.linalg.norm(f_fair, axis=1),
                                     anchor_tension=np.linalg.norm(f_anchor, axis=1),
                                     fairlead_force=f_fair, anchor_force=f_anchor,
@@ -1030,4 +1158,5 @@ class MooringSystem:
                                     wave_elevation=self.wave_elevation(self._pose)))
 
     def line_nodes(self, j: int) -> slice:
-        return slice(int(self.lines.first[j]), int(self.lines.last[j]) + 1)
+        """The rows of line ``j``'s nodes (:meth:`Topology.line_nodes`)."""
+        return self._topology.line_nodes(j)

@@ -40,7 +40,7 @@ def _index(kind: str, n: int, count: int, name: str) -> int:
 def channel(name: str, system: MooringSystem):
     """A function ``Outputs -> float`` for the MoorDyn channel ``name``."""
     u = name.upper()
-    L = system.lines
+    L = system.topology
     cfg = system.cfg
     nl = L.n_lines
     m = re.fullmatch(r"(FAIRTEN|ANCHTEN)(\d+)", u) or re.fullmatch(r"LINE(\d+)TEN([AB])", u)
@@ -72,7 +72,7 @@ def channel(name: str, system: MooringSystem):
         i = _index("point", int(m.group(1)), len(cfg.points), name)
         c = AXES[m.group(2)]
         pt = cfg.points[i]
-        ends = [e for e, p in enumerate(L.end_point) if p == pt.name]
+        ends = [e for e, p in enumerate(L.end_points) if p == pt.name]
         node = int(L.end_nodes[ends[0]])
         return lambda out: float(out.nodes[node, c])
     m = re.fullmatch(r"BODY(\d+)([FM])([XYZ])", u)

@@ -280,7 +280,7 @@ class MultiBodyMotion:
     the first time series given (in body order, then the coupled points'), else every ``step``
     s. ``points`` maps coupled point name -> a source of (position, velocity) (a
     :class:`PointSeries` or :class:`PointHarmonic`); ``point_initial`` gives every coupled
-    point's configured position in the order of ``MooringSystem.lines.coupled_points``, at
+    point's configured position in the order of ``MooringSystem.topology.coupled_points``, at
     which a point without a source is held; :meth:`coupled` is ``step``'s ``coupled``."""
 
     def __init__(self, first: str, motions: dict, initial: dict, points: dict | None = None,

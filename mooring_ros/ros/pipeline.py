@@ -148,7 +148,7 @@ class Pipeline:
         # the bodies after the first and the coupled points: their own inputs, matched to the
         # first body's stamps (a coupled point's input is a pose whose position is the point's)
         self.first_body = self.system.body_names[0]
-        self.points = list(self.system.lines.coupled_points)
+        self.points = list(self.system.topology.coupled_points)
         self._check_point_names()
         self.others = BodyInputs(self.system.body_names[1:] + self.points, p["max_stamp_gap"])
         self.body_points = {}         # per body: its points (body frame) and their labels
@@ -515,7 +515,7 @@ class Pipeline:
         # inputs are ordered by their own stamps: in timer mode the solver time is the clock's
         # and runs ahead of inputs that are a few ms old when they arrive
         prev = self.last_pose[0] if self.last_pose is not None else None
-        st = self.system.t if self.p["tick"] == "input" else None
+        st = self.system.time if self.p["tick"] == "input" else None
         ref = max((x for x in (prev, st) if x is not None), default=None)
         if ref is not None and t <= ref:
             self._reject("stamp_backwards", f"stamp {t:.9f} s is not after the previous "
@@ -572,7 +572,7 @@ class Pipeline:
                 return
         t0 = time.perf_counter()
         try:
-            if restart or self.system.t is None:
+            if restart or not self.system.started:
                 out = self.system.initialize(t, pose, twist, bodies=bodies, coupled=coupled)
             else:
                 out = self.system.step(t, pose, twist, substeps=self.p["substeps"] or None,
@@ -635,7 +635,7 @@ class Pipeline:
         bodies = self._latest_bodies()
         if bodies is None:
             return                        # not guessed: /diagnostics names the body
-        if self.system.t is None or now > self.system.t:
+        if not self.system.started or now > self.system.time:
             self.advance(now, cv.copy_stamp(stamp), pose, twist, bodies=bodies or None)
 
     def _latest_bodies(self) -> dict | None:
@@ -665,7 +665,7 @@ class Pipeline:
         want = self.wanted or _every
         frame = self.p["platform_frame"] if self.body_axes else self.p["world_frame"]
         wf = self.p["world_frame"]
-        L = self.system.lines
+        L = self.system.topology
         msg = self._message
         if want("mooring/wrench"):
             self.emit("mooring/wrench", cv.wrench_msg(
@@ -676,7 +676,7 @@ class Pipeline:
                 topic = f"mooring/wrench/{name}"
                 if not want(topic):
                     continue
-                pb = pose if b == 0 else self.system._poses[name][0]
+                pb = pose if b == 0 else self.system.body_state(name)[0]
                 ob = replace(out, force=out.body_force[b], moment=out.body_moment[b])
                 fb = (self.p["platform_frame"] if b == 0 else name) if self.body_axes else wf
                 self.emit(topic, cv.wrench_msg(ob, pb, fb, self.body_axes, stamp,
@@ -707,7 +707,7 @@ class Pipeline:
         pose = Pose.from_euler(*self.cfg.initial_pose)
         self.system.step(0.0, pose)
         out = self.system.step(2.0 * self.system.dt, pose)
-        self.system.t, self.system.steps = None, 0
+        self.system.reset()
         return out
 
     # ------------------------------------------------------------------ reset, diagnostics
@@ -733,7 +733,7 @@ class Pipeline:
     def diagnostics(self, stamp) -> DiagnosticArray:
         now = time.monotonic()
         w0, s0 = self.rtf_window
-        st = self.system.t
+        st = self.system.time
         if s0 is not None and st is not None and now > w0:
             self.rtf = (st - s0) / (now - w0)
         self.rtf_window = (now, st)
