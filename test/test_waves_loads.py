@@ -97,7 +97,7 @@ def test_windowed_kinematics_match_evaluation_at_every_step():
     # the interpolated fluid velocity at the nodes against the sea evaluated there, mid-window
     sys_fast.step(40.1, Pose())
     L = sys_fast.lines
-    u_ref = sys_fast.sea.kinematics(sys_fast.r, sys_fast.t - sys_fast.sea_t0).u
+    u_ref = sys_fast.sea.kinematics(sys_fast.r, sys_fast.time - sys_fast.sea_t0).u
     err_u = np.max(np.abs(L.fluid_U - u_ref)) / np.max(np.abs(u_ref))
     print(f"fluid velocity at the nodes: {100 * err_u:.3f} % of its largest value")
     assert err_u < 0.005

@@ -255,31 +255,43 @@ class LineSet:
                             on, self.Fg, self._ct, self._cn, self._every)
         return F, am, q, T
 
-    def group_args(self) -> tuple:
-        """The network arrays of :func:`mooring_ros.core.kernel._accel`, in its order (built
-        once, again after a failure regroups the nodes)."""
-        self._buffers()
-        G = getattr(self, "_gargs", None)
-        if G is None or G[0] is not self._buoy:
-            G = self._gargs = (self._buoy, self.dsub, self.grp, self.g_ptr, self.g_nodes,
-                               self.g_load, self.g_mass, self.Fg, self.fluid_A, self.fluid_eta,
-                               self.rhoV)
-        return G
-
-    def kernel_args(self) -> tuple:
-        """The arrays of :func:`mooring_ros.core.kernel._accel`, in its order (built once,
-        again when an array in it has been replaced: a failure, a seabed reset)."""
+    def kernel_args(self) -> kernel.LineArrays:
+        """The lines' arrays by name for the compiled kernel (:class:`kernel.LineArrays`),
+        built once and again when an array in it has been replaced (a failure regroups the
+        nodes, a seabed reset)."""
         F, am, q, T, f_bed, th, fmax_t, fmax_n, on = self._buffers()
         sb = self.seabed
-        P = getattr(self, "_kargs", None)
-        if P is None or P[8] is not self._wz or P[19] is not sb.p0 or P[14] is not self.free:
-            P = self._kargs = (
+        key = (self._wz, sb.p0, self.free, self._buoy)
+        if getattr(self, "_kargs", None) is None or any(
+                x is not y for x, y in zip(key, self._kargs_key)):
+            self._kargs_key = key
+            self._kargs = kernel.new_line_arrays(
                 self.a, self.l0, self.EA, self.cEA, self.C2, self.C3, self.C4,
                 self.compression, self._wz, self.fluid_U, sb.Lf, sb.z_contact, sb.K, sb.D,
                 self.free, bool(sb.friction), sb.Kf, float(sb.Cft), float(sb.Cfn), sb.p0, F,
                 am, q, T, f_bed, th, fmax_t, fmax_n, on, self.mass, self._ct, self._cn,
-                self._every)
-        return P
+                self._every, self._buoy, self.dsub, self.grp, self.g_ptr, self.g_nodes,
+                self.g_load, self.g_mass, self.Fg, self.fluid_A, self.fluid_eta, self.rhoV)
+        return self._kargs
+
+    @property
+    def segment_force(self) -> np.ndarray:
+        """The segments' axial forces of the kernel's last evaluation (its buffer), N."""
+        return self._buffers()[3]
+
+    @property
+    def node_acc(self) -> np.ndarray:
+        """The kernel's scratch for the nodes' accelerations (N, 3)."""
+        self._buffers()
+        return self._acc
+
+    def __getstate__(self):
+        """For a copy (MooringSystem.snapshot): the kernel's view of the arrays is built again
+        from the copied arrays (it refers to these, it cannot be copied)."""
+        state = self.__dict__.copy()
+        state.pop("_kargs", None)
+        state.pop("_kargs_key", None)
+        return state
 
     def fluid_at(self, tau: float, kin) -> None:
         """Set the fluid state at the nodes at time tau from a waves.NodeKinematics window."""

@@ -320,7 +320,7 @@ class MooringSystem:
         windows, released lines and pending failures, the bodies' last states, the counters.
         :meth:`restore` returns to it; a run restored from it continues bit for bit as the run
         that took it."""
-        return SolverState(copy.deepcopy(self.__dict__, self._shared()))
+        return SolverState(copy.deepcopy(self.__getstate__(), self._shared()))
 
     def restore(self, state: SolverState) -> None:
         """Back to the state of :meth:`snapshot` ``state`` (which stays valid: it may be
@@ -329,6 +329,17 @@ class MooringSystem:
             raise ValueError("restore: not a snapshot of this system")
         self.__dict__.update(copy.deepcopy(state._data, self._shared()))
         self._map_nodes()          # (views into the restored arrays)
+
+    def __getstate__(self) -> dict:
+        """The state of a copy: everything but the kernel's views of the arrays (built again
+        from the copied arrays by :meth:`__setstate__`)."""
+        state = self.__dict__.copy()
+        state.pop("_ends", None)
+        return state
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update(state)
+        self._map_nodes()
 
     def _shared(self) -> dict:
         """What a snapshot shares with the system instead of copying: the config, the sea."""
@@ -450,9 +461,14 @@ class MooringSystem:
         # sea without kinematics windows (step checks the scheme: it may be swapped later)
         one = (len(bodies) == 1 and bodies[0][1] is None and not len(rows)
                and self.mode == "dynamic" and not self._fluid_varies)
+        self._one_call = one
         K = len(L.moving)          # (the kernel's scratch: the path's coefficients, end loads)
-        self._one_call = (bodies[0][2], np.ascontiguousarray(L.fixed_pos), self.released.ravel(),
-                          np.empty((4, K, 3)), np.empty((2 * L.n_lines, 3))) if one else None
+        self._ends = kernel.new_end_map(
+            bodies[0][2] if one else np.zeros((0, 3)), L.moving, L.fixed,
+            np.ascontiguousarray(L.fixed_pos), L.end_nodes, self._end_row, self.released.ravel(),
+            self._end_body, self._rest, self._w_first, L.first, L.first_seg, self._last_seg,
+            self.released, self.anchor_on_seabed, ANCHOR_UPLIFT_TOLERANCE, L.node_acc,
+            np.empty((2 * L.n_lines, 3)), np.empty((4, K, 3)), len(self.body_names))
 
     def _still_fluid(self) -> None:
         """The steady current at the nodes, still water level: the fluid of the static state."""
@@ -664,7 +680,7 @@ class MooringSystem:
         t = float(t)
         if not math.isfinite(t) or t <= self._t:
             raise ValueError(f"t: {t!r} does not advance past the previous time {self._t!r}")
-        if self._one_call is not None and self.compiled and not self.parallel \
+        if self._one_call and self.compiled and not self.parallel \
                 and bodies is None and coupled is None and self.kin is None \
                 and isinstance(self.integrator, integrators.CentralDifference):
             out = self._tick(t, pose, twist, substeps)
@@ -784,29 +800,20 @@ class MooringSystem:
         body's points, their velocities and offsets, their acceleration at tb, the outputs'
         arrays, the segment tensions), or None when the state became non-finite or the motion
         is not well formed (nothing changed then)."""
-        L, (local, anchor_pos, released, C, f_end) = self.lines, self._one_call
-        K, nl = len(local), L.n_lines
+        L = self.lines
         r, v = start[0].copy(), start[1].copy()
         a = start[2]
         have = a is not None
         a = a.copy() if have else np.empty_like(r)
-        fl, vel, arm, acc = np.empty((4, K, 3))
-        wrench = np.empty((len(self.body_names), 6))
-        f_fair, f_anchor = np.empty((2, nl, 3))
-        fair_t, anch_t, anch_lt, fair_lt, angle, vertical = np.empty((6, nl))
-        uplift = np.empty(nl, dtype=bool)
-        P, G = L.kernel_args(), L.group_args()
-        if kernel.tick_central_difference(
-                k, (tb - ta) / k, t0, t1 - t0, ta, (tb - t0) / (t1 - t0), r, v, a, have, *motion,
-                local, self._fl, self._flv, fl, vel, arm, C, acc, L.moving, L.fixed, anchor_pos,
-                P, G, L.end_nodes, self._end_row, released, L._acc, f_end, self._end_body,
-                self._rest, self._w_first, wrench, f_fair, f_anchor, fair_t, anch_t, L.first,
-                L.first_seg, self._last_seg, self.released, self.anchor_on_seabed,
-                ANCHOR_UPLIFT_TOLERANCE, anch_lt, fair_lt, angle, vertical, uplift,
-                None) != kernel.TICK_DONE:
+        res = kernel.tick_central_difference(k, (tb - ta) / k, t0, t1 - t0, ta,
+                                             (tb - t0) / (t1 - t0), r, v, a, have, *motion,
+                                             self._fl, self._flv, L.kernel_args(), self._ends,
+                                             None)
+        if res.status != kernel.TICK_DONE:
             return None
-        return (k, r, v, a, L.seabed.p0.copy(), fl, vel, arm, acc, wrench, f_fair, f_anchor,
-                fair_t, anch_t, anch_lt, fair_lt, angle, vertical, uplift, P[23].copy())
+        return (k, r, v, a, L.seabed.p0.copy(), res.fl, res.vel, res.arm, res.acc, res.wrench,
+                res.f_fair, res.f_anchor, res.fair_t, res.anch_t, res.anch_lt, res.fair_lt,
+                res.angle, res.vertical, res.uplift, res.T)
 
     def _controlled(self, path: Hermite, t0: float, t: float, substeps: int):
         """The tick in windows of at most WINDOW stable steps, each checked when it is due.
@@ -877,11 +884,11 @@ class MooringSystem:
             have = integrator._a is not None
             a = integrator._a.copy() if have else np.zeros_like(r)
             integrator = integrators.CentralDifference()
-            P, G = lines.kernel_args(), lines.group_args()
+            data = lines.kernel_args()
         elif type(integrator) in _COMPILED and self.compiled:
             # RK4, RKN and ABM: their substep loops compiled too (kernel.advance_rk4,
             # advance_rkn, advance_abm)
-            P, G = lines.kernel_args(), lines.group_args()
+            data = lines.kernel_args()
             compiled = _COMPILED[type(integrator)]
         else:
             def accel(tau, r, v):
@@ -903,21 +910,21 @@ class MooringSystem:
             if cd:
                 a = kernel.advance_central_difference(
                     m, hp, tk, r, v, a, have, path.c0, path.c1, path.c2, path.c3, path.t0,
-                    path.h, fair, anch, anchor_pos, P, G, kin is not None,
+                    path.h, fair, anch, anchor_pos, data, kin is not None,
                     kin.coef if kin is not None else _NO_KIN, kin.t0 if kin else 0.0,
                     max(kin.t1 - kin.t0, 1e-300) if kin else 1.0, self._lines_ptr())
                 have = True
             elif compiled is kernel.advance_abm:
                 hv, ha, count_h = integrator.arrays(r.shape[0], hp)
                 count_h = compiled(m, hp, tk, r, v, hv, ha, count_h, path.c0, path.c1, path.c2,
-                                   path.c3, path.t0, path.h, fair, anch, anchor_pos, P, G,
+                                   path.c3, path.t0, path.h, fair, anch, anchor_pos, data,
                                    kin is not None, kin.coef if kin is not None else _NO_KIN,
                                    kin.t0 if kin else 0.0,
                                    max(kin.t1 - kin.t0, 1e-300) if kin else 1.0)
                 integrator.store(hv, ha, count_h)
             elif compiled is not None:
                 compiled(m, hp, tk, r, v, path.c0, path.c1, path.c2, path.c3, path.t0, path.h,
-                         fair, anch, anchor_pos, P, G, kin is not None,
+                         fair, anch, anchor_pos, data, kin is not None,
                          kin.coef if kin is not None else _NO_KIN, kin.t0 if kin else 0.0,
                          max(kin.t1 - kin.t0, 1e-300) if kin else 1.0)
             else:
@@ -1101,11 +1108,11 @@ class MooringSystem:
         segment tensions, for the state (r, v) with the moving nodes accelerating at
         ``acc_moving``."""
         L = self.lines
-        P = L.kernel_args()
         f_end = np.empty((2 * L.n_lines, 3))
-        kernel.end_loads(r, v, P, L.group_args(), L.end_nodes, self._end_row,
-                         np.ascontiguousarray(acc_moving), self.released.ravel(), L._acc, f_end)
-        return f_end, P[23]
+        kernel.end_loads(r, v, L.kernel_args(), L.end_nodes, self._end_row,
+                         np.ascontiguousarray(acc_moving), self.released.ravel(), L.node_acc,
+                         f_end)
+        return f_end, L.segment_force
 
     def _finish(self, out: Outputs) -> Outputs:
         """Free-point positions, released ends and the anchor design check (end A)."""
