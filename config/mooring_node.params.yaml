@@ -17,8 +17,9 @@ mooring_node:
     mode: ""
     # central_difference, rkn, abm or rk4 ('' = the config's)
     integrator: ""
-    # internal solver step, s (0 = the config's, or 0.8 of the stable limit)
-    dt: 0.0
+    # internal solver step, s: left out = the config's solver.dt; 0 = automatic (0.8 of the
+    # stable limit, as solver.dt 0 and simulate --dt 0)
+    # dt: 0.0
     # at least this many integrator steps per tick (0 = as many as dt needs)
     substeps: 0
     # publish outputs every N-th tick

@@ -19,18 +19,18 @@ from __future__ import annotations
 
 import argparse
 import logging
-import math
 import sys
 from pathlib import Path
 
 from . import startup  # first: the collector rests while the rest imports (startup.py)
 from . import study_cli
 from .core import config as cfgmod
-from .core import plausibility
+from .core import plausibility, schema
 from .core.catenary import CatenaryError
 from .core.config import TEARING_STRAIN as BREAKING_STRAIN
 from .core.config import config_path, load_config
 from .core.kinematics import DOFS, Twist, fairlead_kinematics
+from .core.schema import MooringInputError, UsageError
 from .core.statics import StaticsError
 from .core.system import MooringSystem, SolverDiverged, StabilityError
 from .io.motion import (POINT_AXES, Harmonic, HarmonicMotion, MotionError, MultiBodyMotion,
@@ -75,12 +75,9 @@ def _harmonic(values: list[str]) -> Harmonic:
 def _finite(text: str) -> float:
     """argparse type: a finite number (inf and nan are refused with the value)."""
     try:
-        v = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
-    if not math.isfinite(v):
-        raise argparse.ArgumentTypeError(f"must be finite, got {text!r}")
-    return v
+        return schema.number(text, "argument", error=UsageError)
+    except UsageError as exc:
+        raise argparse.ArgumentTypeError(exc.reason) from None
 
 
 def _tearing_options(parser: argparse.ArgumentParser) -> None:
@@ -249,7 +246,7 @@ def body_motions(args: argparse.Namespace, cfg) -> MultiBodyMotion:
                            moved, at)
 
 
-class TearingError(ValueError):
+class TearingError(MooringInputError, ValueError):
     """simulate: the prescribed motion would tear a line (the node's tearing check)."""
 
 
@@ -342,10 +339,7 @@ def simulate(args: argparse.Namespace) -> int:
 
 def _simulate(args: argparse.Namespace) -> int:
     cfg = load_config(args.config, environment_args(args))
-    changes = {k: v for k, v in (("mode", args.mode), ("integrator", args.integrator),
-                                 ("dt", args.dt)) if v is not None}
-    if changes:
-        cfg = cfg.with_solver(**changes)
+    cfg = cfg.overridden(mode=args.mode, integrator=args.integrator, dt=args.dt)
     if args.platform or args.initial_offset or args.external_force:
         if args.duration is None:
             raise MotionError("--duration: required with --platform (the platform moves "

@@ -40,9 +40,9 @@ def test_parameter_types_integers_for_floats_and_errors_naming_the_parameter():
     assert isinstance(params.coerce("rate", 50, 20.0), float)
     assert params.coerce("initial_pose", [0, 1, 0, 0, 0, 0], [0.0] * 6) == [0, 1.0, 0, 0, 0, 0]
     for value, default, message in [
-            ("abc", 20.0, "parameter p: must be a number, got 'abc'"),
-            (1.5, 1, "parameter p: must be an integer, got 1.5"),
-            (True, 1.0, "parameter p: must be a number, got True"),
+            ("abc", 20.0, "parameter p: expected a number, got 'abc'"),
+            (1.5, 1, "parameter p: expected an integer, got 1.5"),
+            (True, 1.0, "parameter p: expected a number, got True"),
             (float("inf"), 20.0, "parameter p: must be finite, got inf"),
             (float("nan"), 0.0, "parameter p: must be finite, got nan"),
             (3, "", "parameter p: must be a string, got 3"),

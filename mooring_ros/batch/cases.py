@@ -22,7 +22,6 @@ relative to the directory of CASES.yaml; a config may also be the name of a ship
 from __future__ import annotations
 
 import itertools
-import math
 import re
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -30,9 +29,12 @@ from pathlib import Path
 import yaml
 
 from ..core import config as cfgmod
+from ..core import schema
+from ..core.model import time_step
+from ..core.schema import MooringInputError
 
 
-class StudyError(ValueError):
+class StudyError(MooringInputError, ValueError):
     """A load-case table is invalid."""
 
 
@@ -54,7 +56,7 @@ class Case:
     bag: str | None = None            # bag path
     ramp: float = 0.0
     output_dt: float = 0.01
-    dt: float | None = None
+    dt: float | None = None           # None: the config's solver.dt; 0: automatic
     integrator: str | None = None
     skip: float | None = None         # None: the study's loads.skip, else the ramp
     seed: int | None = None
@@ -112,19 +114,13 @@ def _err(src: str, line: int | None, path: str, msg: str) -> StudyError:
     return StudyError(f"{where}{path}: {msg}")
 
 
+def _where(src: str, line: int | None, path: str) -> str:
+    return (f"{src} line {line}: " if line else f"{src}: ") + path
+
+
 def _number(v, src, line, path, *, positive=False, nonneg=False) -> float:
-    if isinstance(v, str):
-        try:
-            v = float(v)
-        except ValueError:
-            raise _err(src, line, path, f"expected a number, got {v!r}") from None
-    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-        raise _err(src, line, path, f"expected a finite number, got {v!r}")
-    if positive and v <= 0.0:
-        raise _err(src, line, path, f"must be > 0, got {v!r}")
-    if nonneg and v < 0.0:
-        raise _err(src, line, path, f"must be >= 0, got {v!r}")
-    return float(v)
+    return schema.number(v, _where(src, line, path), positive=positive, nonneg=nonneg,
+                         error=StudyError)
 
 
 def _resolve(spec, base: Path, src, line, path, kind: str) -> str:
@@ -175,27 +171,27 @@ def make_case(d: dict, base: Path, src: str, path: str) -> Case:
     if not _NAME.match(name):
         raise _err(src, line, f"{path}.name",
                    f"must be a file-name-safe word (letters, digits, . _ + = -), got {name!r}")
-    mode = d.get("mode")
-    if mode is not None and mode not in cfgmod.MODES:
-        raise _err(src, line, f"{path}.mode",
-                   f"must be one of {', '.join(cfgmod.MODES)}, got {mode!r}")
-    integ = d.get("integrator")
-    if integ is not None and integ not in cfgmod.INTEGRATORS:
-        raise _err(src, line, f"{path}.integrator",
-                   f"must be one of {', '.join(cfgmod.INTEGRATORS)}, got {integ!r}")
+    mode, integ = d.get("mode"), d.get("integrator")
+    if mode is not None:
+        schema.choice(mode, _where(src, line, f"{path}.mode"), cfgmod.MODES, error=StudyError)
+    if integ is not None:
+        schema.choice(integ, _where(src, line, f"{path}.integrator"), cfgmod.INTEGRATORS,
+                      error=StudyError)
     sources = [k for k in ("harmonics", "motion", "bag") if d.get(k)]
     if len(sources) > 1:
         raise _err(src, line, f"{path}.{sources[1]}",
                    f"give only one of harmonics, motion, bag (also {sources[0]})")
     seed = d.get("seed")
-    if seed is not None and (isinstance(seed, bool) or not isinstance(seed, int)):
-        raise _err(src, line, f"{path}.seed", f"expected an integer, got {seed!r}")
+    if seed is not None:
+        schema.integer(seed, _where(src, line, f"{path}.seed"), error=StudyError)
     num = {}
     for key, kw in (("duration", {"positive": True}), ("ramp", {"nonneg": True}),
-                    ("output_dt", {"positive": True}), ("dt", {"positive": True}),
-                    ("skip", {"nonneg": True}), ("weight", {"nonneg": True})):
+                    ("output_dt", {"positive": True}), ("skip", {"nonneg": True}),
+                    ("weight", {"nonneg": True})):
         if d.get(key) is not None:
             num[key] = _number(d[key], src, line, f"{path}.{key}", **kw)
+    if d.get("dt") is not None:         # 0: automatic, as solver.dt and simulate --dt
+        num["dt"] = time_step(d["dt"], _where(src, line, f"{path}.dt"), error=StudyError)
     return Case(
         name=name, config=_resolve(d["config"], base, src, line, f"{path}.config", "config"),
         mode=mode, integrator=integ, seed=seed, line=line or 0,

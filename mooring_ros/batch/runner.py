@@ -40,10 +40,8 @@ def _system(case: Case):
     system = _SYSTEMS.get(key)
     if system is None:
         cfg = cfgmod.load(case.config)
-        changes = {k: v for k, v in (("mode", case.mode), ("dt", case.dt),
-                                     ("integrator", case.integrator)) if v is not None}
         # one thread per case: a study runs its cases side by side, one per core
-        cfg = cfg.with_solver(threads=1, **changes)
+        cfg = cfg.overridden(mode=case.mode, integrator=case.integrator, dt=case.dt, threads=1)
         if len(_SYSTEMS) >= _MAX_SYSTEMS:
             _SYSTEMS.pop(next(iter(_SYSTEMS)))
         system = MooringSystem(cfg)

@@ -18,8 +18,10 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
+from .schema import MooringInputError
 
-class CatenaryError(ValueError):
+
+class CatenaryError(MooringInputError, ValueError):
     """No static catenary exists for the given geometry, or Newton-Raphson failed."""
 
 

@@ -1,256 +1,33 @@
-"""Mooring configuration: dataclasses and a strict YAML loader.
+"""The mooring config pipeline: a YAML mapping or file (or a MoorDyn file) to the model.
 
-Every value is SI (m, kg, s, N). Frames follow REP-103: world x forward, z up, the still water
-level at z = 0 and the seabed at z = -depth. Fairleads are given in the platform body frame,
-anchors in the world frame. Unknown keys and bad values raise :class:`ConfigError` naming the
-field and the value, so a typo never silently falls back to a default.
+:func:`from_dict` validates a parsed YAML mapping into a :class:`~mooring_ros.core.model.
+MooringConfig` (unknown keys and bad values raise :class:`ConfigError` naming the field and the
+value, so a typo never silently falls back to a default; the defaults are the dataclasses');
+:func:`load` reads a file (YAML, a MoorDyn input file told by its content, or a YAML overlay of
+one); :func:`config_path` / :func:`load_config` / :func:`shipped_config` find the configs
+shipped with the package. The model's names are re-exported here, so ``config.MooringConfig``,
+``config.ConfigError`` and ``config.MODES`` read as before.
 """
 from __future__ import annotations
 
 import logging
 import math
-from dataclasses import dataclass, field, replace
-from functools import cached_property
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 import yaml
 
+from . import moordyn_file
+from .model import (INTEGRATORS, MODES, MOORDYN_SEABED, POWER_LAW_EXPONENT,  # noqa: F401
+                    TEARING_STRAIN, WAVE_TYPES, Environment, Line, LineType, MooringConfig,
+                    Seabed, Solver, Waves, check_solver, defaults, time_step)
 from .network import DEFAULT_BODY, POINT_KINDS, Body, Failure, Point
+from .schema import (REQUIRED, ConfigError, MooringInputError, boolean, choice,  # noqa: F401
+                     integer, number, take, vector)
 
-INTEGRATORS = ("central_difference", "rkn", "abm", "rk4")
-MODES = ("dynamic", "quasi-static")
-# MoorDyn's own seabed when its input file sets none (MoorDyn input file documentation, Options:
-# kBot (3.0e6) Pa/m and cBot (3.0e5) Pa s/m, a pressure on the line's d l): the seabed of a config
-# without a `seabed` section, per area as the MoorDyn-file reader maps kBot and cBot
-MOORDYN_SEABED = {"stiffness_per_area": 3.0e6, "damping_per_area": 3.0e5}
-TEARING_STRAIN = 0.05   # mooring_node's default breaking_strain (its tearing check), and simulate's
 _log = logging.getLogger("mooring_ros.config")
 
-
-class ConfigError(ValueError):
-    """A configuration field is missing, unknown or out of range."""
-
-
-WAVE_TYPES = ("none", "regular", "jonswap", "pierson_moskowitz", "record", "components")
-
-
-@dataclass(frozen=True)
-class Waves:
-    """Sea state (``environment.waves``); see :mod:`mooring_ros.core.waves`. Angles in
-    degrees (direction of travel from +x), frequencies in Hz."""
-
-    type: str = "none"
-    height: float = 0.0             # regular: H, m
-    period: float = 0.0             # regular: T, s
-    direction: float = 0.0          # deg, toward which the waves travel
-    phase: float = 0.0              # regular: deg
-    hs: float = 0.0                 # spectra: significant wave height, m
-    tp: float = 0.0                 # spectra: peak period, s
-    gamma: float = 3.3              # JONSWAP peak enhancement
-    seed: int = 0
-    components: int = 200
-    frequency_range: tuple[float, float] | None = None   # Hz; None: [0.5, 4] / tp
-    discretisation: str = "equal_frequency"
-    spreading: float = 0.0          # cos^n exponent; 0: long-crested
-    file: str = ""                  # record: CSV time,elevation as written in the config
-    record: tuple = ()              # record: (times, elevations), read at load
-    position: tuple[float, float] = (0.0, 0.0)   # record: where it was measured, m
-    max_frequency: float = 0.0      # record: drop components above (Hz); 0: keep all
-    table: tuple = ()               # components: rows (f Hz, amplitude m, dir deg, phase deg)
-    stretching: str = "wheeler"
-    kinematics_dt: float = 0.2      # s between kinematics evaluations (Hermite in between)
-    ramp: float = 0.0               # s of smooth start of the sea
-
-
-@dataclass(frozen=True)
-class Environment:
-    g: float = 9.81
-    rho_w: float = 1025.0
-    depth: float = 200.0
-    current: tuple[float, float, float] = (0.0, 0.0, 0.0)   # uniform, or the power law's surface
-    current_profile: tuple[tuple[float, float, float, float], ...] = ()   # rows z, vx, vy, vz
-    current_exponent: float = 0.0   # power law u_s ((z + h) / h)^p; 0: uniform
-    waves: Waves = field(default_factory=Waves)
-
-    def sea(self):
-        """The :class:`~mooring_ros.core.waves.Sea` of this environment."""
-        from . import waves as wv
-        w = self.waves
-        if w.type == "regular":
-            comps = wv.regular(w.height, w.period, w.direction, w.phase)
-        elif w.type in wv.SPECTRA:
-            comps = wv.irregular(w.type, w.hs, w.tp, w.gamma, w.direction, w.seed,
-                                 w.components, w.frequency_range, w.discretisation,
-                                 w.spreading)
-        elif w.type == "record":
-            comps = wv.from_record(np.asarray(w.record[0]), np.asarray(w.record[1]),
-                                   self.depth, self.g, w.direction, w.position,
-                                   w.max_frequency or None)
-        elif w.type == "components":
-            comps = wv.from_table(w.table)
-        else:
-            comps = wv.Components.none()
-        if self.current_profile:
-            prof = np.array(self.current_profile)
-            current = wv.CurrentProfile(prof[:, 0], prof[:, 1:])
-        elif self.current_exponent > 0.0:
-            current = wv.CurrentProfile.power_law(self.current, self.current_exponent,
-                                                  self.depth)
-        else:
-            current = wv.CurrentProfile.uniform(self.current)
-        return wv.Sea(comps, self.depth, self.g, w.stretching, current, w.ramp)
-
-
-@dataclass(frozen=True)
-class Seabed:
-    """Seabed contact (thesis 4.80-4.82) and friction (4.83-4.86), per unit line length."""
-
-    stiffness: float = 0.0          # Ksc, N/m^2
-    damping: float = 0.0            # Dsc, N s/m^2
-    friction_tangential: float = 0.0  # Cft
-    friction_normal: float = 0.0       # Cfn
-    friction_stiffness: float = 0.0    # Kf of the stick springs, N/m^2 (0: 100 * Ksc)
-    stiffness_per_area: float = 0.0    # MoorDyn's kBot, Pa/m: Ksc = kBot D of each line type
-    damping_per_area: float = 0.0      # MoorDyn's cBot, Pa s/m: Dsc = cBot D
-
-    def stiffness_for(self, diameter: float) -> float:
-        """Ksc (N/m^2) of a line of hydrodynamic diameter ``diameter``."""
-        return self.stiffness + self.stiffness_per_area * diameter
-
-    def damping_for(self, diameter: float) -> float:
-        """Dsc (N s/m^2) of a line of hydrodynamic diameter ``diameter``."""
-        return self.damping + self.damping_per_area * diameter
-
-    @property
-    def has_contact(self) -> bool:
-        return self.stiffness > 0.0 or self.stiffness_per_area > 0.0
-
-    @property
-    def has_friction(self) -> bool:
-        return self.friction_tangential > 0.0 or self.friction_normal > 0.0
-
-    @property
-    def stick_stiffness(self) -> float:
-        return self.friction_stiffness if self.friction_stiffness > 0.0 else 100.0 * self.stiffness
-
-
-@dataclass(frozen=True)
-class LineType:
-    """Cross-section properties of a line (thesis 4.5-4.11)."""
-
-    name: str
-    mass_per_length: float          # gamma, kg/m in air
-    EA: float                       # N
-    diameter: float                 # hydrodynamic diameter D, m
-    density: float = 0.0            # rho_c, kg/m^3; 0: gamma / (pi D^2 / 4)
-    Cdn: float = 1.2
-    Cdt: float = 0.0
-    Cmn: float = 1.0
-    damping_ratio: float | None = 0.0   # structural damping, fraction of critical (segment mode)
-    beta: float | None = None           # or the Rayleigh coefficient of eq. 4.6, s
-    compression: bool = False        # chain carries no compression: EA acts only when stretched
-
-    @property
-    def rho_c(self) -> float:
-        if self.density > 0.0:
-            return self.density
-        return self.mass_per_length / (math.pi * self.diameter ** 2 / 4.0)
-
-    def submerged_mass_per_length(self, rho_w: float) -> float:
-        """gamma_r of eq. 4.8."""
-        return (self.rho_c - rho_w) / self.rho_c * self.mass_per_length
-
-    def rayleigh_beta(self, segment_length: float) -> float:
-        """beta of eq. 4.6; from a damping ratio, zeta of the segment's axial mode.
-
-        A segment of stiffness EA/l on a node of mass gamma*l has omega = sqrt(EA/gamma)/l, and
-        beta = 2 zeta / omega.
-        """
-        if self.beta is not None:
-            return self.beta
-        omega = math.sqrt(self.EA / self.mass_per_length) / segment_length
-        return 2.0 * (self.damping_ratio or 0.0) / omega
-
-
-@dataclass(frozen=True)
-class Line:
-    """A line from point ``end_a`` to point ``end_b`` (see :mod:`mooring_ros.core.network`).
-
-    ``anchor`` and ``fairlead`` are the coordinates of a classic line (end A fixed, in the world
-    frame; end B on a body, in its frame); None for other lines of a network.
-    """
-
-    name: str
-    type: LineType
-    length: float                   # unstretched, m
-    segments: int
-    anchor: tuple[float, float, float] | None = None     # world frame, m
-    fairlead: tuple[float, float, float] | None = None   # platform body frame, m
-    end_a: str = ""
-    end_b: str = ""
-
-
-@dataclass(frozen=True)
-class Solver:
-    mode: str = "dynamic"
-    integrator: str = "rk4"
-    dt: float = 0.0                 # internal time step, s; 0: chosen by tolerance
-    tolerance: float = 1e-3         # relative accuracy of the fairlead tensions (0: off)
-    static_friction: bool = True    # statics: seabed friction on the laid part (FAST catenary CB)
-    threads: int = 0                # lines' forces: 0 auto, 1 one thread, N lines in parallel
-
-
-@dataclass(frozen=True)
-class MooringConfig:
-    name: str
-    environment: Environment
-    seabed: Seabed
-    line_types: dict[str, LineType]
-    lines: tuple[Line, ...]
-    solver: Solver = field(default_factory=Solver)
-    initial_pose: tuple[float, ...] = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)  # x y z roll pitch yaw
-    description: str = ""
-    bodies: tuple[Body, ...] = ()
-    points: tuple[Point, ...] = ()
-    failures: tuple[Failure, ...] = ()
-    outputs: tuple[str, ...] = ()    # MoorDyn OUTPUTS channels (simulate --channels)
-
-    @cached_property
-    def is_network(self) -> bool:
-        """True unless every line is a classic one (fixed end A, end B on the one body)."""
-        return (len(self.bodies) > 1 or bool(self.failures)
-                or any(ln.anchor is None or ln.fairlead is None for ln in self.lines))
-
-    def point(self, name: str) -> Point:
-        for p in self.points:
-            if p.name == name:
-                return p
-        raise KeyError(name)
-
-    def with_solver(self, **changes: Any) -> "MooringConfig":
-        solver = replace(self.solver, **changes)
-        _check_solver(solver, "solver")
-        return replace(self, solver=solver)
-
-    def with_segments(self, segments: int) -> "MooringConfig":
-        return replace(self, lines=tuple(replace(ln, segments=segments) for ln in self.lines))
-
-    def with_environment(self, **changes: Any) -> "MooringConfig":
-        return replace(self, environment=replace(self.environment, **changes))
-
-    def with_seabed(self, **changes: Any) -> "MooringConfig":
-        return replace(self, seabed=replace(self.seabed, **changes))
-
-    def with_line_type(self, name: str, **changes: Any) -> "MooringConfig":
-        lt = replace(self.line_types[name], **changes)
-        types = dict(self.line_types, **{name: lt})
-        lines = tuple(replace(ln, type=lt) if ln.type.name == name else ln for ln in self.lines)
-        return replace(self, line_types=types, lines=lines)
-
-
-# --------------------------------------------------------------------------- loading
 
 def _seabed(value: Any) -> Seabed:
     """The ``seabed`` section: absent, MoorDyn's default seabed; ``none``, no seabed; else a
@@ -261,16 +38,13 @@ def _seabed(value: Any) -> Seabed:
         return Seabed()
     if not isinstance(value, dict):
         raise ConfigError(f"seabed: expected a mapping or 'none' (no seabed), got {value!r}")
-    s = _take(value, "seabed", {"stiffness": 0.0, "damping": 0.0,
-                                "friction_tangential": 0.0, "friction_normal": 0.0,
-                                "friction_stiffness": 0.0, "stiffness_per_area": 0.0,
-                                "damping_per_area": 0.0})
+    s = take(value, "seabed", defaults(Seabed))
     if "stiffness" not in value and "stiffness_per_area" not in value:
         raise ConfigError(f"seabed: gives no stiffness (keys {', '.join(value) or 'none'}): "
                           "give stiffness (Ksc per length, N/m^2) or stiffness_per_area "
                           "(MoorDyn's kBot, N/m^3), 0 or `seabed: none` for no seabed, or leave "
                           "the section out for MoorDyn's default seabed (kBot 3e6, cBot 3e5)")
-    seabed = Seabed(**{k: _num(v, f"seabed.{k}", nonneg=True) for k, v in s.items()})
+    seabed = Seabed(**{k: number(v, f"seabed.{k}", nonneg=True) for k, v in s.items()})
     if seabed.stiffness > 0.0 and seabed.stiffness_per_area > 0.0:
         raise ConfigError("seabed: give stiffness (per length) or stiffness_per_area, not both")
     if seabed.has_friction and not seabed.has_contact:
@@ -279,110 +53,35 @@ def _seabed(value: Any) -> Seabed:
     return seabed
 
 
-def _take(d: dict, path: str, allowed: dict[str, Any]) -> dict[str, Any]:
-    """Check that ``d`` is a mapping with only ``allowed`` keys; return it with defaults."""
-    if not isinstance(d, dict):
-        raise ConfigError(f"{path}: expected a mapping, got {d!r}")
-    unknown = sorted(set(d) - set(allowed))
-    if unknown:
-        raise ConfigError(f"{path}.{unknown[0]}: unknown key (allowed: {', '.join(allowed)})")
-    out = {}
-    for key, default in allowed.items():
-        if key in d:
-            out[key] = d[key]
-        elif default is _REQUIRED:
-            raise ConfigError(f"{path}.{key}: required field is missing")
-        else:
-            out[key] = default
-    return out
-
-
-_REQUIRED = object()
 _ABSENT = object()        # a section not given at all (not even empty)
 
 
-def _num(value: Any, path: str, *, positive: bool = False, nonneg: bool = False) -> float:
-    if isinstance(value, str):   # PyYAML reads 3.4e5 (no dot) as a string; accept it
-        try:
-            value = float(value)
-        except ValueError:
-            raise ConfigError(f"{path}: expected a number, got {value!r}") from None
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ConfigError(f"{path}: expected a number, got {value!r}")
-    v = float(value)
-    if not math.isfinite(v):
-        raise ConfigError(f"{path}: must be finite, got {value!r}")
-    if positive and v <= 0.0:
-        raise ConfigError(f"{path}: must be > 0, got {value!r}")
-    if nonneg and v < 0.0:
-        raise ConfigError(f"{path}: must be >= 0, got {value!r}")
-    return v
-
-
-def _bool(value: Any, path: str) -> bool:
-    """Only YAML true/false: a string such as "false" is refused, never read as true."""
-    if not isinstance(value, bool):
-        raise ConfigError(f"{path}: expected true or false, got {value!r}")
-    return value
-
-
-def _vec(value: Any, path: str, n: int = 3) -> tuple[float, ...]:
-    if not isinstance(value, (list, tuple)) or len(value) != n:
-        raise ConfigError(f"{path}: expected a list of {n} numbers, got {value!r}")
-    return tuple(_num(v, f"{path}[{i}]") for i, v in enumerate(value))
-
-
-def _check_solver(s: Solver, path: str) -> None:
-    if s.mode not in MODES:
-        raise ConfigError(f"{path}.mode: must be one of {', '.join(MODES)}, got {s.mode!r}")
-    if s.integrator not in INTEGRATORS:
-        raise ConfigError(
-            f"{path}.integrator: must be one of {', '.join(INTEGRATORS)}, got {s.integrator!r}")
-    _num(s.dt, f"{path}.dt", nonneg=True)
-    tol = _num(s.tolerance, f"{path}.tolerance", nonneg=True)
-    _int(s.threads, f"{path}.threads", 0)
-    if tol >= 0.5:
-        raise ConfigError(f"{path}.tolerance: a relative accuracy below 0.5 (e.g. 1e-3), got "
-                          f"{tol!r}")
-
-
 def _line_type(name: str, d: dict, path: str) -> LineType:
-    f = _take(d, path, {"mass_per_length": _REQUIRED, "EA": _REQUIRED, "diameter": _REQUIRED,
-                        "density": 0.0, "Cdn": 1.2, "Cdt": 0.0, "Cmn": 1.0,
-                        "damping_ratio": None, "beta": None, "compression": False})
+    # damping_ratio and beta: None, not given (one of them at most)
+    f = take(d, path, defaults(LineType, LINE_TYPE_KEYS, damping_ratio=None, beta=None))
     if f["damping_ratio"] is not None and f["beta"] is not None:
         raise ConfigError(f"{path}: give damping_ratio or beta, not both")
     lt = LineType(
         name=name,
-        mass_per_length=_num(f["mass_per_length"], f"{path}.mass_per_length", positive=True),
-        EA=_num(f["EA"], f"{path}.EA", positive=True),
-        diameter=_num(f["diameter"], f"{path}.diameter", positive=True),
-        density=_num(f["density"], f"{path}.density", nonneg=True),
-        Cdn=_num(f["Cdn"], f"{path}.Cdn", nonneg=True),
-        Cdt=_num(f["Cdt"], f"{path}.Cdt", nonneg=True),
-        Cmn=_num(f["Cmn"], f"{path}.Cmn", nonneg=True),
+        mass_per_length=number(f["mass_per_length"], f"{path}.mass_per_length", positive=True),
+        EA=number(f["EA"], f"{path}.EA", positive=True),
+        diameter=number(f["diameter"], f"{path}.diameter", positive=True),
+        density=number(f["density"], f"{path}.density", nonneg=True),
+        Cdn=number(f["Cdn"], f"{path}.Cdn", nonneg=True),
+        Cdt=number(f["Cdt"], f"{path}.Cdt", nonneg=True),
+        Cmn=number(f["Cmn"], f"{path}.Cmn", nonneg=True),
         damping_ratio=(None if f["damping_ratio"] is None
-                       else _num(f["damping_ratio"], f"{path}.damping_ratio", nonneg=True)),
-        beta=None if f["beta"] is None else _num(f["beta"], f"{path}.beta", nonneg=True),
-        compression=_bool(f["compression"], f"{path}.compression"),
+                       else number(f["damping_ratio"], f"{path}.damping_ratio", nonneg=True)),
+        beta=None if f["beta"] is None else number(f["beta"], f"{path}.beta", nonneg=True),
+        compression=boolean(f["compression"], f"{path}.compression"),
     )
     if lt.damping_ratio is None and lt.beta is None:
         lt = replace(lt, damping_ratio=0.0)
     return lt
 
 
-def _int(value: Any, path: str, lo: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, int) or value < lo:
-        raise ConfigError(f"{path}: expected an integer >= {lo}, got {value!r}")
-    return int(value)
-
-
-def _choice(value: Any, path: str, choices: tuple[str, ...]) -> str:
-    if value not in choices:
-        raise ConfigError(f"{path}: must be one of {', '.join(choices)}, got {value!r}")
-    return value
-
-
+LINE_TYPE_KEYS = ("mass_per_length", "EA", "diameter", "density", "Cdn", "Cdt", "Cmn",
+                  "damping_ratio", "beta", "compression")
 _WAVE_KEYS = {
     "none": (),
     "regular": ("height", "period", "frequency", "direction", "phase"),
@@ -403,47 +102,47 @@ def _waves(d: Any, depth: float, base_dir: Path | None) -> Waves:
         return Waves()
     if not isinstance(d, dict):
         raise ConfigError(f"{p}: expected a mapping, got {d!r}")
-    kind = _choice(d.get("type", "none"), f"{p}.type", WAVE_TYPES)
-    common = {"type": "none", "stretching": "wheeler", "kinematics_dt": 0.2, "ramp": 0.0}
-    f = _take(d, p, dict(common, **{k: None for k in _WAVE_KEYS[kind]}))
+    kind = choice(d.get("type", "none"), f"{p}.type", WAVE_TYPES)
+    common = defaults(Waves, ("type", "stretching", "kinematics_dt", "ramp"))
+    f = take(d, p, dict(common, **{k: None for k in _WAVE_KEYS[kind]}))
     w: dict[str, Any] = {"type": kind,
-                         "stretching": _choice(f["stretching"], f"{p}.stretching",
-                                               wv.STRETCHING),
-                         "kinematics_dt": _num(f["kinematics_dt"], f"{p}.kinematics_dt",
-                                               positive=True),
-                         "ramp": _num(f["ramp"], f"{p}.ramp", nonneg=True)}
+                         "stretching": choice(f["stretching"], f"{p}.stretching",
+                                              wv.STRETCHING),
+                         "kinematics_dt": number(f["kinematics_dt"], f"{p}.kinematics_dt",
+                                                 positive=True),
+                         "ramp": number(f["ramp"], f"{p}.ramp", nonneg=True)}
     if f.get("direction") is not None:
-        w["direction"] = _num(f["direction"], f"{p}.direction")
+        w["direction"] = number(f["direction"], f"{p}.direction")
     if kind == "regular":
-        w["height"] = _num(_need(f, "height", p), f"{p}.height", nonneg=True)
+        w["height"] = number(_need(f, "height", p), f"{p}.height", nonneg=True)
         if (f["period"] is None) == (f["frequency"] is None):
             raise ConfigError(f"{p}: give period or frequency (one of them), got "
                               f"period={f['period']!r}, frequency={f['frequency']!r}")
-        w["period"] = (_num(f["period"], f"{p}.period", positive=True) if f["period"] is not None
-                       else 1.0 / _num(f["frequency"], f"{p}.frequency", positive=True))
+        w["period"] = (number(f["period"], f"{p}.period", positive=True) if f["period"] is not None
+                       else 1.0 / number(f["frequency"], f"{p}.frequency", positive=True))
         if f["phase"] is not None:
-            w["phase"] = _num(f["phase"], f"{p}.phase")
+            w["phase"] = number(f["phase"], f"{p}.phase")
     elif kind in wv.SPECTRA:
-        w["hs"] = _num(_need(f, "hs", p), f"{p}.hs", positive=True)
-        w["tp"] = _num(_need(f, "tp", p), f"{p}.tp", positive=True)
+        w["hs"] = number(_need(f, "hs", p), f"{p}.hs", positive=True)
+        w["tp"] = number(_need(f, "tp", p), f"{p}.tp", positive=True)
         if f.get("gamma") is not None:
-            w["gamma"] = _num(f["gamma"], f"{p}.gamma")
+            w["gamma"] = number(f["gamma"], f"{p}.gamma")
             if w["gamma"] < 1.0:
                 raise ConfigError(f"{p}.gamma: must be >= 1, got {f['gamma']!r}")
         for key, lo in (("seed", 0), ("components", 1)):
             if f[key] is not None:
-                w[key] = _int(f[key], f"{p}.{key}", lo)
+                w[key] = integer(f[key], f"{p}.{key}", lo)
         if f["frequency_range"] is not None:
-            lo_, hi_ = _vec(f["frequency_range"], f"{p}.frequency_range", 2)
+            lo_, hi_ = vector(f["frequency_range"], f"{p}.frequency_range", 2)
             if not 0.0 < lo_ < hi_:
                 raise ConfigError(f"{p}.frequency_range: need 0 < low < high (Hz), got "
                                   f"{f['frequency_range']!r}")
             w["frequency_range"] = (lo_, hi_)
         if f["discretisation"] is not None:
-            w["discretisation"] = _choice(f["discretisation"], f"{p}.discretisation",
-                                          wv.DISCRETISATIONS)
+            w["discretisation"] = choice(f["discretisation"], f"{p}.discretisation",
+                                         wv.DISCRETISATIONS)
         if f["spreading"] is not None:
-            w["spreading"] = _num(f["spreading"], f"{p}.spreading", nonneg=True)
+            w["spreading"] = number(f["spreading"], f"{p}.spreading", nonneg=True)
     elif kind == "record":
         name = _need(f, "file", p)
         if not isinstance(name, str) or not name:
@@ -457,15 +156,15 @@ def _waves(d: Any, depth: float, base_dir: Path | None) -> Waves:
             raise ConfigError(f"{p}.{str(exc).removeprefix('waves.')}") from None
         w["file"], w["record"] = name, (tuple(map(float, t)), tuple(map(float, eta)))
         if f["position"] is not None:
-            w["position"] = _vec(f["position"], f"{p}.position", 2)
+            w["position"] = vector(f["position"], f"{p}.position", 2)
         if f["max_frequency"] is not None:
-            w["max_frequency"] = _num(f["max_frequency"], f"{p}.max_frequency", positive=True)
+            w["max_frequency"] = number(f["max_frequency"], f"{p}.max_frequency", positive=True)
     elif kind == "components":
         rows = _need(f, "table", p)
         if not isinstance(rows, (list, tuple)) or not rows:
             raise ConfigError(f"{p}.table: expected a list of [frequency, amplitude, direction, "
                               f"phase], got {rows!r}")
-        table = tuple(_vec(row, f"{p}.table[{i}]", 4) for i, row in enumerate(rows))
+        table = tuple(vector(row, f"{p}.table[{i}]", 4) for i, row in enumerate(rows))
         for i, row in enumerate(table):
             if not (row[0] > 0.0 and row[1] >= 0.0):
                 raise ConfigError(f"{p}.table[{i}]: frequency (Hz) must be > 0 and amplitude "
@@ -485,15 +184,15 @@ def _current(value: Any, depth: float) -> dict[str, Any]:
     {surface: [vx, vy, vz], exponent: p}."""
     p = "environment.current"
     if isinstance(value, (list, tuple)):
-        return {"current": _vec(value, p)}
+        return {"current": vector(value, p)}
     if not isinstance(value, dict):
         raise ConfigError(f"{p}: expected [vx, vy, vz] or a mapping, got {value!r}")
     if "profile" in value:
-        _take(value, p, {"profile": _REQUIRED})
+        take(value, p, {"profile": REQUIRED})
         rows = value["profile"]
         if not isinstance(rows, list) or not rows:
             raise ConfigError(f"{p}.profile: expected a list of [z, vx, vy, vz], got {rows!r}")
-        table = tuple(_vec(r, f"{p}.profile[{i}]", 4) for i, r in enumerate(rows))
+        table = tuple(vector(r, f"{p}.profile[{i}]", 4) for i, r in enumerate(rows))
         for i, r in enumerate(table):
             if not -depth - 1e-9 <= r[0] <= 0.0:
                 raise ConfigError(f"{p}.profile[{i}][0]: z = {r[0]} is outside the water "
@@ -502,9 +201,9 @@ def _current(value: Any, depth: float) -> dict[str, Any]:
         if len(set(zs)) != len(zs):
             raise ConfigError(f"{p}.profile: repeated z in {zs!r}")
         return {"current_profile": table}
-    f = _take(value, p, {"surface": _REQUIRED, "exponent": 1.0 / 7.0})
-    return {"current": _vec(f["surface"], f"{p}.surface"),
-            "current_exponent": _num(f["exponent"], f"{p}.exponent", positive=True)}
+    f = take(value, p, {"surface": REQUIRED, "exponent": POWER_LAW_EXPONENT})
+    return {"current": vector(f["surface"], f"{p}.surface"),
+            "current_exponent": number(f["exponent"], f"{p}.exponent", positive=True)}
 
 
 def from_dict(data: dict, source: str = "<dict>", base_dir: Path | None = None
@@ -513,16 +212,16 @@ def from_dict(data: dict, source: str = "<dict>", base_dir: Path | None = None
 
     Relative paths in it (a wave record) are relative to ``base_dir`` (the config file's
     folder when loaded from a file; else the working directory)."""
-    top = _take(data, source, {"name": _REQUIRED, "description": "", "environment": {},
-                               "seabed": _ABSENT, "line_types": _REQUIRED, "lines": _REQUIRED,
-                               "solver": {}, "initial_pose": None, "bodies": None,
-                               "points": [], "failures": [], "outputs": []})
-    e = _take(top["environment"], "environment",
-              {"g": 9.81, "rho_w": 1025.0, "depth": _REQUIRED, "current": [0, 0, 0],
-               "waves": None})
-    depth = _num(e["depth"], "environment.depth", positive=True)
-    env = Environment(g=_num(e["g"], "environment.g", positive=True),
-                      rho_w=_num(e["rho_w"], "environment.rho_w", nonneg=True),
+    top = take(data, source, {"name": REQUIRED,
+                              "description": defaults(MooringConfig)["description"],
+                              "environment": {}, "seabed": _ABSENT, "line_types": REQUIRED,
+                              "lines": REQUIRED, "solver": {}, "initial_pose": None,
+                              "bodies": None, "points": [], "failures": [], "outputs": []})
+    e = take(top["environment"], "environment",
+             defaults(Environment, ("g", "rho_w", "depth", "current", "waves"), waves=None))
+    depth = number(e["depth"], "environment.depth", positive=True)
+    env = Environment(g=number(e["g"], "environment.g", positive=True),
+                      rho_w=number(e["rho_w"], "environment.rho_w", nonneg=True),
                       depth=depth, waves=_waves(e["waves"], depth, base_dir),
                       **_current(e["current"], depth))
     seabed = _seabed(top["seabed"])
@@ -549,9 +248,8 @@ def from_dict(data: dict, source: str = "<dict>", base_dir: Path | None = None
     first_body = bodies[0].name
     for i, d in enumerate(top["lines"]):
         p = f"lines[{i}]"
-        f = _take(d, p, {"name": f"line{i + 1}", "type": _REQUIRED, "length": _REQUIRED,
-                         "segments": 20, "anchor": None, "fairlead": None, "end_a": None,
-                         "end_b": None})
+        f = take(d, p, defaults(Line, name=f"line{i + 1}", type=REQUIRED, end_a=None,
+                                end_b=None))
         name = str(f["name"])
         if name in names:
             raise ConfigError(f"{p}.name: duplicate line name {name!r}")
@@ -569,7 +267,7 @@ def from_dict(data: dict, source: str = "<dict>", base_dir: Path | None = None
                                   "exactly one")
             if f[coord] is not None:
                 pname = f"{name}.{coord}"
-                pt = Point(pname, kind, _vec(f[coord], f"{p}.{coord}"),
+                pt = Point(pname, kind, vector(f[coord], f"{p}.{coord}"),
                            body=first_body if kind == "body" else "")
                 if kind == "fixed":
                     _check_above_seabed(pt.position, f"{p}.anchor", env)
@@ -587,7 +285,7 @@ def from_dict(data: dict, source: str = "<dict>", base_dir: Path | None = None
             raise ConfigError(f"{p}: end_a and end_b are the same point {a.name!r}")
         classic = a.kind == "fixed" and b.kind == "body" and b.body == first_body
         lines.append(Line(name=name, type=types[f["type"]],
-                          length=_num(f["length"], f"{p}.length", positive=True),
+                          length=number(f["length"], f"{p}.length", positive=True),
                           segments=seg, anchor=a.position if classic else None,
                           fairlead=b.position if classic else None, end_a=a.name,
                           end_b=b.name))
@@ -600,15 +298,13 @@ def from_dict(data: dict, source: str = "<dict>", base_dir: Path | None = None
     if not isinstance(outputs, list) or not all(isinstance(o, str) for o in outputs):
         raise ConfigError(f"outputs: expected a list of MoorDyn channel names, got {outputs!r}")
 
-    sv = _take(top["solver"], "solver", {"mode": "dynamic", "integrator": "rk4", "dt": 0.0,
-                                         "tolerance": 1e-3, "static_friction": True,
-                                         "threads": 0})
+    sv = take(top["solver"], "solver", defaults(Solver))
     solver = Solver(mode=sv["mode"], integrator=sv["integrator"],
-                    dt=_num(sv["dt"], "solver.dt", nonneg=True),
-                    tolerance=_num(sv["tolerance"], "solver.tolerance", nonneg=True),
-                    static_friction=_bool(sv["static_friction"], "solver.static_friction"),
-                    threads=_int(sv["threads"], "solver.threads", 0))
-    _check_solver(solver, "solver")
+                    dt=time_step(sv["dt"], "solver.dt"),
+                    tolerance=number(sv["tolerance"], "solver.tolerance", nonneg=True),
+                    static_friction=boolean(sv["static_friction"], "solver.static_friction"),
+                    threads=integer(sv["threads"], "solver.threads", minimum=0))
+    check_solver(solver, "solver")
     _check_spans(lines, points, bodies)
     return MooringConfig(name=str(top["name"]), description=str(top["description"]),
                          environment=env, seabed=seabed, line_types=types, lines=tuple(lines),
@@ -654,25 +350,27 @@ def _check_above_seabed(pos, path: str, env: Environment) -> None:
 
 def _bodies(top: dict) -> tuple[Body, ...]:
     if top["bodies"] is None:
-        pose = top["initial_pose"] if top["initial_pose"] is not None else [0, 0, 0, 0, 0, 0]
-        return (Body(DEFAULT_BODY, _vec(pose, "initial_pose", 6)),)
+        pose = (top["initial_pose"] if top["initial_pose"] is not None
+                else defaults(Body)["initial_pose"])
+        return (Body(DEFAULT_BODY, vector(pose, "initial_pose", 6)),)
     if top["initial_pose"] is not None:
         raise ConfigError("initial_pose: with bodies, give each body's initial_pose instead")
     if not isinstance(top["bodies"], list) or not top["bodies"]:
         raise ConfigError(f"bodies: expected a non-empty list, got {top['bodies']!r}")
     out = []
     for i, d in enumerate(top["bodies"]):
-        f = _take(d, f"bodies[{i}]", {"name": _REQUIRED, "initial_pose": [0, 0, 0, 0, 0, 0]})
+        f = take(d, f"bodies[{i}]", defaults(Body))
         name = str(f["name"])
         if name in {b.name for b in out}:
             raise ConfigError(f"bodies[{i}].name: duplicate body name {name!r}")
-        out.append(Body(name, _vec(f["initial_pose"], f"bodies[{i}].initial_pose", 6)))
+        out.append(Body(name, vector(f["initial_pose"], f"bodies[{i}].initial_pose", 6)))
     return tuple(out)
 
 
 def _point(d: dict, p: str, body_names: set, env: Environment) -> Point:
-    f = _take(d, p, {"name": _REQUIRED, "type": _REQUIRED, "position": _REQUIRED, "body": None,
-                     "mass": 0.0, "volume": 0.0, "CdA": 0.0, "Ca": 0.0})
+    # the YAML's `type` is the model's `kind`; `body`: None, not given
+    f = take(d, p, {("type" if k == "kind" else k): v
+                    for k, v in defaults(Point, body=None).items()})
     kind = f["type"]
     if kind not in POINT_KINDS:
         raise ConfigError(f"{p}.type: must be one of {', '.join(POINT_KINDS)}, got {kind!r}")
@@ -684,13 +382,13 @@ def _point(d: dict, p: str, body_names: set, env: Environment) -> Point:
         body = str(f["body"])
     elif f["body"] is not None:
         raise ConfigError(f"{p}.body: only body points have a body, got {f['body']!r}")
-    props = {k: _num(f[k], f"{p}.{k}", nonneg=True) for k in ("mass", "volume", "CdA", "Ca")}
+    props = {k: number(f[k], f"{p}.{k}", nonneg=True) for k in ("mass", "volume", "CdA", "Ca")}
     if kind != "free":
         for k, v in props.items():
             if v != 0.0:
                 raise ConfigError(f"{p}.{k}: only free points have {k}, got {v!r} on a "
                                   f"{kind} point")
-    pos = _vec(f["position"], f"{p}.position")
+    pos = vector(f["position"], f"{p}.position")
     if kind == "fixed":
         _check_above_seabed(pos, f"{p}.position", env)
     return Point(str(f["name"]), kind, pos, body, **props)
@@ -703,8 +401,8 @@ def _failures(raw, points: dict, lines: list) -> tuple[Failure, ...]:
     by_name = {ln.name: ln for ln in lines}
     for i, d in enumerate(raw):
         p = f"failures[{i}]"
-        f = _take(d, p, {"name": f"failure{i + 1}", "point": _REQUIRED, "lines": _REQUIRED,
-                         "time": None, "tension": None})
+        f = take(d, p, {"name": f"failure{i + 1}", "point": REQUIRED, "lines": REQUIRED,
+                        "time": None, "tension": None})
         if f["point"] not in points:
             raise ConfigError(f"{p}.point: unknown point {f['point']!r}")
         if not isinstance(f["lines"], list) or not f["lines"]:
@@ -716,8 +414,8 @@ def _failures(raw, points: dict, lines: list) -> tuple[Failure, ...]:
             if f["point"] not in (by_name[ln].end_a, by_name[ln].end_b):
                 raise ConfigError(f"{p}.lines: line {ln!r} is not attached to point "
                                   f"{f['point']!r}")
-        t = None if f["time"] is None else _num(f["time"], f"{p}.time", nonneg=True)
-        ten = None if f["tension"] is None else _num(f["tension"], f"{p}.tension", positive=True)
+        t = None if f["time"] is None else number(f["time"], f"{p}.time", nonneg=True)
+        ten = None if f["tension"] is None else number(f["tension"], f"{p}.tension", positive=True)
         if t is None and ten is None:
             raise ConfigError(f"{p}: give time and/or tension (it would never fail)")
         out.append(Failure(str(f["name"]), str(f["point"]), tuple(f["lines"]), t, ten))
@@ -732,8 +430,6 @@ def load(path: str | Path, environment: dict | None = None) -> MooringConfig:
     overlay: ``moordyn_file: PATH`` (relative to the YAML) with ``environment`` and ``solver``
     keys that complete or override the MoorDyn file's.
     """
-    from . import moordyn_file
-
     p = Path(path)
     try:
         text = p.read_bytes().decode("utf-8")
@@ -776,15 +472,22 @@ def load_config(spec: str | Path, environment: dict | None = None) -> MooringCon
     return load(config_path(spec), environment=environment)
 
 
-def shipped_config(name: str) -> Path:
-    """Path of a config shipped with the package (``config/<name>.yaml``)."""
+def shipped_dirs(sub: str = "") -> list[Path]:
+    """The folders where the package's shipped ``config/<sub>`` files may be, in the order
+    looked in: the source tree's, then an install's (pip or colcon:
+    ``<prefix>/share/mooring_ros/config``)."""
     here = Path(__file__).resolve().parent.parent
     candidates = [here / "config", here.parent / "config"]
-    prefix = here  # installed (pip or colcon): <prefix>/share/mooring_ros/config
+    prefix = here
     for _ in range(6):
         candidates.append(prefix / "share" / "mooring_ros" / "config")
         prefix = prefix.parent
-    for c in candidates:
+    return [c / sub if sub else c for c in candidates]
+
+
+def shipped_config(name: str) -> Path:
+    """Path of a config shipped with the package (``config/<name>.yaml``)."""
+    for c in shipped_dirs():
         f = c / f"{name}.yaml"
         if f.is_file():
             return f

@@ -55,7 +55,9 @@ from pathlib import Path
 import yaml
 
 from . import moordyn_waves
-from .config import MOORDYN_SEABED, ConfigError
+from . import schema
+from .model import MOORDYN_SEABED
+from .schema import ConfigError
 
 COMMENT = re.compile(r"[!#%]")
 SECTIONS = (  # (key phrases, section id); the first match wins, so LINE TYPES precedes LINES
@@ -140,28 +142,19 @@ class _Reader:
 
 
 def _num(r: _Reader, n: int, text: str, what: str, *, positive=False, nonneg=False) -> float:
-    try:
-        v = float(text)
-    except ValueError:
-        if "|" in text:
+    """A number of line ``n`` (:func:`mooring_ros.core.schema.number`, named by the line)."""
+    if "|" in text:
+        try:
+            float(text)
+        except ValueError:
             raise r.err(n, f"{what} {text!r}: bar-separated (nonlinear or viscoelastic) values "
                            "are not supported") from None
-        raise r.err(n, f"{what}: expected a number, got {text!r}") from None
-    if not math.isfinite(v):
-        raise r.err(n, f"{what}: must be finite, got {text!r}")
-    if positive and v <= 0.0:
-        raise r.err(n, f"{what}: must be > 0, got {text!r}")
-    if nonneg and v < 0.0:
-        raise r.err(n, f"{what}: must be >= 0, got {text!r}")
-    return v
+    return schema.number(text, f"{r.source}:{n}: {what}", positive=positive, nonneg=nonneg,
+                         error=MoorDynFileError)
 
 
 def _int(r: _Reader, n: int, text: str, what: str) -> int:
-    try:
-        v = int(text)
-    except ValueError:
-        raise r.err(n, f"{what}: expected an integer, got {text!r}") from None
-    return v
+    return schema.integer(text, f"{r.source}:{n}: {what}", text=True, error=MoorDynFileError)
 
 
 def _rows(r: _Reader, body, header_lines: int):
@@ -366,14 +359,8 @@ def _current_profile(r: _Reader, n: int, folder: Path | None) -> list[list[float
         text = COMMENT.split(raw, 1)[0].strip()
         if not text:
             continue
-        try:
-            vals = [float(v) for v in text.split()]
-        except ValueError:
-            vals = []
-        if len(vals) != 4 or not all(math.isfinite(v) for v in vals):
-            raise MoorDynFileError(f"{CURRENT_PROFILE}:{i}: expected four numbers z ux uy uz, "
-                                   f"got {text!r}")
-        rows.append(vals)
+        rows.append(schema.row(text, f"{CURRENT_PROFILE}:{i}", n=4, error=MoorDynFileError,
+                               reason="expected four numbers z ux uy uz"))
     if not rows:
         raise MoorDynFileError(f"{CURRENT_PROFILE}: no rows z ux uy uz after its three header "
                                "lines")

@@ -31,7 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .config import ConfigError
+from .schema import ConfigError, row
 
 FREQUENCIES = "wave_frequencies.txt"
 ELEVATION = "wave_elevation.txt"
@@ -56,13 +56,7 @@ def _lines(path: Path, what: str) -> list[tuple[int, list[float]]]:
     for n, raw in enumerate(text.splitlines(), start=1):
         if not raw.strip():
             continue
-        try:
-            vals = [float(v) for v in raw.split()]
-        except ValueError:
-            vals = []
-        if not vals or not all(math.isfinite(v) for v in vals):
-            raise WaveFileError(f"{path.name}:{n}: expected numbers, got {raw.strip()!r}")
-        rows.append((n, vals))
+        rows.append((n, row(raw.strip(), f"{path.name}:{n}", error=WaveFileError)))
     if not rows:
         raise WaveFileError(f"{path.name}: no rows")
     return rows

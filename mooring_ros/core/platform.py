@@ -43,9 +43,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .kinematics import DOFS, Pose, Twist, euler_rates_to_omega
+from .schema import MooringInputError
 
 
-class PlatformError(ValueError):
+class PlatformError(MooringInputError, ValueError):
     """A platform definition or platform input is invalid (the message names the field)."""
 
 

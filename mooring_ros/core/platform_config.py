@@ -13,8 +13,13 @@ from typing import Any
 import numpy as np
 import yaml
 
-from .config import _REQUIRED, ConfigError, _num, _take
-from .config import _vec as config_vec
+from .config import shipped_dirs
+from .model import Environment, defaults, time_step
+from .schema import REQUIRED as _REQUIRED
+from .schema import ConfigError
+from .schema import number as _num
+from .schema import take as _take
+from .schema import vector as config_vec
 from .kinematics import DOFS
 from .platform import (Component, PlatformError, PlatformModel, WaveExcitation, dof_index)
 
@@ -159,7 +164,7 @@ def _from_dict(data: Any, source: str) -> PlatformModel:
     name = d["name"]
     if not isinstance(name, str) or not name:
         raise PlatformError(f"name: expected a non-empty string, got {name!r}")
-    env = _take(d["environment"], "environment", {"g": 9.81, "rho_w": 1025.0})
+    env = _take(d["environment"], "environment", defaults(Environment, ("g", "rho_w")))
     g = _num(env["g"], "environment.g", positive=True)
     rho = _num(env["rho_w"], "environment.rho_w", positive=True)
     comps = d["components"]
@@ -176,7 +181,7 @@ def _from_dict(data: Any, source: str) -> PlatformModel:
     hs = _take(d["hydrostatics"], "hydrostatics",
                {"displaced_volume": _REQUIRED, "center_of_buoyancy": [0.0, 0.0],
                 "stiffness": _REQUIRED})
-    sim = _take(d["simulation"], "simulation", {"dt": 0.0})
+    sim = _take(d["simulation"], "simulation", defaults(PlatformModel, ("dt",)))
     model = PlatformModel(
         name=name, description=str(d["description"] or ""), components=tuple(components),
         g=g, rho_w=rho,
@@ -191,7 +196,7 @@ def _from_dict(data: Any, source: str) -> PlatformModel:
         additional_stiffness=matrix6(d["additional_stiffness"], "additional_stiffness"),
         excitation=_excitation(d["wave_excitation"], "wave_excitation"),
         morison=_morison(d["morison"], "morison", rho),
-        dt=_num(sim["dt"], "simulation.dt", nonneg=True), source=source)
+        dt=time_step(sim["dt"], "simulation.dt"), source=source)
     for what in ("added_mass", "linear_damping", "quadratic_damping"):
         M = getattr(model, what)
         if np.any(np.diag(M) < 0):
@@ -223,13 +228,7 @@ def load(path: str | Path) -> PlatformModel:
 
 
 def _platform_dirs() -> list[Path]:
-    here = Path(__file__).resolve().parent.parent
-    dirs = [here / "config" / "platforms", here.parent / "config" / "platforms"]
-    prefix = here  # installed (pip or colcon): <prefix>/share/mooring_ros/config/platforms
-    for _ in range(6):
-        dirs.append(prefix / "share" / "mooring_ros" / "config" / "platforms")
-        prefix = prefix.parent
-    return [d for d in dirs if d.is_dir()]
+    return [d for d in shipped_dirs("platforms") if d.is_dir()]
 
 
 def shipped_platforms() -> list[str]:

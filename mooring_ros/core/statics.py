@@ -22,11 +22,13 @@ from typing import TYPE_CHECKING, Callable
 
 import numpy as np
 
+from .schema import MooringInputError
+
 if TYPE_CHECKING:
     from scipy import sparse
 
 
-class StaticsError(RuntimeError):
+class StaticsError(MooringInputError, RuntimeError):
     """The static equilibrium did not converge (the message names the point and residual)."""
 
 

@@ -22,6 +22,7 @@ import numpy as np
 
 from . import catenary, integrators, kernel
 from .config import ConfigError, MooringConfig
+from .schema import MooringInputError
 from .kinematics import Hermite, Pose, Twist, check_motion, cross, fairlead_kinematics
 from .line import LineSet
 from .network import world_position
@@ -40,7 +41,7 @@ _COMPILED = {integrators.RK4: kernel.advance_rk4,
              integrators.AdamsBashforthMoulton: kernel.advance_abm}
 
 
-class StabilityError(ValueError):
+class StabilityError(MooringInputError, ValueError):
     """A requested time step is beyond the integrator's stable limit."""
 
 
@@ -48,7 +49,7 @@ class _NonFinite(Exception):
     """A run of the one-call tick became non-finite (the general path redoes the tick)."""
 
 
-class SolverDiverged(RuntimeError):
+class SolverDiverged(MooringInputError, RuntimeError):
     """The state became non-finite; the system has been rolled back to the last good state."""
 
 

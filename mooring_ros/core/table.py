@@ -14,8 +14,10 @@ from pathlib import Path
 
 import numpy as np
 
+from .schema import MooringInputError
 
-class TableError(ValueError):
+
+class TableError(MooringInputError, ValueError):
     """A table that does not read (the default ``error`` of :func:`read_table`)."""
 
 

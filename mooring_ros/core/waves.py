@@ -50,13 +50,14 @@ import numpy as np
 from numba import njit
 
 from .table import read_table
+from .schema import MooringInputError
 
 SPECTRA = ("jonswap", "pierson_moskowitz")
 DISCRETISATIONS = ("equal_frequency", "equal_energy")
 STRETCHING = ("wheeler", "none")
 
 
-class WaveError(ValueError):
+class WaveError(MooringInputError, ValueError):
     """A sea-state specification or elevation record is invalid."""
 
 

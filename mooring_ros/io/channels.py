@@ -23,11 +23,12 @@ from pathlib import Path
 import numpy as np
 
 from ..core.system import MooringSystem, Outputs
+from ..core.schema import MooringInputError
 
 AXES = {"X": 0, "Y": 1, "Z": 2}
 
 
-class ChannelError(ValueError):
+class ChannelError(MooringInputError, ValueError):
     """A requested output channel is unknown or out of range."""
 
 

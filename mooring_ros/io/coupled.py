@@ -5,6 +5,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..core.schema import MooringInputError
 from ..core.table import read_table
 from .results import CsvSink, csv_header
 
@@ -13,7 +14,7 @@ PLATFORM_COLUMNS = ("platform.x", "platform.y", "platform.z", "platform.roll", "
                     "platform.yaw")
 
 
-class ExternalForceError(ValueError):
+class ExternalForceError(MooringInputError, ValueError):
     """The external-force file is invalid (the message names the file, line and value)."""
 
 

@@ -22,6 +22,7 @@ import math
 import os
 
 from ..core.config import MooringConfig
+from ..core.schema import MooringInputError
 
 
 @contextlib.contextmanager
@@ -38,7 +39,7 @@ def quiet_stdout():
         os.close(devnull)
 
 
-class ExportError(ValueError):
+class ExportError(MooringInputError, ValueError):
     """The config has something a MoorDyn input file cannot express."""
 
 

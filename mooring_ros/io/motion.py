@@ -15,11 +15,12 @@ import numpy as np
 
 from ..core.kinematics import DOFS, Pose, Twist, euler_rates_to_omega
 from ..core.table import read_table
+from ..core.schema import MooringInputError
 
 CSV_COLUMNS = ("time", "x", "y", "z", "roll", "pitch", "yaw")
 
 
-class MotionError(ValueError):
+class MotionError(MooringInputError, ValueError):
     """A motion specification or file is invalid."""
 
 

@@ -12,11 +12,13 @@ from pathlib import Path
 
 import numpy as np
 
+from ..core.schema import MooringInputError
+
 ENDS = ("fairlead", "anchor")
 TENSIONS_TOPIC = "/mooring/tensions"
 
 
-class RecordError(ValueError):
+class RecordError(MooringInputError, ValueError):
     """A results file cannot be read as tension records."""
 
 

@@ -22,11 +22,13 @@ import yaml
 from mcap.writer import CompressionType, Writer
 from rclpy.serialization import deserialize_message, serialize_message
 
+from ..core.schema import MooringInputError
+
 _PRIMITIVES = {"boolean": "bool", "octet": "byte", "double": "float64", "float": "float32",
                "char": "uint8", "wchar": "uint16"}
 
 
-class BagError(OSError):
+class BagError(MooringInputError, OSError):
     """A bag cannot be written or read."""
 
 

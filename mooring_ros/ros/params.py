@@ -7,25 +7,21 @@ is a :class:`ParameterError` that names the parameter and the value (exit code 2
 """
 from __future__ import annotations
 
-import math
 import textwrap
 
+from ..core import schema
+from ..core.schema import MooringInputError
 
-class ParameterError(ValueError):
+
+class ParameterError(MooringInputError, ValueError):
     """A node parameter has a bad value."""
 
 
 def _number(name: str, value, integer: bool):
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        kind = "an integer" if integer else "a number"
-        raise ParameterError(f"parameter {name}: must be {kind}, got {value!r}")
+    """A number parameter (:mod:`mooring_ros.core.schema`'s rule; a string is not a number)."""
     if integer:
-        if not isinstance(value, int):
-            raise ParameterError(f"parameter {name}: must be an integer, got {value!r}")
-        return value
-    if not math.isfinite(value):
-        raise ParameterError(f"parameter {name}: must be finite, got {value!r}")
-    return float(value)
+        return schema.integer(value, f"parameter {name}", error=ParameterError)
+    return schema.number(value, f"parameter {name}", text=False, error=ParameterError)
 
 
 def coerce(name: str, value, default):

@@ -26,6 +26,7 @@ from ..core import config as cfgmod
 from ..core import plausibility
 from ..core.catenary import CatenaryError
 from ..core.kinematics import Pose, Twist, fairlead_kinematics
+from ..core.model import time_step
 from ..core.system import MooringSystem, SolverDiverged
 from . import conversions as cv
 from .body_inputs import MISSING, WAIT, BodyInput, BodyInputs
@@ -62,7 +63,8 @@ PARAMS = {
     "rate": (20.0, "timer tick rate, Hz"),
     "mode": ("", "dynamic or quasi-static ('' = the config's solver.mode)"),
     "integrator": ("", "central_difference, rkn, abm or rk4 ('' = the config's)"),
-    "dt": (0.0, "internal solver step, s (0 = the config's, or 0.8 of the stable limit)"),
+    "dt": (None, "internal solver step, s (unset = the config's solver.dt; 0 = automatic, "
+                 "from 0.8 of the stable limit, as solver.dt 0 and simulate --dt 0)"),
     "substeps": (0, "at least this many integrator steps per tick (0 = as many as dt needs)"),
     "publish_every": (1, "publish outputs every N-th tick"),
     "markers_every": (5, "publish mooring/markers every N-th published tick (building them "
@@ -116,11 +118,8 @@ class Pipeline:
         self.last_input_at: float | None = None
         self.gaps: dict[str, SequenceGaps] = {}
         cfg = cfgmod.load_config(p["config"])
-        changes = {k: p[k] for k in ("mode", "integrator") if p[k]}
-        if p["dt"] > 0.0:
-            changes["dt"] = float(p["dt"])
-        if changes:
-            cfg = cfg.with_solver(**changes)
+        cfg = cfg.overridden(mode=p["mode"] or None, integrator=p["integrator"] or None,
+                             dt=p["dt"])
         self.cfg = cfg
         self.system = MooringSystem(cfg)
         self.names = self.system.names
@@ -233,7 +232,9 @@ class Pipeline:
         for k in ("publish_every", "qos_depth", "markers_every"):
             if not p[k] >= 1:
                 raise ParameterError(f"parameter {k}: must be an integer >= 1, got {p[k]!r}")
-        for k in ("substeps", "dt", "tension_color_max", "input_timeout"):
+        if p["dt"] is not None:         # unset: the config's; 0: automatic
+            p["dt"] = time_step(p["dt"], "parameter dt", text=False, error=ParameterError)
+        for k in ("substeps", "tension_color_max", "input_timeout"):
             if p[k] < 0:
                 raise ParameterError(f"parameter {k}: must be >= 0, got {p[k]!r}")
 
