@@ -70,7 +70,7 @@ T = [time.time()]
 c = time.perf_counter
 t = [c()]
 try:
-    from mooring_ros import startup
+    from mooring_ros.cli import startup
 except ImportError:
     startup = None
 import numpy                                               # noqa: E401

@@ -178,7 +178,7 @@ def test_config_lookup_lives_in_the_core_and_nothing_imports_the_cli(tmp_path):
     assert config.config_path(str(own)) == own and config.load_config(own).name == "ecn_conf2"
     pkg = CONFIG_DIR.parent / "mooring_ros"
     for f in pkg.rglob("*.py"):
-        if f.name == "cli.py" and f.parent == pkg:
+        if pkg / "cli" in f.parents:
             continue
         for node in ast.walk(ast.parse(f.read_text())):
             if isinstance(node, ast.ImportFrom):

@@ -69,6 +69,8 @@ def _error_classes():
     """Every exception class defined in the package (imported module by module)."""
     out = {}
     for m in pkgutil.walk_packages(mooring_ros.__path__, "mooring_ros."):
+        if m.name.endswith(".__main__"):
+            continue
         try:
             mod = importlib.import_module(m.name)
         except ImportError:          # rclpy-only modules without ROS, rerun without rerun

@@ -18,7 +18,7 @@ from mooring_ros.io.results import CsvSink
 # stacks no simulate run needs (plots, ROS, load studies, Rerun, the sparse network solver)
 HEAVY = ("matplotlib", "rclpy", "dask", "distributed", "pyarrow", "rerun", "tqdm",
          "rainflow", "scipy.sparse", "mooring_ros.ros", "mooring_ros.loads",
-         "mooring_ros.batch", "mooring_ros.viz", "mooring_ros.coupled_cli",
+         "mooring_ros.batch", "mooring_ros.viz", "mooring_ros.cli.coupled",
          "mooring_ros.core.platform", "mooring_ros.io.coupled", "mooring_ros.io.channels")
 
 
@@ -66,10 +66,10 @@ def test_errors_of_lazily_imported_modules_are_still_reported(monkeypatch, capsy
             raise exc
         return simulate
     argv = ["simulate", "ecn_conf1", "--duration", "0.1", "--output", "o.csv"]
-    monkeypatch.setattr(cli, "simulate", fail(ChannelError("channels: unknown channel 'X'")))
+    monkeypatch.setattr(cli.simulate, "main", fail(ChannelError("channels: unknown channel 'X'")))
     assert cli.main(argv) == 2
     assert capsys.readouterr().err == "mooring_ros: error: channels: unknown channel 'X'\n"
-    monkeypatch.setattr(cli, "simulate", fail(ZeroDivisionError("a bug")))
+    monkeypatch.setattr(cli.simulate, "main", fail(ZeroDivisionError("a bug")))
     with pytest.raises(ZeroDivisionError, match="a bug"):
         cli.main(argv)
 

@@ -10,7 +10,7 @@ import sys
 from pathlib import Path
 
 from mooring_ros.loads.compare import compare_study, plot
-from mooring_ros.study_cli import print_compare
+from mooring_ros.cli.report import print_compare
 
 
 def main() -> int:

@@ -32,6 +32,7 @@ from .config import MooringConfig
 from .platform import (PlatformModel, PlatformState, WaveComponent, choose_dt,
                        mooring_generalized_force, pose_twist, stability_limit)
 from .system import MooringSystem, Outputs
+from .schema import UsageError
 
 STEPS = np.array([0.05, 0.05, 0.05, 5e-4, 5e-4, 5e-4])   # central-difference steps, m and rad
 
@@ -111,7 +112,7 @@ class FloatingPlatform:
         self.sea = (model.excitation.prepare(sea) if (sea and model.excitation is not None)
                     else None)
         if sea and model.excitation is None:
-            raise ValueError(f"wave_excitation: platform {model.name!r} has no force RAO table, "
+            raise UsageError(f"wave_excitation: platform {model.name!r} has no force RAO table, "
                              f"so it cannot be driven by waves")
 
     @property

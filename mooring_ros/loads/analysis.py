@@ -14,6 +14,7 @@ import numpy as np
 
 from . import fatigue, stats
 from .record import Record
+from ..core.schema import UsageError
 
 DEFAULT_SLOPES = (3.0, 4.0)
 
@@ -29,11 +30,11 @@ class LoadSettings:
     def __post_init__(self):
         for m in self.slopes:
             if not (m > 0.0 and math.isfinite(m)):
-                raise ValueError(f"--m: slopes must be > 0, got {m!r}")
+                raise UsageError(f"--m: slopes must be > 0, got {m!r}")
         if self.n_eq is not None and not self.n_eq > 0.0:
-            raise ValueError(f"--neq: must be > 0, got {self.n_eq!r}")
+            raise UsageError(f"--neq: must be > 0, got {self.n_eq!r}")
         if self.mpm_duration is not None and not self.mpm_duration > 0.0:
-            raise ValueError(f"--mpm-duration: must be > 0 s, got {self.mpm_duration!r}")
+            raise UsageError(f"--mpm-duration: must be > 0 s, got {self.mpm_duration!r}")
         fatigue.tn_curve(self.tn_curve)
 
 
@@ -86,13 +87,13 @@ def analyse_ends(records: list[Record], settings: LoadSettings | None = None,
                  skip: float = 0.0) -> dict[str, EndLoads]:
     """Per line end, over ``records`` (several seeds of one case are pooled)."""
     if not records:
-        raise ValueError("RESULTS: no record given")
+        raise UsageError("RESULTS: no record given")
     settings = settings or LoadSettings()
     records = [r.skipped(skip) for r in records]
     names = list(records[0].series)
     for r in records[1:]:
         if list(r.series) != names:
-            raise ValueError(f"RESULTS: {r.source} has line ends {', '.join(r.series)}, not "
+            raise UsageError(f"RESULTS: {r.source} has line ends {', '.join(r.series)}, not "
                              f"those of {records[0].source} ({', '.join(names)})")
     return {n: _end(n, records, settings) for n in names}
 

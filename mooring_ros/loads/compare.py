@@ -10,6 +10,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ..core.schema import UsageError
+
 
 def pct(a: float, b: float) -> float:
     return float(100.0 * (a - b) / b) if b != 0.0 else float("nan")
@@ -20,7 +22,7 @@ def compare(dynamic: dict, quasi_static: dict) -> dict:
     from two ``loads`` results (:func:`mooring_ros.loads.analyse`)."""
     missing = sorted(set(dynamic) ^ set(quasi_static))
     if missing:
-        raise ValueError(f"--against: the two results have different line ends ({missing[0]})")
+        raise UsageError(f"--against: the two results have different line ends ({missing[0]})")
     out = {}
     for end, a in dynamic.items():
         b = quasi_static[end]

@@ -34,6 +34,8 @@ from dataclasses import dataclass
 import numpy as np
 import rainflow
 
+from ..core.schema import UsageError
+
 
 @dataclass(frozen=True)
 class TNCurve:
@@ -64,7 +66,7 @@ def tn_curve(name: str) -> TNCurve:
     try:
         return TN_CURVES[name]
     except KeyError:
-        raise ValueError(f"--tn-curve: must be one of {', '.join(TN_CURVES)}, got "
+        raise UsageError(f"--tn-curve: must be one of {', '.join(TN_CURVES)}, got "
                          f"{name!r}") from None
 
 
@@ -84,14 +86,14 @@ def damage_equivalent_load(ranges: np.ndarray, counts: np.ndarray, m: float,
                            n_eq: float) -> float:
     """Eq. 6.1: the constant range that does in ``n_eq`` cycles the damage of the counted ones."""
     if not n_eq > 0.0:
-        raise ValueError(f"--neq: the number of equivalent cycles must be > 0, got {n_eq!r}")
+        raise UsageError(f"--neq: the number of equivalent cycles must be > 0, got {n_eq!r}")
     return float((np.sum(np.asarray(counts) * np.asarray(ranges) ** m) / n_eq) ** (1.0 / m))
 
 
 def tn_damage(ranges: np.ndarray, counts: np.ndarray, curve: TNCurve, diameter: float) -> float:
     """Miner's sum of the counted tension ranges (N) on ``curve`` for nominal diameter (m)."""
     if not diameter > 0.0:
-        raise ValueError(f"--diameter: the nominal diameter must be > 0 m, got {diameter!r}")
+        raise UsageError(f"--diameter: the nominal diameter must be > 0 m, got {diameter!r}")
     s = np.asarray(ranges, dtype=float) / curve.area(diameter) / 1e6     # MPa
     keep = s > 0.0
     return float(np.sum(np.asarray(counts)[keep] / curve.cycles_to_failure(s[keep])))

@@ -14,6 +14,8 @@ import math
 
 import numpy as np
 
+from ..core.schema import UsageError
+
 EULER_GAMMA = 0.5772156649015329
 
 
@@ -81,7 +83,7 @@ def gumbel_fit(maxima) -> dict[str, float]:
     scale ``beta``, and the 90 % quantile, from the maxima of independent seeds."""
     a = np.asarray(maxima, dtype=float)
     if len(a) < 2:
-        raise ValueError(f"gumbel fit: needs the maxima of at least two seeds, got {len(a)}")
+        raise UsageError(f"gumbel fit: needs the maxima of at least two seeds, got {len(a)}")
     beta = float(np.std(a, ddof=1)) * math.sqrt(6.0) / math.pi
     mu = float(np.mean(a)) - EULER_GAMMA * beta
     return {"mu": mu, "beta": beta, "p90": mu - beta * math.log(-math.log(0.9)),

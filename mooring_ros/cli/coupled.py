@@ -7,13 +7,13 @@ import sys
 
 import numpy as np
 
-from .core import platform_config
-from .core.config import MooringConfig
-from .core.coupling import CoupledRun
-from .core.platform import PlatformError, dof_index, pose_twist
-from .io.coupled import CoupledCsvSink, ExternalForce
-from .io.motion import MotionError
-from .io.results import Progress, wrench_in_axes
+from ..core import platform_config
+from ..core.config import MooringConfig
+from ..core.coupling import CoupledRun
+from ..core.platform import PlatformError, dof_index, pose_twist
+from ..io.coupled import CoupledCsvSink, ExternalForce
+from ..io.motion import MotionError
+from ..io.results import Progress, wrench_in_axes
 
 
 def offsets(pairs: list[list[str]]) -> np.ndarray:

@@ -1,0 +1,45 @@
+"""The ``mooring_ros`` command: one subcommand per verb module, one error map.
+
+Each verb module (as ros2cli's verbs) has ``HELP``, ``add_arguments(parser)`` and
+``main(args)``; :func:`main` parses, runs the verb and reports every user error
+(:class:`~mooring_ros.core.schema.MooringInputError`, or a file the OS refused) in one line,
+``mooring_ros: error: MESSAGE``, with exit status 2. Anything else is a bug and keeps its
+traceback.
+"""
+from __future__ import annotations
+
+import argparse
+import logging
+import sys
+
+from ..core.schema import MooringInputError
+from . import (batch, compare, convert, loads, replay, simulate, startup, statics,  # noqa: F401
+               view)
+
+VERBS = ("simulate", "replay", "view", "convert", "loads", "statics", "compare", "batch")
+USER_ERRORS = (MooringInputError, OSError)
+
+
+def _verb(name: str):
+    return sys.modules[f"{__package__}.{name}"]
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="mooring_ros",
+                                description="Lumped-mass mooring line simulator (mooring_ros).")
+    sub = p.add_subparsers(dest="command", required=True)
+    for name in VERBS:
+        verb = _verb(name)
+        verb.add_arguments(sub.add_parser(name, help=verb.HELP))
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    logging.basicConfig(format="mooring_ros: warning: %(message)s", level=logging.WARNING)
+    startup.freeze_at_exit()
+    args = build_parser().parse_args(argv)
+    try:
+        return _verb(args.command).main(args)
+    except USER_ERRORS as exc:
+        print(f"mooring_ros: error: {exc}", file=sys.stderr)
+        return 2

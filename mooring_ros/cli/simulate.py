@@ -1,0 +1,263 @@
+"""``mooring_ros simulate``: a mooring system through prescribed motion (or, with
+``--platform``, under a floating platform: :mod:`mooring_ros.cli.coupled`).
+
+    mooring_ros simulate CONFIG --duration S [--harmonic [NAME:]DOF AMPLITUDE PERIOD]...
+        [--ramp S] [--motion [NAME=]MOTION.csv... | --rao RAO.csv]
+        [--mode dynamic|quasi-static] [--dt DT] [--output-dt DT] --output OUT.csv
+    mooring_ros simulate CONFIG --platform PLATFORM --duration S [--initial-offset DOF VALUE]...
+        [--external-force FORCE.csv] --output OUT.csv      (coupled: the platform floats)
+
+CONFIG is a YAML path, a MoorDyn v2 input file (told by its content) or the name of a shipped
+config (``ecn_conf1``, ``oc4_semisubmersible``...). ``--dt 0`` is automatic, as solver.dt 0.
+"""
+from __future__ import annotations
+
+import argparse
+import logging
+import sys
+from pathlib import Path
+
+from . import startup
+from ..core import config as cfgmod
+from ..core import plausibility
+from ..core.config import load_config
+from ..core.kinematics import DOFS, Twist, fairlead_kinematics
+from ..core.system import MooringSystem
+from ..io.motion import (POINT_AXES, Harmonic, HarmonicMotion, MotionError, MultiBodyMotion,
+                         PointHarmonic, PointSeries, RaoMotion, TimeSeriesMotion)
+from ..io.results import CsvSink, Progress, run
+from .options import (AXES, TearingError, add_environment, environment_args, finite, strain,
+                      tearing_options)
+
+HELP = "run a mooring system through prescribed platform motion"
+_log = logging.getLogger("mooring_ros.cli")
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("config", help="mooring YAML, or the name of a shipped config")
+    parser.add_argument("--duration", type=finite,
+                        help="simulated time, s (required with --harmonic; with --motion the "
+                             "motion's length, which it may not exceed)")
+    parser.add_argument("--harmonic", nargs=3, action="append", default=[],
+                        metavar=("[NAME:]DOF", "AMPLITUDE", "PERIOD"),
+                        help=f"add A sin(2 pi t / T) to DOF ({', '.join(DOFS)}); m or rad, s; "
+                             "of the first body, or of body NAME with NAME:DOF, or along x, y or z "
+                             "of coupled point NAME with NAME:x (world axes, m); repeatable")
+    parser.add_argument("--ramp", type=finite, default=0.0,
+                        help="start the harmonic motion smoothly over this many seconds "
+                             "(default 0)")
+    parser.add_argument("--motion", action="append", default=[], metavar="[NAME=]FILE",
+                        help="CSV time series time,x,y,z,roll,pitch,yaw (or a MoorDyn driver "
+                             "motion file) of the first body, or of body NAME with NAME=FILE; of a "
+                             "coupled point NAME, NAME=FILE with time,x,y,z (world, m); repeatable")
+    parser.add_argument("--rao", help="CSV of response amplitude operators: the platform moves in "
+                                      "the config's sea (environment.waves)")
+    parser.add_argument("--mode", choices=cfgmod.MODES, help="override solver.mode")
+    parser.add_argument("--integrator", choices=cfgmod.INTEGRATORS,
+                        help="override solver.integrator")
+    parser.add_argument("--dt", type=finite,
+                        help="internal solver time step, s (override solver.dt)")
+    parser.add_argument("--output-dt", type=finite, default=0.01,
+                        help="output interval for harmonic motion, s (default 0.01)")
+    parser.add_argument("--wrench-axes", choices=AXES, default="world",
+                        help="axes of the force and moment columns (default world; mooring_node "
+                             "publishes platform axes by default)")
+    tearing_options(parser)
+    parser.add_argument("--output", required=True, help="results CSV")
+    parser.add_argument("--quiet", action="store_true", help="no progress line")
+    parser.add_argument("--channels", metavar="CHANNELS.csv",
+                        help="also write the config's MoorDyn OUTPUTS channels under MoorDyn's "
+                             "names")
+    parser.add_argument("--platform", help="floating platform YAML (or a shipped platform's name): "
+                                           "the platform moves under the moorings instead of "
+                                           "prescribed motion")
+    parser.add_argument("--initial-offset", nargs=2, action="append", default=[],
+                        metavar=("DOF", "VALUE"),
+                        help="--platform: start displaced from the static equilibrium (m or rad); "
+                             "repeatable")
+    parser.add_argument("--external-force", metavar="CSV",
+                        help="--platform: external wrench time,force_x..moment_z (world axes, N, "
+                             "N m about the platform origin)")
+    add_environment(parser)
+
+
+def _harmonic(values: list[str]) -> Harmonic:
+    dof, amp, per = values
+    try:
+        return Harmonic(dof, float(amp), float(per))
+    except ValueError as exc:
+        if isinstance(exc, MotionError):
+            raise
+        raise MotionError(f"--harmonic: AMPLITUDE and PERIOD must be numbers, got "
+                          f"{amp!r} {per!r}") from None
+
+
+def _body_of(flag: str, text: str, sep: str, names: list[str],
+             points: list[str] = ()) -> tuple[str, str]:
+    """``NAME<sep>REST`` -> (NAME, REST), NAME a body or a coupled point (``points``); without
+    ``sep`` the first body's. An unknown NAME is an error naming the flag and the value (a
+    --motion file whose name has '=' in it is still a file)."""
+    if sep not in text:
+        return names[0], text
+    name, rest = text.split(sep, 1) if sep == "=" else text.rsplit(sep, 1)
+    if name in names and name in points:
+        raise MotionError(f"{flag}: {name!r} in {text!r} is both a body and a coupled point; "
+                          "rename one of them in the config")
+    if name in names or name in points:
+        return name, rest
+    if sep == "=" and Path(text).exists():
+        return names[0], text
+    known = f"the config's bodies: {', '.join(names)}"
+    if points:
+        known += f"; coupled points: {', '.join(points)}"
+    what = "body or coupled point" if points else "body"
+    raise MotionError(f"{flag}: unknown {what} {name!r} in {text!r} ({known})")
+
+
+def body_motions(args: argparse.Namespace, cfg) -> MultiBodyMotion:
+    """The prescribed motion of every body and coupled point from ``--motion [NAME=]FILE`` and
+    ``--harmonic [NAME:]DOF A T`` (the plain forms are the first body's; bodies given neither
+    stay at their initial poses, coupled points at their configured positions, with a
+    warning)."""
+    names = [b.name for b in cfg.bodies]
+    points = [p.name for p in cfg.points if p.kind == "coupled"]   # lines.coupled_points
+    if not (args.ramp >= 0.0):
+        raise MotionError(f"--ramp: must be >= 0, got {args.ramp!r}")
+
+    def what(name):
+        return f"coupled point {name!r}" if name in points else f"body {name!r}"
+    files: dict[str, str] = {}
+    for text in args.motion:
+        name, path = _body_of("--motion", text, "=", names, points)
+        if name in files:
+            raise MotionError(f"--motion: {what(name)} is given twice ({files[name]!r} and "
+                              f"{path!r})")
+        files[name] = path
+    harmonics: dict[str, list] = {}
+    for dof, amp, per in args.harmonic:
+        name, d = _body_of("--harmonic", dof, ":", names, points)
+        if name in points and d not in POINT_AXES:
+            raise MotionError(f"--harmonic: {what(name)} moves along x, y or z, got {d!r} in "
+                              f"{dof!r}")
+        h = _harmonic(["surge" if name in points else d, amp, per])   # checks the numbers
+        harmonics.setdefault(name, []).append((d, h.amplitude, h.period))
+    for name in files:
+        if name in harmonics:
+            raise MotionError("--motion and --harmonic: give one or the other"
+                              + (f" for {what(name)}" if len(names) > 1 or points else ""))
+    motions: dict = {}
+    rest = [n for n in names if n == names[0] or n not in files]
+    for name, path in files.items():
+        if name in points:
+            continue
+        # a driver file of the first body also carries the bodies given no file of their own
+        motions[name] = TimeSeriesMotion.from_file(path, rest if name == names[0] else None)
+    initial = {b.name: b.initial_pose for b in cfg.bodies}
+    for name, hs in harmonics.items():
+        if name not in points:
+            motions[name] = HarmonicMotion([Harmonic(*h) for h in hs], initial[name],
+                                           ramp=args.ramp)
+    at = {n: cfg.point(n).position for n in points}
+    moved = {n: PointSeries.from_csv(files[n], n) for n in points if n in files}
+    moved.update({n: PointHarmonic(harmonics[n], at[n], ramp=args.ramp)
+                  for n in points if n in harmonics})
+    for n in points:
+        if n not in moved:
+            _log.warning(f"coupled point {n!r} has no --motion {n}=FILE or --harmonic {n}:AXIS: "
+                         "it stays at its configured position "
+                         f"({', '.join(f'{c:g}' for c in at[n])}) m")
+    return MultiBodyMotion(names[0], {n: motions[n] for n in names if n in motions}, initial,
+                           moved, at)
+
+
+def _guard(system: MooringSystem, args: argparse.Namespace):
+    """The tearing check of mooring_node (core.plausibility.tearing, the Pipeline's rule)
+    before every step, or None. On a network every line whose two ends are prescribed (fixed,
+    body or coupled points) is checked on the bodies' poses and the coupled points' positions
+    of that step."""
+    if args.no_tearing_check:
+        return None
+    limit = strain(args)
+    cfg = system.cfg
+    first = system.body_names[0]
+
+    def guard(t: float, pose, bodies=None, coupled=None) -> None:
+        if cfg.is_network:
+            poses = {first: pose, **{n: p for n, (p, _) in (bodies or {}).items()}}
+            at = {} if coupled is None else dict(zip(system.lines.coupled_points, coupled[0]))
+            reason = plausibility.tearing(cfg, None, limit,
+                                          plausibility.line_ends(cfg, poses, at))
+        else:
+            fl, _, _ = fairlead_kinematics(pose, Twist(), system.body_fairleads)
+            reason = plausibility.tearing(cfg, fl, limit)
+        if reason:
+            raise TearingError(f"simulate: at t = {t:.6g} s the motion tears a line: {reason} "
+                               "(the tearing check of mooring_node; --breaking-strain S to "
+                               "change it, --no-tearing-check to run anyway)")
+    return guard
+
+
+class _FirstRow:
+    """Sink after the CSV's: the start-up is over once the first row is written
+    (:func:`mooring_ros.cli.startup.resume`)."""
+
+    def write(self, out) -> None:
+        startup.resume()
+
+    def close(self) -> None:
+        startup.resume()
+
+
+def main(args: argparse.Namespace) -> int:
+    """``mooring_ros simulate``; the collector rests until the first row is written."""
+    startup.pause()
+    try:
+        return _simulate(args)
+    finally:
+        startup.resume()
+
+
+def _simulate(args: argparse.Namespace) -> int:
+    cfg = load_config(args.config, environment_args(args))
+    cfg = cfg.overridden(mode=args.mode, integrator=args.integrator, dt=args.dt)
+    if args.platform or args.initial_offset or args.external_force:
+        if args.duration is None:
+            raise MotionError("--duration: required with --platform (the platform moves "
+                              "freely for that long)")
+        startup.resume()
+        from .coupled import simulate_coupled
+        return simulate_coupled(args, cfg)
+    if args.duration is not None and not (args.duration > 0.0):
+        raise MotionError(f"--duration: must be > 0, got {args.duration!r}")
+    if not (args.output_dt > 0.0):
+        raise MotionError(f"--output-dt: must be > 0, got {args.output_dt!r}")
+    if args.rao:
+        if args.motion or args.harmonic:
+            raise MotionError("--motion, --harmonic and --rao: give only one of them")
+        if cfg.environment.waves.type == "none":
+            raise MotionError("--rao: the config has no environment.waves to respond to")
+        if args.duration is None:
+            raise MotionError("--duration: required with --rao (the sea has no end)")
+        motion = RaoMotion.from_csv(args.rao, cfg.environment.sea(), cfg.initial_pose)
+        for n in (p.name for p in cfg.points if p.kind == "coupled"):
+            _log.warning(f"coupled point {n!r}: --rao moves the body only; the point stays at "
+                         "its configured position")
+    else:
+        motion = body_motions(args, cfg)
+    times = motion.times(args.duration, args.output_dt)
+    system = MooringSystem(cfg)
+    guard = _guard(system, args)
+    if not args.quiet:
+        system.lines.progress = lambda line: print(f"mooring_ros: {line}", file=sys.stderr)
+    sinks = [CsvSink(args.output, system.names)]
+    if args.channels:
+        from ..io.channels import ChannelSink
+        sinks.append(ChannelSink(args.channels, system, list(cfg.outputs)))
+    sinks.append(_FirstRow())
+    progress = Progress(f"simulate {cfg.name}", float(times[-1]), enabled=not args.quiet,
+                        start=float(times[0]))
+    run(system, motion, times, sinks, progress, axes=args.wrench_axes, guard=guard)
+    if not args.quiet:
+        print(f"wrote {len(times)} rows to {args.output} (wrench in {args.wrench_axes} axes)",
+              file=sys.stderr)
+    return 0

@@ -1,0 +1,106 @@
+"""``mooring_ros statics CONFIG``: static tensions, angles, the stiffness matrix and
+offset-tension curves.
+
+    mooring_ros statics CONFIG [--pose X Y Z ROLL PITCH YAW] [--offsets V ...]
+        [--dofs DOF ...] [--output DIR]
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from ..core.config import load_config
+from ..core.kinematics import DOFS
+from ..core.schema import UsageError
+from .report import write_json
+
+HELP = "static tensions, angles, stiffness matrix, offsets"
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("config", help="mooring YAML, or the name of a shipped config")
+    parser.add_argument("--pose", type=float, nargs=6,
+                        metavar=("X", "Y", "Z", "ROLL", "PITCH", "YAW"),
+                        help="platform pose (m, rad; default: the config's initial_pose)")
+    parser.add_argument("--offsets", type=float, nargs="+",
+                        help="offsets about the pose for offset-tension curves (m; rad for angles)")
+    parser.add_argument("--dofs", nargs="+", default=["surge", "sway", "heave"], choices=DOFS,
+                        help="degrees of freedom swept by --offsets (default surge sway heave)")
+    parser.add_argument("--output",
+                        help="directory for statics.json, stiffness.csv, offsets.csv/png")
+
+
+def main(args: argparse.Namespace) -> int:
+    from ..statics import Statics
+    cfg = load_config(args.config)
+    s = Statics(cfg)
+    q = np.array(args.pose if args.pose is not None else cfg.initial_pose, dtype=float)
+    if not np.all(np.isfinite(q)):
+        raise UsageError(f"--pose: needs six finite numbers x y z roll pitch yaw, got "
+                         f"{list(q)}")
+    lines = s.lines(q)
+    K = s.stiffness(q)
+    w = s.wrench(q)
+    print(f"{cfg.name} at pose {' '.join(f'{v:g}' for v in q)} (m, rad)")
+    print(f"{'line':<12}{'fairlead T':>13}{'anchor T':>13}{'HF':>13}{'VF':>13}"
+          f"{'fl angle':>10}{'an angle':>10}{'laid':>9}")
+    for ln in lines:
+        print(f"{ln.name:<12}{ln.fairlead_tension:>13.6g}{ln.anchor_tension:>13.6g}"
+              f"{ln.horizontal_tension:>13.6g}{ln.vertical_tension:>13.6g}"
+              f"{ln.fairlead_angle:>10.3f}{ln.anchor_angle:>10.3f}{ln.laid_length:>9.2f}")
+    print("tensions N; angles deg from the horizontal; laid length m (unstretched)")
+    print("mooring force / moment on the platform (world axes, N, N m): "
+          + " ".join(f"{v:.6g}" for v in w))
+    print("stiffness K = -dF/dq (rows Fx Fy Fz Mx My Mz; columns x y z roll pitch yaw; "
+          "N/m, N/rad, N m/m, N m/rad):")
+    for row in K:
+        print("  " + " ".join(f"{v:>13.5g}" for v in row))
+    sweeps = {}
+    if args.offsets:
+        offs = np.array(sorted(args.offsets), dtype=float)
+        for dof in args.dofs:
+            sweeps[dof] = s.sweep(q, dof, offs)
+    if args.output:
+        out = Path(args.output)
+        out.mkdir(parents=True, exist_ok=True)
+        write_json(out / "statics.json", {
+            "config": cfg.name, "pose": q.tolist(),
+            "lines": {ln.name: {k: v for k, v in vars(ln).items() if k != "name"}
+                      for ln in lines},
+            "force": w[:3].tolist(), "moment": w[3:].tolist(), "stiffness": K.tolist()},
+            "--output")
+        np.savetxt(out / "stiffness.csv", K, delimiter=",", fmt="%.10g",
+                   header="rows Fx,Fy,Fz,Mx,My,Mz; columns x,y,z,roll,pitch,yaw", comments="# ")
+        if sweeps:
+            _write_sweeps(out, s.names, offs, sweeps)
+        print(f"wrote {out}/statics.json, stiffness.csv"
+              + (", offsets.csv, offsets.png" if sweeps else ""), file=sys.stderr)
+    elif sweeps:
+        print("--offsets: give --output DIR for the CSV and PNG", file=sys.stderr)
+    return 0
+
+
+def _write_sweeps(out: Path, names, offs, sweeps) -> None:
+    with (out / "offsets.csv").open("w") as f:
+        f.write("dof,offset," + ",".join(f"{n}.fairlead_tension" for n in names)
+                + ",restoring_force\n")
+        for dof, a in sweeps.items():
+            for off, row in zip(offs, a):
+                f.write(f"{dof},{off:.10g}," + ",".join(f"{v:.10g}" for v in row) + "\n")
+    from ..loads.plots import _pyplot
+    plt = _pyplot()
+    fig, axes = plt.subplots(1, len(sweeps), figsize=(4.5 * len(sweeps), 4), squeeze=False)
+    for ax, (dof, a) in zip(axes[0], sweeps.items()):
+        for j, n in enumerate(names):
+            ax.plot(offs, a[:, j] / 1e3, marker=".", label=n)
+        unit = "rad" if DOFS.index(dof) >= 3 else "m"
+        ax.set_xlabel(f"{dof} offset ({unit})")
+        ax.set_ylabel("fairlead tension (kN)")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out / "offsets.png", dpi=110)
+    plt.close(fig)
