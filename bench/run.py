@@ -30,12 +30,13 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "test"))   # the MoorDyn runner, the tests' reference helper
 
 from mooring_ros.core import config  # noqa: E402
 from mooring_ros.core import system as system_mod  # noqa: E402
 from mooring_ros.core.system import MooringSystem  # noqa: E402
-from mooring_ros.io.moordyn_export import run_moordyn  # noqa: E402
 from mooring_ros.io.motion import Harmonic, HarmonicMotion  # noqa: E402
+from moordyn_runner import run_moordyn  # noqa: E402
 
 COUPLING = 0.01
 ECN_PERIOD = 1.58
@@ -82,10 +83,10 @@ def metrics(T, times, settle):
     on real chain its single snaps are chaotic from period to period (docs/validation.md)."""
     m = times >= settle
     if settle == 3 * ECN_PERIOD:
-        from mooring_ros import analysis
-        run = analysis.HarmonicRun(times, 0.125 * np.sin(2 * np.pi * times / ECN_PERIOD), T, T,
-                                   np.zeros((len(times), 6)), ECN_PERIOD, 0.125)
-        return analysis.loop_peak(run), float(np.mean(T[m]))
+        from mooring_ros.loads import tension_loops
+        run = tension_loops.HarmonicRun(times, 0.125 * np.sin(2 * np.pi * times / ECN_PERIOD), T, T,
+                                        np.zeros((len(times), 6)), ECN_PERIOD, 0.125)
+        return tension_loops.loop_peak(run), float(np.mean(T[m]))
     return float(np.max(T[m])), float(np.mean(T[m]))
 
 

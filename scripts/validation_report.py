@@ -19,7 +19,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from mooring_ros import analysis  # noqa: E402
+from mooring_ros.loads import tension_loops  # noqa: E402
 from mooring_ros.core import catenary, config  # noqa: E402
 from mooring_ros.core.kinematics import Pose  # noqa: E402
 from mooring_ros.core.system import MooringSystem  # noqa: E402
@@ -71,15 +71,16 @@ def harmonic(cfg, period, periods, ramp, moordyn_dt=None):
                             ramp=2 * period if ramp else 0.0)
     times = motion.times(periods * period, 0.005)
     if moordyn_dt:
-        from mooring_ros.io.moordyn_export import run_moordyn
+        sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "test"))
+        from moordyn_runner import run_moordyn   # the tests' MoorDyn reference runner
         ten, _, _ = run_moordyn(cfg, motion, times, dt=moordyn_dt, friction=0.5)
-        return analysis.HarmonicRun(times, A * np.sin(2 * np.pi * times / period), ten, ten,
-                                    np.zeros((len(times), 6)), period, A)
+        return tension_loops.HarmonicRun(times, A * np.sin(2 * np.pi * times / period), ten, ten,
+                                         np.zeros((len(times), 6)), period, A)
     sink = MemorySink()
     run(MooringSystem(cfg), motion, times, [sink])
     a = sink.array()
-    return analysis.HarmonicRun(a[:, 0], A * np.sin(2 * np.pi * a[:, 0] / period), a[:, 1:2],
-                                a[:, 2:3], a[:, 3:], period, A)
+    return tension_loops.HarmonicRun(a[:, 0], A * np.sin(2 * np.pi * a[:, 0] / period), a[:, 1:2],
+                                     a[:, 2:3], a[:, 3:], period, A)
 
 
 def moordyn_job(args):
@@ -165,7 +166,7 @@ def loops_section(md, runs, qs):
             r = runs[(f"ecn_conf{conf}", T, "base", True, NP)]
             m = r.settled(3)
             ax.plot(r.x[m], r.fairlead_tension[m, 0], color=colour, lw=0.4, alpha=0.5)
-            c, a, b = analysis.loop(r)
+            c, a, b = tension_loops.loop(r)
             ax.plot(c, a, "-", color=colour, lw=2, label=f"T = {T} s (bin mean)")
             ax.plot(c, b, "-", color=colour, lw=2)
         q = qs[(f"ecn_conf{conf}", PERIODS[0])]
@@ -188,12 +189,12 @@ def loops_section(md, runs, qs):
         for T in PERIODS:
             r = runs[(f"ecn_conf{conf}", T, "base", True, NP)]
             qp = float(np.max(qs[(f"ecn_conf{conf}", T)].fairlead_tension))
-            lp = analysis.loop_peak(r)
+            lp = tension_loops.loop_peak(r)
             slack = np.mean(r.fairlead_tension[r.settled(3), 0] < 0.25 * static)
             md.append(f"| Conf. {conf} | {T} | {lp:.2f} | {qp:.2f} | {lp / qp:.2f} | "
-                      f"{analysis.mean_tension(r):.2f} | {100 * slack:.0f} % |")
-    p1 = analysis.loop_peak(runs[("ecn_conf1", 1.58, "base", True, NP)])
-    p2 = analysis.loop_peak(runs[("ecn_conf2", 1.58, "base", True, NP)])
+                      f"{tension_loops.mean_tension(r):.2f} | {100 * slack:.0f} % |")
+    p1 = tension_loops.loop_peak(runs[("ecn_conf1", 1.58, "base", True, NP)])
+    p2 = tension_loops.loop_peak(runs[("ecn_conf2", 1.58, "base", True, NP)])
     md.append(f"\nThe thesis' findings, checked by test_ecn_dynamics: at 1.58 s Conf. 2 goes "
               f"slack for a large part of each period and snaps, its peak is "
               f"{p2 / p1:.1f} times Conf. 1's (thesis: about 3) and "
@@ -226,8 +227,8 @@ def default_section(md, runs, md_runs):
                 b = runs[(name, T, "fine", ramp, NP)]
                 m = md_runs[(name, T, ramp, min(MD_DT.get((name, T), (1e-4, 5e-5))))]
                 fp = [float(r.fairlead_tension[r.t < T, 0].max()) for r in (a, b)]
-                vals = [(analysis.loop_peak(r), analysis.loop_min(r), analysis.mean_tension(r))
-                        for r in (a, b, m)]
+                vals = [(tension_loops.loop_peak(r), tension_loops.loop_min(r),
+                         tension_loops.mean_tension(r)) for r in (a, b, m)]
                 dp = 100 * (vals[0][0] / vals[1][0] - 1)
                 dm = 100 * (vals[0][2] / vals[1][2] - 1)
                 md.append(f"| Conf. {c} | {T} | {'ramped' if ramp else 'abrupt'} | "
@@ -244,8 +245,8 @@ def default_section(md, runs, md_runs):
                 cells = []
                 for d in (1e-4, 5e-5, 2e-5):
                     r = md_runs.get((name, T, ramp, d))
-                    cells.append(f"{analysis.loop_peak(r):.2f} / {analysis.mean_tension(r):.2f}"
-                                 if r is not None else "")
+                    cells.append(f"{tension_loops.loop_peak(r):.2f} / "
+                                 f"{tension_loops.mean_tension(r):.2f}" if r is not None else "")
                 md.append(f"| Conf. {c}, {T} s | {'ramped' if ramp else 'abrupt'} | "
                           + " | ".join(cells) + " |")
     md.append("\nThe cause of the old default's error (issue 9): Morison drag was evaluated at the "
@@ -274,11 +275,12 @@ def convergence_section(md, runs):
                        ("nofric", "no seabed friction"),
                        ("opass", "compression stiffness (as OPASS)")):
         r = runs[("ecn_conf2", 1.58, key, False, LONG)]
-        lp, mt = analysis.loop_peak(r), analysis.mean_tension(r)
+        lp, mt = tension_loops.loop_peak(r), tension_loops.mean_tension(r)
         pk = np.array([r.fairlead_tension[(r.t >= k * 1.58) & (r.t < (k + 1) * 1.58), 0].max()
                        for k in range(3, LONG)])
-        md.append(f"| {label} | {lp:.2f} | {100 * (lp / analysis.loop_peak(base) - 1):+.2f} % | "
-                  f"{mt:.3f} | {100 * (mt / analysis.mean_tension(base) - 1):+.2f} % | "
+        lp0, mt0 = tension_loops.loop_peak(base), tension_loops.mean_tension(base)
+        md.append(f"| {label} | {lp:.2f} | {100 * (lp / lp0 - 1):+.2f} % | "
+                  f"{mt:.3f} | {100 * (mt / mt0 - 1):+.2f} % | "
                   f"{pk.mean():.1f} +- {pk.std():.1f} |")
     md.append("\nWith compression stiffness (OPASS, 3DFloat; thesis 5.4.2) the case is periodic "
               "and 30 -> 60 elements changes its loop peak by the thesis' 0.35 % "

@@ -1,7 +1,7 @@
 """Cached ECN harmonic runs shared by the dynamic validation tests (each is seconds long)."""
 from functools import lru_cache
 
-from mooring_ros import analysis
+from mooring_ros.loads import tension_loops
 from conftest import load
 
 AMPLITUDE = 0.125          # stroke 0.25 m peak to peak (cases.md, 'Motion amplitude')
@@ -21,10 +21,10 @@ def dynamic(conf: int, period: float, segments: int = 30, dt_factor: float = 1.0
     if dt_factor != 1.0:
         from mooring_ros.core.system import MooringSystem
         cfg = cfg.with_solver(dt=MooringSystem(cfg).dt * dt_factor, tolerance=0.0)
-    return analysis.harmonic_run(cfg, "surge", AMPLITUDE, period, periods)
+    return tension_loops.harmonic_run(cfg, "surge", AMPLITUDE, period, periods)
 
 
 @lru_cache(maxsize=None)
 def quasi_static(conf: int, period: float):
     cfg = load(f"ecn_conf{conf}").with_solver(mode="quasi-static")
-    return analysis.harmonic_run(cfg, "surge", AMPLITUDE, period, 1)
+    return tension_loops.harmonic_run(cfg, "surge", AMPLITUDE, period, 1)

@@ -8,7 +8,7 @@ import re
 import numpy as np
 
 from mooring_ros.core.kinematics import Pose, Twist, fairlead_kinematics
-from mooring_ros.io.moordyn_export import run_moordyn_file
+from moordyn_runner import run_moordyn_file
 
 IC_OPTIONS = ["300 TmaxIC", "1e-6 threshIC", "1 dtIC"]
 

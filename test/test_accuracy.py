@@ -6,7 +6,7 @@ import copy
 import numpy as np
 import pytest
 
-from mooring_ros import analysis
+from mooring_ros.loads import tension_loops
 from mooring_ros.core.config import ConfigError
 from mooring_ros.core.system import MooringSystem
 from mooring_ros.io.motion import Harmonic, HarmonicMotion
@@ -24,8 +24,8 @@ def harmonic(cfg, period, periods=8, ramp_periods=0.0, output_dt=0.005):
     sink = MemorySink()
     run(system, motion, times, [sink])
     a = sink.array()
-    res = analysis.HarmonicRun(a[:, 0], A * np.sin(2 * np.pi * a[:, 0] / period), a[:, 1:2],
-                               a[:, 2:3], a[:, 3:], period, A)
+    res = tension_loops.HarmonicRun(a[:, 0], A * np.sin(2 * np.pi * a[:, 0] / period), a[:, 1:2],
+                                    a[:, 2:3], a[:, 3:], period, A)
     return res, system
 
 
@@ -43,8 +43,8 @@ def check_case(conf, period, ramp, periods=8, peak_rel=0.01):
     assert not cfg.lines[0].type.compression          # real chain
     ours, system = harmonic(cfg, period, periods=periods, ramp_periods=ramp)
     ref, _ = harmonic(fine(cfg), period, periods=periods, ramp_periods=ramp)
-    assert analysis.loop_peak(ours) == pytest.approx(analysis.loop_peak(ref), rel=peak_rel)
-    assert analysis.mean_tension(ours) == pytest.approx(analysis.mean_tension(ref), rel=0.01)
+    assert tension_loops.loop_peak(ours) == pytest.approx(tension_loops.loop_peak(ref), rel=peak_rel)
+    assert tension_loops.mean_tension(ours) == pytest.approx(tension_loops.mean_tension(ref), rel=0.01)
     # the start transient too (the abrupt start snaps at 2-7 times the settled peak)
     assert first_period_peak(ours) == pytest.approx(first_period_peak(ref), rel=0.01)
     assert system.accuracy_exceeded == 0

@@ -283,14 +283,14 @@ def test_shipped_ecn_motion_bag_replays_like_simulate(tmp_path):
 
     (Not case 6: on real chain its snaps are chaotic, and the last-bit differences between the
     message path and the harmonic's own pose grow there from the first snap on.)"""
-    from mooring_ros import analysis
+    from mooring_ros.loads import tension_loops
     from mooring_ros.io.results import read_csv
     from conftest import load
     out = tmp_path / "case7.csv"
     assert cli.main(["replay", str(ROOT / "bags" / "ecn_conf2_T3.16_motion"), "--csv", str(out),
                      "--quiet"]) == 0
     _, data = read_csv(out)
-    ref = analysis.harmonic_run(load("ecn_conf2"), "surge", 0.125, 3.16, 8, output_dt=0.02)
+    ref = tension_loops.harmonic_run(load("ecn_conf2"), "surge", 0.125, 3.16, 8, output_dt=0.02)
     assert data[:, 0] == pytest.approx(ref.t, abs=1e-9)
     # after the abrupt start's slack jerk (the first period), where the chain's response to
     # last-bit input differences is not yet damped

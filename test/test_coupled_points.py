@@ -18,7 +18,7 @@ from mooring_ros import cli
 from mooring_ros.core import config
 from mooring_ros.core.kinematics import Pose, Twist
 from mooring_ros.core.system import MooringSystem
-from mooring_ros.io.moordyn_export import run_moordyn_file
+from moordyn_runner import run_moordyn_file
 from mooring_ros.io.results import read_csv
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -2,9 +2,9 @@
 import numpy as np
 import pytest
 
-from mooring_ros import analysis
+from mooring_ros.loads import tension_loops
 from mooring_ros.core.system import MooringSystem
-from mooring_ros.io.moordyn_export import run_moordyn
+from moordyn_runner import run_moordyn
 from mooring_ros.io.motion import Harmonic, HarmonicMotion, TimeSeriesMotion
 from conftest import load
 from ecn_runs import AMPLITUDE, N_PERIODS, dynamic
@@ -17,8 +17,8 @@ def moordyn_harmonic(conf, period, friction=0.5):
     motion = HarmonicMotion([Harmonic("surge", AMPLITUDE, period)])
     times = motion.times(N_PERIODS * period, 0.01)
     ten, _, _ = run_moordyn(cfg, motion, times, dt=1e-4, scheme="RK4", friction=friction)
-    return analysis.HarmonicRun(times, AMPLITUDE * np.sin(2 * np.pi * times / period), ten, ten,
-                                np.zeros((len(times), 6)), period, AMPLITUDE)
+    return tension_loops.HarmonicRun(times, AMPLITUDE * np.sin(2 * np.pi * times / period), ten, ten,
+                                     np.zeros((len(times), 6)), period, AMPLITUDE)
 
 
 # Conf. 1 at 1.58 s is left out: there MoorDyn (no compression stiffness) does not converge in
@@ -27,10 +27,10 @@ def moordyn_harmonic(conf, period, friction=0.5):
 @pytest.mark.parametrize("conf,period", [(2, 1.58), (2, 3.16), (1, 3.16), (1, 4.74)])
 def test_ecn_peak_and_mean_tension_agree_with_moordyn(conf, period):
     ours, md = dynamic(conf, period), moordyn_harmonic(conf, period)
-    assert analysis.loop_peak(ours) == pytest.approx(analysis.loop_peak(md), rel=0.05)
+    assert tension_loops.loop_peak(ours) == pytest.approx(tension_loops.loop_peak(md), rel=0.05)
     # MoorDyn's seabed has no self-weight preload: its resting chain sinks w / Ksc = 3 cm lower,
     # which raises its mean tension by 1-4 %
-    assert analysis.mean_tension(ours) == pytest.approx(analysis.mean_tension(md), rel=0.05)
+    assert tension_loops.mean_tension(ours) == pytest.approx(tension_loops.mean_tension(md), rel=0.05)
 
 
 @pytest.mark.parametrize("name", ["oc4_semisubmersible", "umaine_spar", "umaine_tlp"])

@@ -11,7 +11,7 @@ from mooring_ros import cli
 from mooring_ros.core import config, moordyn_file
 from mooring_ros.core.kinematics import Pose
 from mooring_ros.core.system import MooringSystem
-from mooring_ros.io.moordyn_export import run_moordyn_file
+from moordyn_runner import run_moordyn_file
 
 # Three OC4-like chain lines in 200 m of water (MoorDyn's v2 layout, comment characters !, #, %)
 OC4 = """--------------------- MoorDyn Input File ------------------------------------

@@ -8,7 +8,7 @@ import pytest
 
 from mooring_ros import cli
 from mooring_ros.core import config, moordyn_file
-from mooring_ros.io.moordyn_export import quiet_stdout
+from moordyn_runner import quiet_stdout
 
 DEPTH = 50.0
 

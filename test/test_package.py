@@ -40,7 +40,7 @@ def test_ros_wheels_are_not_install_requires():
 
 def test_core_imports_no_ros_rerun_or_matplotlib():
     code = ("import sys, mooring_ros.core.system, mooring_ros.core.catenary, mooring_ros.cli, "
-            "mooring_ros.analysis\n"
+            "mooring_ros.loads.tension_loops\n"
             "bad = [m for m in ('rclpy', 'rerun', 'matplotlib', 'moordyn', 'moorpy') "
             "if m in sys.modules]\n"
             "print(','.join(bad))")

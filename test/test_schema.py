@@ -195,3 +195,17 @@ def test_moordyn_reader_and_the_config_model_import_no_cycle():
     src = inspect.getsource(moordyn_file)
     names = {a.module for a in ast.walk(ast.parse(src)) if isinstance(a, ast.ImportFrom)}
     assert "config" not in names
+
+
+def test_integer_fields_of_the_sea_go_through_the_one_integer_rule():
+    minimal = {"name": "m", "environment": {"depth": 50.0, "waves": {
+                   "type": "jonswap", "hs": 2.0, "tp": 8.0, "seed": 3, "components": 10}},
+               "line_types": {"c": {"mass_per_length": 10.0, "EA": 1e8, "diameter": 0.1}},
+               "lines": [{"type": "c", "length": 80.0, "anchor": [-50, 0, -50],
+                          "fairlead": [0, 0, -5]}]}
+    w = config.from_dict(minimal).environment.waves
+    assert (w.seed, w.components) == (3, 10)
+    minimal["environment"]["waves"]["components"] = 2.5
+    with pytest.raises(ConfigError, match=r"environment\.waves\.components: expected an "
+                                          r"integer >= 1, got 2\.5"):
+        config.from_dict(minimal)

@@ -9,7 +9,7 @@ import pytest
 from mooring_ros.core import config
 from mooring_ros.core.kinematics import Pose
 from mooring_ros.core.system import MooringSystem
-from mooring_ros.io.moordyn_export import run_moordyn
+from moordyn_runner import run_moordyn
 from mooring_ros.io.motion import HarmonicMotion
 from conftest import load
 
@@ -242,7 +242,8 @@ def test_nodal_fluid_loads_equal_moordyns_at_its_own_state(tmp_path):
     the strain being 0.14 % at the fairlead."""
     import os
     import moordyn
-    from mooring_ros.io.moordyn_export import moordyn_input, quiet_stdout
+    from moordyn_runner import quiet_stdout
+    from mooring_ros.io.moordyn_export import moordyn_input
     cfg = wave_cfg(REGULAR, segments=20)
     system = MooringSystem(cfg)
     sea, L = system.sea, system.lines

@@ -131,7 +131,7 @@ def _waves(d: Any, depth: float, base_dir: Path | None) -> Waves:
                 raise ConfigError(f"{p}.gamma: must be >= 1, got {f['gamma']!r}")
         for key, lo in (("seed", 0), ("components", 1)):
             if f[key] is not None:
-                w[key] = integer(f[key], f"{p}.{key}", lo)
+                w[key] = integer(f[key], f"{p}.{key}", minimum=lo)
         if f["frequency_range"] is not None:
             lo_, hi_ = vector(f["frequency_range"], f"{p}.frequency_range", 2)
             if not 0.0 < lo_ < hi_:

@@ -13,30 +13,15 @@ mapping keeps the physics equal where the two models can be made equal:
 
 For ``mooring_ros convert CONFIG.yaml --output FILE.dat`` the points keep their kinds
 (:func:`moordyn_text`); for the cross-code tests the fairleads become coupled points that the
-caller drives in world coordinates (:func:`moordyn_input`, :func:`run_moordyn`).
+caller drives in world coordinates (:func:`moordyn_input`; the MoorDyn runner that drives
+them is the tests' and benchmarks' reference helper, test/moordyn_runner.py).
 """
 from __future__ import annotations
 
-import contextlib
 import math
-import os
 
 from ..core.config import MooringConfig
 from ..core.schema import MooringInputError
-
-
-@contextlib.contextmanager
-def quiet_stdout():
-    """Send the C library's console chatter (MoorDyn writes to fd 1) to /dev/null."""
-    devnull = os.open(os.devnull, os.O_WRONLY)
-    saved = os.dup(1)
-    try:
-        os.dup2(devnull, 1)
-        yield
-    finally:
-        os.dup2(saved, 1)
-        os.close(saved)
-        os.close(devnull)
 
 
 class ExportError(MooringInputError, ValueError):
@@ -193,112 +178,8 @@ def moordyn_input(cfg: MooringConfig, fairleads_world, dt: float, scheme: str = 
                   thresh_ic: float | None = None) -> str:
     """The cross-check form of :func:`moordyn_text`: body points as Coupled points placed at
     ``fairleads_world`` (one per body point, in the order of ``cfg.points``); ``wave_kin`` 1:
-    the wave kinematics are set from outside (run_moordyn); ``thresh_ic``: MoorDyn's threshIC,
-    the convergence threshold of its initial-condition solve."""
+    the wave kinematics are set from outside (test/moordyn_runner.py); ``thresh_ic``: MoorDyn's
+    threshIC, the convergence threshold of its initial-condition solve."""
     return moordyn_text(cfg, coupled_world=fairleads_world, dt=dt, scheme=scheme,
                         friction=friction, tmax_ic=tmax_ic, wave_kin=wave_kin,
                         thresh_ic=thresh_ic)
-
-
-def run_moordyn(cfg: MooringConfig, motion, times, dt: float, scheme: str = "RK4",
-                workdir=None, friction: float = 0.0, tmax_ic: float = 20.0, sea=None,
-                per_line: bool = False, thresh_ic: float | None = None):
-    """Drive MoorDyn (PyPI ``moordyn``, a test and benchmark dependency) through ``motion``.
-
-    With ``sea`` (a :class:`~mooring_ros.core.waves.Sea`, sea time zero at ``times[0]``) MoorDyn
-    runs with ``WaveKin 1``: before each coupling step the fluid velocity and acceleration of
-    the sea at the middle of the step are set at MoorDyn's own node positions
-    (``ExternalWaveKinSet``), which it holds over the step. With ``per_line`` the force array
-    is (n, lines, 3): the force of each line on its coupled fairlead point.
-
-    Returns ``(fairlead_tension (n, lines), force on the platform (n, 3), wall seconds of the
-    stepping alone)``. MoorDyn's console chatter is sent to /dev/null.
-    """
-    import os
-    import tempfile
-    import time
-
-    import moordyn
-    import numpy as np
-
-    from ..core.kinematics import fairlead_kinematics
-
-    body = np.array([ln.fairlead for ln in cfg.lines], dtype=float)
-    pose, twist = motion(float(times[0]))
-    fl, vel, _ = fairlead_kinematics(pose, twist, body)
-    folder = workdir or tempfile.mkdtemp(prefix="moordyn_")
-    path = os.path.join(folder, f"{cfg.name}.txt")
-    with open(path, "w") as f:
-        f.write(moordyn_input(cfg, fl, dt, scheme, friction=friction, tmax_ic=tmax_ic,
-                              wave_kin=1 if sea is not None else 0, thresh_ic=thresh_ic))
-    with quiet_stdout():
-        system = moordyn.Create(path)
-        moordyn.SetVerbosity(system, moordyn.LEVEL_NONE)
-        # zero velocity: MoorDyn moves coupled points with it while finding its initial state
-        moordyn.Init(system, fl.ravel().tolist(), [0.0] * fl.size)
-        if sea is not None:
-            moordyn.ExternalWaveKinInit(system)
-        lines = [moordyn.GetLine(system, j + 1) for j in range(len(cfg.lines))]
-        ten = [[moordyn.GetLineFairTen(ln) for ln in lines]]
-        force = [np.zeros((len(cfg.lines), 3)) if per_line else np.zeros(3)]
-        wall = 0.0
-        for t0, t1 in zip(times[:-1], times[1:]):
-            pose, twist = motion(float(t1))
-            fl, vel, _ = fairlead_kinematics(pose, twist, body)
-            start = time.perf_counter()
-            if sea is not None:
-                X = np.asarray(moordyn.ExternalWaveKinGetCoordinates(system), dtype=float)
-                kin = sea.kinematics(X, 0.5 * float(t0 + t1) - float(times[0]))
-                moordyn.ExternalWaveKinSet(system, kin.u.tolist(), kin.a.tolist(), float(t0))
-            F = moordyn.Step(system, fl.ravel().tolist(), vel.ravel().tolist(), float(t0),
-                             float(t1 - t0))
-            wall += time.perf_counter() - start
-            ten.append([moordyn.GetLineFairTen(ln) for ln in lines])
-            F = np.asarray(F).reshape(-1, 3)
-            force.append(F if per_line else F.sum(axis=0))
-        moordyn.Close(system)
-    force[0] = force[1] if len(force) > 1 else force[0]
-    return np.array(ten), np.array(force), wall
-
-
-def run_moordyn_file(path, coupled, times, n_lines: int, free_points: dict | None = None):
-    """Run MoorDyn (PyPI ``moordyn``) on the input file ``path`` as it is.
-
-    ``coupled(t)`` returns the world positions and velocities ((K, 3) each) of the file's
-    coupled degrees of freedom (its Coupled/Vessel points, in ID order). Returns the end-B
-    (FAIRTEN) and end-A (ANCHTEN) tension of every line, ``(n, n_lines)`` each, at ``times``
-    (the first row after MoorDyn's own initial-condition solve). ``free_points``, a dict, gets
-    MoorDyn's free point positions after that solve (``point<ID>``: xyz).
-    """
-    import moordyn
-    import numpy as np
-
-    with quiet_stdout():
-        system = moordyn.Create(str(path))
-        moordyn.SetVerbosity(system, moordyn.LEVEL_NONE)
-        x, _ = coupled(float(times[0]))
-        moordyn.Init(system, np.ravel(x).tolist(), [0.0] * np.size(x))
-        lines = [moordyn.GetLine(system, j + 1) for j in range(n_lines)]
-        if free_points is not None:
-            for i in range(moordyn.GetNumberPoints(system)):
-                pt = moordyn.GetPoint(system, i + 1)
-                if moordyn.GetPointType(pt) == moordyn.POINT_TYPE_FREE:
-                    free_points[f"point{i + 1}"] = np.array(moordyn.GetPointPos(pt))
-
-        def tensions():
-            return ([moordyn.GetLineFairTen(ln) for ln in lines],
-                    [float(np.linalg.norm(moordyn.GetLineNodeTen(ln, 0))) for ln in lines])
-
-        fair, anch = [], []
-        f, a = tensions()
-        fair.append(f)
-        anch.append(a)
-        for t0, t1 in zip(times[:-1], times[1:]):
-            x, v = coupled(float(t1))
-            moordyn.Step(system, np.ravel(x).tolist(), np.ravel(v).tolist(), float(t0),
-                         float(t1 - t0))
-            f, a = tensions()
-            fair.append(f)
-            anch.append(a)
-        moordyn.Close(system)
-    return np.array(fair), np.array(anch)

@@ -12,10 +12,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .core.config import MooringConfig
-from .core.system import MooringSystem
-from .io.motion import Harmonic, HarmonicMotion
-from .io.results import MemorySink, run
+from ..core.config import MooringConfig
+from ..core.system import MooringSystem
+from ..io.motion import Harmonic, HarmonicMotion
+from ..io.results import MemorySink, run
 
 
 @dataclass
