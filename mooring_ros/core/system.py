@@ -211,6 +211,30 @@ class MooringSystem:
     def dt(self, value: float) -> None:
         self._h_max, self.level = float(value), 0
 
+    # SHIM: the solver API (API.md) over today's internals; dropped at merge
+    def reset(self) -> None:
+        self.t, self.steps = None, 0
+
+    @property
+    def started(self) -> bool:
+        return self.t is not None
+
+    @property
+    def time(self):
+        return self.t
+
+    @property
+    def topology(self):
+        from types import SimpleNamespace
+        L = self.lines
+        return SimpleNamespace(line_names=tuple(self.names), first=L.first, last=L.last,
+                               node_line=L.node_line, coupled_points=tuple(L.coupled_points),
+                               free_points=tuple(L.free_points),
+                               body_names=tuple(self.body_names))
+
+    def body_state(self, name: str):
+        return self._poses[name]
+
     # ------------------------------------------------------------------ set-up
     def _limits(self, integrator: str) -> np.ndarray:
         scheme = integrators.create(integrator)
