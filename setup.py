@@ -9,6 +9,8 @@ setup(
     name=package_name,
     version="0.1.0",
     packages=find_packages(exclude=["test", "test.*"]),
+    # the message definitions the rclpy-free bag layer writes (mooring_ros/bag/codec.py)
+    package_data={"mooring_ros.bag": ["schemas.json"]},
     data_files=[
         ("share/ament_index/resource_index/packages", [f"resource/{package_name}"]),
         (f"share/{package_name}", ["package.xml"]),
@@ -25,7 +27,9 @@ setup(
                       # load studies (mooring_ros loads / batch): rainflow counting, Dask,
                       # Parquet summaries, progress bars
                       "rainflow>=3.2.0", "dask>=2026.11.0", "distributed>=2026.11.0",
-                      "pyarrow>=26.0.1", "tqdm>=4.70.1"],
+                      "pyarrow>=26.0.1", "tqdm>=4.70.1",
+                      # bags (MCAP) without rclpy: the container and the CDR codec
+                      "mcap>=1.6.0", "mcap-ros2-support>=0.6.0"],
     extras_require={
         "plot": ["matplotlib>=3.11.2"],
         "slurm": ["dask-jobqueue>=0.9.0"],

@@ -60,7 +60,7 @@ def make_bag(folder: Path, seconds: float) -> Path:
     """OC4 platform motion (surge 5 m at 100 s, heave 3 m at 17.5 s) as Odometry at 100 Hz."""
     from mooring_ros.core.config import config_path
     from mooring_ros.io.motion import Harmonic, HarmonicMotion
-    from mooring_ros.ros.bag import BagWriter
+    from mooring_ros.bag import BagWriter
     from mooring_ros.ros.conversions import sec_to_stamp
     from mooring_ros.ros.platform_motion import odometry
     motion = HarmonicMotion([Harmonic("surge", 5.0, 100.0), Harmonic("heave", 3.0, 17.5)])

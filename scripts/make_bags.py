@@ -15,7 +15,7 @@ import numpy as np
 
 from mooring_ros.core.config import config_path
 from mooring_ros.io.motion import Harmonic, HarmonicMotion, TimeSeriesMotion
-from mooring_ros.ros.bag import BagWriter
+from mooring_ros.bag import BagWriter
 from mooring_ros.ros.conversions import sec_to_stamp
 from mooring_ros.ros.platform_motion import odometry
 

@@ -14,7 +14,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from mooring_ros.ros.bag import read_messages  # noqa: E402
+from mooring_ros.bag import read_messages  # noqa: E402
 from mooring_ros.ros.conversions import cloud_to_array, stamp_to_sec  # noqa: E402
 from mooring_ros.viz.rerun_view import colours  # noqa: E402
 

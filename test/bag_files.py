@@ -1,12 +1,39 @@
-"""Bags that tests build: platform motion on /platform/odom with exact integer stamps."""
+"""Bags that tests build: platform motion on /platform/odom with exact integer stamps.
+
+Built without rclpy (the bag layer's codec), so that the bag tests run where ROS is not
+installed; the messages are those of ``platform_motion`` (test_bag_layer checks it)."""
 from pathlib import Path
 
-from builtin_interfaces.msg import Time
-
+from mooring_ros.bag import BagWriter, codec
 from mooring_ros.core.config import config_path
 from mooring_ros.io.motion import Harmonic, HarmonicMotion
-from mooring_ros.ros.bag import BagWriter
-from mooring_ros.ros.platform_motion import odometry
+
+ODOMETRY = "nav_msgs/msg/Odometry"
+
+
+def odometry(motion, t: float, stamp, world: str, child: str):
+    """The nav_msgs/Odometry of ``motion`` at ``t`` as platform_motion publishes it (twist in
+    the child frame), as a codec message."""
+    pose, twist = motion(t)
+    R = pose.rotation()
+    lin, ang = R.T @ twist.linear, R.T @ twist.angular
+    m = codec.message(ODOMETRY)
+    m.header.stamp.sec, m.header.stamp.nanosec = int(stamp.sec), int(stamp.nanosec)
+    m.header.frame_id, m.child_frame_id = world, child
+    p, q, v = m.pose.pose.position, m.pose.pose.orientation, m.twist.twist
+    p.x, p.y, p.z = map(float, pose.position)
+    q.x, q.y, q.z, q.w = map(float, pose.orientation)
+    v.linear.x, v.linear.y, v.linear.z = map(float, lin)
+    v.angular.x, v.angular.y, v.angular.z = map(float, ang)
+    return m
+
+
+class Time:
+    """builtin_interfaces/Time's two fields."""
+
+    def __init__(self, sec: int, nanosec: int):
+        self.sec, self.nanosec = sec, nanosec
+
 
 EPOCH_NS = 1_797_191_732_940_000_123      # a live graph's stamp (2026), odd nanoseconds
 

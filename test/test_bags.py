@@ -169,7 +169,7 @@ def _feed(node, pub, motion, t0, n, dt, wait=None):
 def test_kill_minus_9_keeps_everything_up_to_the_last_chunk(rclpy_node, ros_env, tmp_path):
     from diagnostic_msgs.msg import DiagnosticArray
     from geometry_msgs.msg import WrenchStamped
-    from mooring_ros.ros.bag import read_messages
+    from mooring_ros.bag import read_messages
     from nav_msgs.msg import Odometry
     from ros_graph import wait_report
     bag = tmp_path / "killed"
@@ -304,7 +304,7 @@ def test_shipped_bags_are_small_and_readable():
     for bag in sorted(p for p in (ROOT / "bags").iterdir() if p.is_dir()):
         r = rosbags_read(bag)
         assert "/platform/odom" in r and len(r["/platform/odom"]) > 100
-        from mooring_ros.ros.bag import read_attachment
+        from mooring_ros.bag import read_attachment
         assert b"line_types" in read_attachment(bag, "mooring_config.yaml")
 
 
@@ -348,7 +348,7 @@ def test_live_replay_drives_mooring_node_on_bag_time(rclpy_node, ros_env, tmp_pa
     from diagnostic_msgs.msg import DiagnosticArray
     from geometry_msgs.msg import WrenchStamped
     from rosgraph_msgs.msg import Clock
-    from mooring_ros.ros.bag import read_messages
+    from mooring_ros.bag import read_messages
     from ros_graph import report
     bag = ROOT / "bags" / "ecn_conf2_T3.16_motion"
     inputs = [cv.stamp_to_sec(m.header.stamp) for _, _, _, m in
@@ -404,3 +404,27 @@ def test_live_replay_drives_mooring_node_on_bag_time(rclpy_node, ros_env, tmp_pa
     settled = [m for m, t in zip(got, stamps) if t >= 3 * 3.16]    # after the start transient
     peak = max(-m.wrench.force.x for m in settled)    # the line pulls towards the anchor (-x)
     assert 20.0 < peak < 30.0            # case 7's loop (thesis Fig. 5.6; 24.6 N offline)
+
+
+def test_the_rclpy_free_codec_agrees_with_rclpy():
+    """The bag layer's shipped schemas are rclpy's introspection (what RosBagWriter writes),
+    and its encoding and decoding give rclpy's values; the tests' rclpy-free odometry is
+    platform_motion's."""
+    from rclpy.serialization import deserialize_message, serialize_message
+
+    import bag_files
+    from mooring_ros.bag import codec
+    from mooring_ros.ros import bag as rosbag
+    for typ, text in codec.schemas().items():
+        assert rosbag.schema_of(typ) == text, typ
+    from mooring_ros.io.motion import Harmonic
+    motion = HarmonicMotion([Harmonic("surge", 2.0, 10.0), Harmonic("pitch", 0.05, 7.0)],
+                            (0.0,) * 6)
+    stamp = cv.sec_to_stamp(3.25)
+    ref = odometry(motion, 1.3, stamp, "world", "platform")
+    mine = bag_files.odometry(motion, 1.3, stamp, "world", "platform")
+    typ = "nav_msgs/msg/Odometry"
+    assert deserialize_message(codec.encode(typ, mine), type(ref)) == ref
+    decoded = codec.decode(typ, codec.schema(typ), serialize_message(ref))
+    assert decoded == mine
+    assert codec.decode(typ, codec.schema(typ), codec.encode(typ, ref)) == mine

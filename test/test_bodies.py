@@ -256,7 +256,7 @@ def test_shared_line_two_bodies_moving_differently_match_moordyn_and_the_node(tm
 def _two_body_bag(bag, n=11):
     """/platform/odom and /body2/odom of the shared line at the same stamps, 50 Hz from 0."""
     from builtin_interfaces.msg import Time
-    from mooring_ros.ros.bag import BagWriter
+    from mooring_ros.bag import BagWriter
     from mooring_ros.ros.platform_motion import odometry
     cfg = config.load(SHARED)
     m1 = HarmonicMotion([Harmonic("surge", 0.4, 5.0)], cfg.bodies[0].initial_pose)

@@ -288,7 +288,7 @@ def _point_bag(bag, dat, n=11):
     """/platform/odom (at rest) and /point4/odom (the point swaying 0.4 m, 3 s period) at the
     same stamps, 50 Hz from 0, as mooring_node records them; the config attached."""
     from builtin_interfaces.msg import Time
-    from mooring_ros.ros.bag import BagWriter
+    from mooring_ros.bag import BagWriter
     w = BagWriter(bag)
     w.add_config(Path(dat).read_bytes())
     for k in range(n):
@@ -331,7 +331,7 @@ def test_node_records_and_live_replay_publishes_the_coupled_point(rclpy_node, ro
     the point's input: replayed offline it gives the rows of ``simulate`` again."""
     from ros_graph import live_replay
     from mooring_ros.ros import conversions as cv
-    from mooring_ros.ros.bag import read_messages, topics_of
+    from mooring_ros.bag import read_messages, topics_of
     from mooring_ros.ros.replay import replay_offline
     dat = _coupled_clump(tmp_path)
     bag = _point_bag(tmp_path / "bag", dat)

@@ -59,7 +59,7 @@ def test_bad_nanosec_is_rejected_not_read_as_seconds():
 
 def test_replay_writes_the_input_stamps_into_the_output_bag(tmp_path):
     from mooring_ros import cli
-    from mooring_ros.ros.bag import BagWriter, read_messages
+    from mooring_ros.bag import BagWriter, read_messages
     bag = tmp_path / "epoch"
     w = BagWriter(bag)
     motion = HarmonicMotion([Harmonic("surge", 0.125, 1.58)])

@@ -21,7 +21,7 @@ from bag_files import EPOCH_NS, motion_bag  # noqa: E402
 from mooring_ros import cli  # noqa: E402
 from mooring_ros.core.config import config_path, load_config  # noqa: E402
 from mooring_ros.io.results import read_csv  # noqa: E402
-from mooring_ros.ros.bag import read_attachment, read_messages  # noqa: E402
+from mooring_ros.bag import read_attachment, read_messages  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 OC4_MOTION = (("surge", 2.0, 10.0), ("pitch", 0.05, 5.0))
@@ -293,7 +293,7 @@ def test_empty_magic_only_and_random_files_are_clear_errors(tmp_path, capsys, co
 
 
 def test_wrong_payload_bad_attached_config_and_empty_bag(tmp_path, capsys):
-    from mooring_ros.ros.bag import BagWriter
+    from mooring_ros.bag import BagWriter
     bag = tmp_path / "payload"
     w = BagWriter(bag)
     w.add_config(config_path("ecn_conf1").read_bytes())

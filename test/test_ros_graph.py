@@ -202,7 +202,7 @@ def test_an_output_subscribed_mid_run_gets_every_tick_from_then_on(graph):
 
 def test_outputs_carry_the_input_stamp_exactly_live_and_recorded(graph, tmp_path):
     from builtin_interfaces.msg import Time as TimeMsg
-    from mooring_ros.ros.bag import read_messages
+    from mooring_ros.bag import read_messages
     bag = tmp_path / "rec"
     g = graph({"config": "ecn_conf1", "record_path": str(bag)})
     motion = HarmonicMotion([Harmonic("surge", 0.05, 2.0)])

@@ -28,13 +28,13 @@ class BagMotion:
     """The poses and twists of a bag's nav_msgs/Odometry messages, at their stamps.
 
     The twist of Odometry is in the child (platform) frame, converted as ``mooring_node`` does
-    (:mod:`mooring_ros.ros.conversions`); the run loop is asked only for the recorded stamps.
+    (:mod:`mooring_ros.io.message_fields`); the run loop is asked only for the recorded stamps.
     """
 
     def __init__(self, path: str | Path, topic: str | None = None):
-        from ..ros import conversions as cv
-        from ..ros.bag import read_messages
-        from ..ros.replay import pick_topics
+        from ..bag import read_messages
+        from ..bag.topics import pick_topics
+        from ..io import message_fields as cv
         motion_topic, typ, _ = pick_topics(path, topic)
         if not typ.endswith("Odometry"):
             raise MotionError(f"bag: {motion_topic} in {str(path)!r} is {typ}; a load case "

@@ -94,7 +94,7 @@ def read_csv(path: str | Path) -> Record:
 def read_bag(path: str | Path, topic: str = TENSIONS_TOPIC) -> Record:
     """Tensions from a bag's ``mooring/tensions`` (std_msgs/Float64MultiArray, layout
     ``line:<names>`` x ``end:fairlead,anchor``) at their log times."""
-    from ..ros.bag import read_attachment, read_messages, topics_of
+    from ..bag import read_attachment, read_messages, topics_of
     topics = topics_of(path)
     if topic not in topics:
         raise RecordError(f"RESULTS: bag {str(path)!r} has no {topic} topic (topics: "

@@ -29,7 +29,8 @@ from visualization_msgs.msg import MarkerArray
 from ..core import config as cfgmod
 from ..core.catenary import CatenaryError
 from ..core.system import StabilityError
-from .bag import BagError, BagWriter, type_name
+from ..bag import BagError
+from .bag import RosBagWriter, type_name
 from . import conversions as cv
 from .conversions import status
 from .params import declare, help_text
@@ -72,7 +73,7 @@ class MooringNode(Node):
         self.create_timer(1.0, self._publish_diagnostics)
         if p["record_path"]:
             try:
-                self.recorder = BagWriter(p["record_path"])
+                self.recorder = RosBagWriter(p["record_path"])
             except BagError as exc:
                 self._recording_failed(f"{exc}; not recording, the simulation goes on")
         if self.recorder is not None:

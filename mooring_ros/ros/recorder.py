@@ -14,7 +14,8 @@ import rclpy  # noqa: F401
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rclpy.node import Node
 
-from .bag import BagError, BagWriter, msg_class
+from ..bag import BagError
+from .bag import RosBagWriter, msg_class
 from .conversions import status
 from .params import ParameterError, declare, help_text
 from .runner import run_node
@@ -37,7 +38,7 @@ class Recorder(Node):
         if not path:
             raise BagError("parameter path: required (the bag directory)")
         self.wanted = [t if t.startswith("/") else "/" + t for t in p["topics"] if t]
-        self.writer = BagWriter(path)
+        self.writer = RosBagWriter(path)
         cfg = p["config"]
         if cfg:
             from ..core.config import config_path, load_config

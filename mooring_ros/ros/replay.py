@@ -17,39 +17,12 @@ from pathlib import Path
 from ..core import config as cfgmod
 from ..core.config import config_path
 from ..io.results import CsvSink, Progress, wrench_in_axes
-from .bag import (RECORD_ATTACHMENT, BagError, BagWriter, ReadReport, read_attachment,
-                  read_messages, topics_of)
-from .conversions import stamp_to_sec
+from ..bag import (RECORD_ATTACHMENT, BagError, ReadReport, read_attachment, read_messages,
+                   topics_of)
+from ..bag.topics import MOTION_TYPES, pick_topics  # noqa: F401  (replay's own names)
+from ..io.message_fields import stamp_to_sec
+from . import bag as rosbag
 from .pipeline import PARAMS, Pipeline
-
-MOTION_TYPES = ("nav_msgs/msg/Odometry", "geometry_msgs/msg/PoseStamped")
-
-
-def pick_topics(bag, topic: str | None, exclude=()) -> tuple[str, str, str | None]:
-    """(motion topic, its type, twist topic or None); ``exclude``: topics not to pick by
-    default (the inputs of the bodies after the first)."""
-    topics = {t: ty for t, ty in topics_of(bag).items() if topic or t not in exclude}
-    if topic:
-        if topic not in topics:
-            raise BagError(f"--topic: {topic!r} is not in the bag (topics: "
-                           f"{', '.join(sorted(topics))})")
-        typ = topics[topic]
-        if typ not in MOTION_TYPES:
-            raise BagError(f"--topic: {topic!r} is {typ}, not Odometry or PoseStamped")
-    else:
-        cands = [(t, ty) for t, ty in sorted(topics.items()) if ty in MOTION_TYPES]
-        if not cands:
-            raise BagError(f"bag: no Odometry or PoseStamped topic in {str(bag)!r}")
-        # the node's own first-body input (/platform/...) first, then by type
-        cands.sort(key=lambda c: (MOTION_TYPES.index(c[1]), not c[0].startswith("/platform/")))
-        topic, typ = cands[0]
-    twist = None
-    if typ == "geometry_msgs/msg/PoseStamped":
-        base = topic.rsplit("/", 1)[0]
-        for t, ty in topics.items():
-            if ty == "geometry_msgs/msg/TwistStamped" and t.rsplit("/", 1)[0] == base:
-                twist = t
-    return topic, typ, twist
 
 
 def replay_offline(bag, config: str | None, topic: str | None, output: str | None,
@@ -120,11 +93,12 @@ def _replay(bag, spec: str, topic: str | None, output: str | None, csv: str | No
     report = ReadReport()
     msgs = list(read_messages(bag, [motion_topic] + ([twist_topic] if twist_topic else [])
                               + list(body_handlers),
-                              skip_bad_chunks=skip_bad_chunks, report=report))
+                              skip_bad_chunks=skip_bad_chunks, report=report,
+                              decode=rosbag.decode))
     motion = [m for tp, _, _, m in msgs if tp == motion_topic]
     if not motion:
         raise BagError(f"bag: no messages on {motion_topic}")
-    writer = BagWriter(output, label="--output") if output else None
+    writer = rosbag.RosBagWriter(output, label="--output") if output else None
     if writer is not None:
         writer.add_config(Path(spec).read_bytes())
         writer.add_sea(pipe.system.sea, pipe.cfg)
@@ -210,7 +184,7 @@ def replay_live(bag, topic: str | None, rate: float) -> int:
         start_wall, start_bag = None, None
         executor.add_node(node)
         spun = time.monotonic()
-        for tp, _, t_ns, msg in read_messages(bag, list(pubs)):
+        for tp, _, t_ns, msg in read_messages(bag, list(pubs), decode=rosbag.decode):
             t = t_ns * 1e-9
             if start_wall is None:
                 start_wall, start_bag = time.monotonic(), t

@@ -34,19 +34,17 @@ import numpy as np
 import yaml
 
 from ..core.kinematics import DOFS, rotation_matrix
-from ..ros.bag import BagError, ReadReport, read_attachment, read_messages
-from ..ros.conversions import cloud_to_array, tension_rgb
+from ..bag import SEA_ATTACHMENT, BagError, ReadReport, read_attachment, read_messages
+from ..bag.topics import MOTION_TYPES
+from ..io.message_fields import cloud_to_array, tension_rgb
 
 FORCE_ARROW = 0.15     # arrow length of the largest first fairlead force, fraction of the scene
 
 
 def colours(x: np.ndarray) -> np.ndarray:
-    """RGBA uint8 of the markers' tension colour scale (conversions.tension_rgb)."""
+    """RGBA uint8 of the markers' tension colour scale (message_fields.tension_rgb)."""
     rgb = np.rint(255 * tension_rgb(x))
     return np.c_[rgb, np.full(len(rgb), 255)].astype(np.uint8)
-
-
-MOTION_TYPES = ("nav_msgs/msg/Odometry", "geometry_msgs/msg/PoseStamped")
 
 
 class RerunLogger:
@@ -196,7 +194,6 @@ def recorded_sea(bag):
     import json
 
     from ..core.waves import sea_from_description
-    from ..ros.bag import SEA_ATTACHMENT
     data = read_attachment(bag, SEA_ATTACHMENT)
     return sea_from_description(json.loads(data)) if data else None
 
