@@ -142,7 +142,7 @@ def test_node_takes_a_pose_per_body_and_waits_for_each():
     assert pipe.counters.counts["wrong_frame"] == 1 and answers == []
     pipe.on_odom(_odom(m2, 0.3, "body2"), body="body2")       # answers 0.1 and 0.2
     assert [round(o.t, 9) for o in answers] == [0.1, 0.2]
-    p2 = pipe.system._poses["body2"][0].position               # body 2 at 0.2, interpolated
+    p2 = pipe.system.body_state("body2")[0].position               # body 2 at 0.2, interpolated
     y0, y1 = m2(0.0)[0].position[1], m2(0.3)[0].position[1]    # between its inputs 0 and 0.3
     assert p2[1] == pytest.approx(y0 + (y1 - y0) * 2.0 / 3.0, rel=1e-12)
     assert p2[1] != pytest.approx(m2(0.2)[0].position[1], rel=1e-6)   # not its true pose
@@ -152,7 +152,7 @@ def test_node_takes_a_pose_per_body_and_waits_for_each():
     pipe.on_odom(_odom(m1, 0.35, "platform"))
     pipe.on_odom(_odom(m2, 0.35, "body2"), body="body2")
     assert round(answers[-1].t, 9) == 0.35
-    np.testing.assert_allclose(pipe.system._poses["body2"][0].position, m2(0.35)[0].position,
+    np.testing.assert_allclose(pipe.system.body_state("body2")[0].position, m2(0.35)[0].position,
                                rtol=1e-12)
 
 
@@ -184,7 +184,7 @@ def test_timer_tick_uses_each_bodys_latest_input():
     pipe.on_odom(_odom(m2, 0.0, "body2"), body="body2")
     pipe.on_timer(cv.sec_to_stamp(0.1))
     assert len(answers) == 1
-    np.testing.assert_allclose(pipe.system._poses["body2"][0].position, pose2[:3])
+    np.testing.assert_allclose(pipe.system.body_state("body2")[0].position, pose2[:3])
 
 
 def _shared_dat_with_all_channels(path):
@@ -335,7 +335,7 @@ def test_node_process_takes_each_body_on_its_own_topic(rclpy_node, ros_env, tmp_
                 (_odom(m1, t, "platform").header.stamp.sec,
                  _odom(m1, t, "platform").header.stamp.nanosec)
             assert w.header.frame_id == "body2"
-            R = pipe.system._poses["body2"][0].rotation()
+            R = pipe.system.body_state("body2")[0].rotation()
             f = R.T @ answers[-1].body_force[1]
             assert [w.wrench.force.x, w.wrench.force.y, w.wrench.force.z] == pytest.approx(
                 f, rel=1e-9, abs=1e-9 * np.linalg.norm(f))

@@ -320,7 +320,7 @@ def test_network_node_outputs():
     assert {"mooring/wrench/body1", "mooring/wrench/body2", "mooring/wrench"} <= topics
     w2 = [m for t, m in emitted if t == "mooring/wrench/body2"][-1]
     out = pipe.last_out
-    R = pipe.system._poses["body2"][0].rotation()
+    R = pipe.system.body_state("body2")[0].rotation()
     f2 = R.T @ out.body_force[1]
     assert w2.header.frame_id == "body2"
     assert (w2.wrench.force.x, w2.wrench.force.z) == pytest.approx((f2[0], f2[2]), rel=1e-9)

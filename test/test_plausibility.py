@@ -5,7 +5,8 @@ import pytest
 
 from mooring_ros.core import plausibility
 from conftest import load
-from mooring_ros.ros.pipeline import PARAMS, Pipeline
+from mooring_ros.core.kinematics import Pose
+from mooring_ros.session import Session, defaults
 
 LIMITS = dict(breaking_strain=0.05, max_height=30.0, max_speed=20.0, max_acc=200.0)
 
@@ -59,10 +60,9 @@ def test_classic_ok_decides_as_the_python_checks(config):
 
 
 def test_outputs_ok_refuses_what_the_node_refuses():
-    pipe = Pipeline({**{k: v for k, (v, _) in PARAMS.items()}, "config": "oc4_semisubmersible"},
-                    lambda *a: None, lambda *a: None)
-    out = pipe.system.step(0.0, pipe.system._pose)
-    assert pipe._absurd(out) == ""
+    pipe = Session(defaults(config="oc4_semisubmersible"), lambda *a: None)
+    out = pipe.system.step(0.0, Pose.from_euler(*pipe.cfg.initial_pose))
+    assert pipe.absurd(out) == ""
     for field, value in (("nodes", np.nan), ("segment_tension", np.inf),
                          ("fairlead_tension", 1.01 * pipe.max_tension[1]),
                          ("anchor_tension", 1.01 * pipe.max_tension[2]), ("moment", np.nan)):
@@ -70,6 +70,6 @@ def test_outputs_ok_refuses_what_the_node_refuses():
         bad.flat[1] = value
         saved = getattr(out, field)
         setattr(out, field, bad)
-        reason = pipe._absurd(out)
+        reason = pipe.absurd(out)
         assert reason.startswith("non-finite " + field) or "beyond EA x breaking_strain" in reason
         setattr(out, field, saved)

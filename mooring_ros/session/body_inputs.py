@@ -8,7 +8,7 @@ is its input stamped t (the same stamp: exact lockstep, as ``mooring_ros simulat
 bodies), else interpolated between its inputs just before and after t
 (:func:`~mooring_ros.core.kinematics.interpolate`). Nothing is extrapolated or assumed: before a
 body's first input, or across a gap in its inputs longer than ``max_stamp_gap``, there is no
-state at t (:meth:`BodyInputs.at` says why), and the pipeline reports it.
+state at t (:meth:`BodyInputs.at` says why), and the session reports it.
 """
 from __future__ import annotations
 

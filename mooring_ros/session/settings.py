@@ -1,0 +1,72 @@
+"""The settings of a session: the node's parameters (``mooring_node``), which ``replay`` fills
+with its own values; and the kinds of rejected input counted on /diagnostics.
+
+``PARAMS`` is ``{name: (default, description)}``; the ROS layer declares, coerces and checks
+them (``mooring_ros.ros.pipeline.check_parameters``); a :class:`~.session.Session` takes the
+checked values.
+"""
+from __future__ import annotations
+
+REJECT_KINDS = ("non_finite", "bad_quaternion", "bad_stamp", "wrong_frame", "stamp_backwards",
+                "stamp_gap", "missing_twist", "tearing_pose", "below_seabed", "above_water",
+                "implausible_speed", "implausible_acceleration", "solver_diverged",
+                "missing_body_input")
+
+
+PARAMS = {
+    # name: (default, description)
+    "config": ("", "mooring YAML path, or the name of a shipped config (required)"),
+    "input": ("odometry", "odometry (nav_msgs/Odometry on platform/odom) or pose_twist "
+                          "(PoseStamped on platform/pose + TwistStamped on platform/twist)"),
+    "world_frame": ("world", "frame id of the world (REP-103, z up, still water level at 0)"),
+    "platform_frame": ("platform", "frame id of the platform body"),
+    "tick": ("input", "input: advance exactly to each input stamp and answer it; "
+                      "timer: advance at `rate` Hz on the node clock from the latest input"),
+    "rate": (20.0, "timer tick rate, Hz"),
+    "mode": ("", "dynamic or quasi-static ('' = the config's solver.mode)"),
+    "integrator": ("", "central_difference, rkn, abm or rk4 ('' = the config's)"),
+    "dt": (0.0, "internal solver step, s (0 = the config's, or 0.8 of the stable limit)"),
+    "substeps": (0, "at least this many integrator steps per tick (0 = as many as dt needs)"),
+    "publish_every": (1, "publish outputs every N-th tick"),
+    "markers_every": (5, "publish mooring/markers every N-th published tick (building them "
+                         "costs more than the solver step; RViz needs no 100 Hz)"),
+    "qos_depth": (100, "history depth of every publisher and subscription"),
+    "qos_reliability": ("reliable", "reliable or best_effort"),
+    "wrench_axes": ("platform", "platform: wrench in platform axes (frame platform_frame); "
+                                "world: world-aligned axes (frame world_frame); the moment is "
+                                "about the platform origin in both"),
+    "input_timeout": (2.0, "/diagnostics says STALE after this long without any input (s, wall "
+                           "clock; 0 = never)"),
+    "max_stamp_gap": (1.0, "an input stamp further than this after the last (s) restarts from "
+                           "static equilibrium"),
+    "quaternion_tolerance": (0.01, "largest accepted | |q| - 1 | of an input orientation"),
+    "twist_timeout": (0.1, "pose_twist: a twist older than this (s) than its pose is missing"),
+    "breaking_strain": (0.05, "reject poses that would stretch a line taut beyond this strain; "
+                              "a tension beyond EA times it is a solver divergence"),
+    "max_fairlead_speed": (20.0, "reject an input whose implied fairlead speed (m/s) is beyond "
+                                 "this: its twist, or the mean speed from the previous input"),
+    "max_fairlead_acceleration": (200.0, "reject an input whose implied fairlead acceleration "
+                                         "(m/s^2) along the solver's path from the previous "
+                                         "input is beyond this"),
+    "max_fairlead_height": (30.0, "reject an input that puts a fairlead higher than this above "
+                                  "the still water level, m (below the seabed is always "
+                                  "rejected)"),
+    "tension_color_max": (0.0, "tension at the red end of the marker colours, N (0 = twice the "
+                               "largest static fairlead tension)"),
+    "gc": ("default", "Python's garbage collector: default (Python's own, which may pause "
+                      "any tick) or between_ticks (after start-up the heap is frozen and "
+                      "automatic collection off; the young objects are collected after each "
+                      "tick's outputs, the rest with each /diagnostics report)"),
+    "cpu_affinity": (None, "pin the node's process to these CPUs: a CPU number (1), a list "
+                           "([0, 1]) or a string ('0,1'); unset = any"),
+    "record_path": ("", "record the run to this rosbag2 (MCAP) directory ('' = off)"),
+    "rerun": ("", "log live to Rerun: '' = off, 'spawn' (a local viewer), 'connect' (a viewer "
+                  "already running on this machine) or a .rrd file path"),
+}
+
+
+def defaults(**changes) -> dict:
+    """Every setting at its default, then ``changes``."""
+    out = {k: v for k, (v, _) in PARAMS.items()}
+    out.update(changes)
+    return out
