@@ -45,7 +45,7 @@ setup(
         "console_scripts": [
             "mooring_ros = mooring_ros.cli:main",
             "mooring_node = mooring_ros.ros.node:main",
-            "platform_motion = mooring_ros.ros.platform_motion:main",
+            "platform_motion = mooring_ros.ros.motion_publisher:main",
             "mooring_demo = mooring_ros.ros.demo:main",
             "mooring_recorder = mooring_ros.ros.recorder:main",
             "floating_platform = mooring_ros.ros.floating_platform:main",

@@ -26,7 +26,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from mooring_ros.batch import runner  # noqa: E402
+from mooring_ros.batch import dask_study  # noqa: E402
 from mooring_ros.batch.cases import load_study  # noqa: E402
 
 
@@ -47,10 +47,10 @@ def measure(n: int, duration: float, workers: int, tmp: Path) -> dict:
     (d / "cases.yaml").write_text(study_text(n, duration))
     study = load_study(d / "cases.yaml")
     t0 = time.perf_counter()
-    client, cluster = runner.make_client(workers, None, memory_limit="2GiB")
+    client, cluster = dask_study.make_client(workers, None, memory_limit="2GiB")
     t1 = time.perf_counter()
     try:
-        statuses = runner.run_study(study, d / "out", client, progress=False)
+        statuses = dask_study.run_study(study, d / "out", client, progress=False)
     finally:
         t2 = time.perf_counter()
         client.close()

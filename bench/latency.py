@@ -48,7 +48,7 @@ from geometry_msgs.msg import WrenchStamped
 from nav_msgs.msg import Odometry
 from mooring_ros.io.motion import Harmonic, HarmonicMotion
 from mooring_ros.ros.conversions import sec_to_stamp
-from mooring_ros.ros.platform_motion import odometry
+from mooring_ros.ros.motion_publisher import odometry
 import os
 if {probe_cpu!r} is not None: os.sched_setaffinity(0, {{{probe_cpu!r}}})
 rclpy.init(); n = rclpy.create_node('bench_probe')

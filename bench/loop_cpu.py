@@ -62,7 +62,7 @@ def make_bag(folder: Path, seconds: float) -> Path:
     from mooring_ros.io.motion import Harmonic, HarmonicMotion
     from mooring_ros.bag import BagWriter
     from mooring_ros.ros.conversions import sec_to_stamp
-    from mooring_ros.ros.platform_motion import odometry
+    from mooring_ros.ros.motion_publisher import odometry
     motion = HarmonicMotion([Harmonic("surge", 5.0, 100.0), Harmonic("heave", 3.0, 17.5)])
     bag = folder / "oc4_100hz"
     w = BagWriter(bag)

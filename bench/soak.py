@@ -64,7 +64,7 @@ def main(argv=None) -> int:
 
     from mooring_ros.io.motion import Harmonic, HarmonicMotion
     from mooring_ros.ros.conversions import sec_to_stamp
-    from mooring_ros.ros.platform_motion import odometry
+    from mooring_ros.ros.motion_publisher import odometry
 
     log = Path(tempfile.gettempdir()) / f"mooring_soak_node_{os.getpid()}.log"
     Path(args.out).mkdir(parents=True, exist_ok=True)

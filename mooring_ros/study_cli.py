@@ -288,7 +288,8 @@ def compare_coupled(args, cfg) -> int:
     from .coupled_cli import coupled_inputs, run_to_csv
     from .core.coupling import CoupledRun, prepare
     from .io.results import read_csv
-    from .loads import analysis, compare, platform_motion, record
+    from .loads import analysis, compare, record
+    from .loads import motion_stats as platform_motion
     model, external, offset = coupled_inputs(args)
     out = Path(args.output)
     out.mkdir(parents=True, exist_ok=True)
@@ -335,7 +336,7 @@ def print_motion(cmp: dict, stream=sys.stdout) -> None:
 
 # ---------------------------------------------------------------------- batch
 def batch_cmd(args) -> int:
-    from .batch import runner
+    from .batch import dask_study as runner
     return runner.main(args)
 
 

@@ -17,7 +17,7 @@ from mooring_ros.core.config import config_path
 from mooring_ros.io.motion import Harmonic, HarmonicMotion, TimeSeriesMotion
 from mooring_ros.bag import BagWriter
 from mooring_ros.ros.conversions import sec_to_stamp
-from mooring_ros.ros.platform_motion import odometry
+from mooring_ros.ros.motion_publisher import odometry
 
 ROOT = Path(__file__).resolve().parent.parent
 BAGS = ROOT / "bags"

@@ -20,7 +20,7 @@ from mooring_ros import cli  # noqa: E402
 from mooring_ros.core.config import config_path  # noqa: E402
 from mooring_ros.io.motion import HarmonicMotion  # noqa: E402
 from mooring_ros.ros import conversions as cv  # noqa: E402
-from mooring_ros.ros.platform_motion import odometry  # noqa: E402
+from mooring_ros.ros.motion_publisher import odometry  # noqa: E402
 from ros_graph import HUNG, ROOT, spin_until, start, stop  # noqa: E402
 
 SOLVER = "mooring_ros: solver"          # mooring_node's status on /diagnostics

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from mooring_ros.batch import runner
+from mooring_ros.batch import dask_study
 from mooring_ros.batch.cases import StudyError, load_study
 
 CLI = [sys.executable, "-m", "mooring_ros.cli"]
@@ -25,7 +25,7 @@ def write(path: Path, text: str) -> Path:
 @pytest.fixture(scope="module")
 def client():
     """Two single-threaded worker processes, 1 GiB each, loopback; closed after the module."""
-    c, cluster = runner.make_client(2, None, memory_limit="1GiB")
+    c, cluster = dask_study.make_client(2, None, memory_limit="1GiB")
     yield c
     c.close()
     cluster.close()
@@ -133,7 +133,7 @@ cases:
   - {{name: bag, config: ecn_conf1, duration: 2, bag: {bag}}}
 """))
     out = tmp_path / "study"
-    statuses = runner.run_study(study, out, client, progress=False)
+    statuses = dask_study.run_study(study, out, client, progress=False)
     by = {s["name"]: s for s in statuses}
     assert by["broken"]["status"] == "failed" and "StabilityError" in by["broken"]["error"]
     assert all(by[n]["status"] == "ok" for n in by if n != "broken")
@@ -171,8 +171,8 @@ cases:
             assert mine[end][k] == pytest.approx(v[k], rel=1e-8), (end, k)
         assert mine[end]["del"] == pytest.approx(v["del"], rel=1e-8)
 
-    rows, cols = runner.summary_rows(study, out)
-    runner.write_summary(rows, cols, out)
+    rows, cols = dask_study.summary_rows(study, out)
+    dask_study.write_summary(rows, cols, out)
     import pyarrow.parquet as pq
     table = pq.read_table(out / "summary.parquet").to_pylist()
     assert [r["name"] for r in table] == [c.name for c in study.cases]
@@ -187,7 +187,7 @@ cases:
     assert csv_rows[0].startswith("name,status,error,config,mode,seed,weight,duration")
     assert len(csv_rows) == 1 + len(study.cases)
 
-    groups = {(g["config"], g["mode"]): g for g in runner.lifetime(rows, cols, ["3", "4"])}
+    groups = {(g["config"], g["mode"]): g for g in dask_study.lifetime(rows, cols, ["3", "4"])}
     g = groups[("ecn_conf2", "dynamic")]
     assert g["cases"] == 3
     # eq. 6.1 over the lifetime: weights 1, 1, 3 on the per-case 1 Hz DELs
@@ -259,11 +259,11 @@ def test_killed_batch_resumes_without_redoing_finished_cases(tmp_path):
 @pytest.mark.slow
 def test_two_hundred_short_cases(tmp_path, client):
     study = load_study(write(tmp_path / "c.yaml", _study_text(200, duration=1)))
-    statuses = runner.run_study(study, tmp_path / "study", client, progress=False)
+    statuses = dask_study.run_study(study, tmp_path / "study", client, progress=False)
     assert len(statuses) == 200 and all(s["status"] == "ok" for s in statuses)
     pids = {s["worker_pid"] for s in statuses}
     assert len(pids) == 2
-    rows, cols = runner.summary_rows(study, tmp_path / "study")
+    rows, cols = dask_study.summary_rows(study, tmp_path / "study")
     assert all(r["chain.fairlead.max"] > 0 for r in rows)
 
 

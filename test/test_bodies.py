@@ -108,7 +108,7 @@ def _pipe(**params):
 
 def _odom(motion, t, child):
     from mooring_ros.ros import conversions as cv
-    from mooring_ros.ros.platform_motion import odometry
+    from mooring_ros.ros.motion_publisher import odometry
     return odometry(motion, t, cv.sec_to_stamp(t), "world", child)
 
 
@@ -257,7 +257,7 @@ def _two_body_bag(bag, n=11):
     """/platform/odom and /body2/odom of the shared line at the same stamps, 50 Hz from 0."""
     from builtin_interfaces.msg import Time
     from mooring_ros.bag import BagWriter
-    from mooring_ros.ros.platform_motion import odometry
+    from mooring_ros.ros.motion_publisher import odometry
     cfg = config.load(SHARED)
     m1 = HarmonicMotion([Harmonic("surge", 0.4, 5.0)], cfg.bodies[0].initial_pose)
     m2 = HarmonicMotion([Harmonic("sway", 0.6, 4.0)], cfg.bodies[1].initial_pose)

@@ -170,7 +170,7 @@ def _point_odom(position, velocity, t, child="point4"):
     """nav_msgs/Odometry of a point: pose at ``position``, identity orientation, the twist's
     linear part ``velocity`` (child axes = world axes)."""
     from mooring_ros.ros import conversions as cv
-    from mooring_ros.ros.platform_motion import odometry
+    from mooring_ros.ros.motion_publisher import odometry
     motion = (lambda _t: (Pose(np.asarray(position, dtype=float)),
                           Twist(np.asarray(velocity, dtype=float))))
     return odometry(motion, t, cv.sec_to_stamp(t), "world", child)
@@ -178,7 +178,7 @@ def _point_odom(position, velocity, t, child="point4"):
 
 def _still_odom(t):
     from mooring_ros.ros import conversions as cv
-    from mooring_ros.ros.platform_motion import odometry
+    from mooring_ros.ros.motion_publisher import odometry
     return odometry(lambda _t: (Pose(), Twist()), t, cv.sec_to_stamp(t), "world", "platform")
 
 

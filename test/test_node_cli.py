@@ -8,7 +8,7 @@ pytest.importorskip("rclpy", reason="ROS 2 wheels: requirements/ros.txt")
 from ros_graph import HUNG  # noqa: E402
 from mooring_ros.ros import params  # noqa: E402
 from mooring_ros.ros.node import PARAMS as NODE  # noqa: E402
-from mooring_ros.ros.platform_motion import PARAMS as MOTION  # noqa: E402
+from mooring_ros.ros.motion_publisher import PARAMS as MOTION  # noqa: E402
 from mooring_ros.ros.recorder import PARAMS as RECORDER  # noqa: E402
 
 

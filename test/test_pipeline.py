@@ -11,7 +11,7 @@ from conftest import CONFIG_DIR  # noqa: E402
 from mooring_ros.io.motion import Harmonic, HarmonicMotion  # noqa: E402
 from mooring_ros.ros import conversions as cv  # noqa: E402
 from mooring_ros.ros.pipeline import PARAMS, Pipeline  # noqa: E402
-from mooring_ros.ros.platform_motion import odometry  # noqa: E402
+from mooring_ros.ros.motion_publisher import odometry  # noqa: E402
 
 
 def make_pipe(config="ecn_conf2", **changes):

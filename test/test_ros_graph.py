@@ -28,7 +28,7 @@ from mooring_ros.core.kinematics import Pose, Twist  # noqa: E402
 from mooring_ros.core.system import MooringSystem  # noqa: E402
 from mooring_ros.io.motion import Harmonic, HarmonicMotion  # noqa: E402
 from mooring_ros.ros import conversions as cv  # noqa: E402
-from mooring_ros.ros.platform_motion import odometry  # noqa: E402
+from mooring_ros.ros.motion_publisher import odometry  # noqa: E402
 
 
 SOLVER = "mooring_ros: solver"          # mooring_node's status on /diagnostics

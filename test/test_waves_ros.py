@@ -14,7 +14,7 @@ from mooring_ros.core import config, waves as wv  # noqa: E402
 from mooring_ros.io.motion import Harmonic, HarmonicMotion  # noqa: E402
 from mooring_ros.ros import conversions as cv  # noqa: E402
 from mooring_ros.bag import BagWriter, read_attachment  # noqa: E402
-from mooring_ros.ros.platform_motion import odometry  # noqa: E402
+from mooring_ros.ros.motion_publisher import odometry  # noqa: E402
 from conftest import CONFIG_DIR  # noqa: E402
 
 T0 = 1000.0          # the first input stamp: the sea's time zero

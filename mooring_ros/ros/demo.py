@@ -75,7 +75,7 @@ NODE_START_TIMEOUT = 300.0
 #: the executables of the graph (console scripts, setup.py) and the modules they run
 MODULES = {"mooring_node": "mooring_ros.ros.node",
            "floating_platform": "mooring_ros.ros.floating_platform",
-           "platform_motion": "mooring_ros.ros.platform_motion"}
+           "platform_motion": "mooring_ros.ros.motion_publisher"}
 
 
 def parser() -> argparse.ArgumentParser:
@@ -207,7 +207,7 @@ def main(argv: list[str] | None = None) -> int:
     from std_msgs.msg import Float64MultiArray
 
     from . import conversions as cv
-    from .runner import teardown
+    from .process import teardown
 
     py = sys.executable
     procs = [subprocess.Popen([py, "-m", MODULES[nodes[0][0]]] + _ros_args(node_params),

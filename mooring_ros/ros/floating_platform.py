@@ -44,7 +44,7 @@ from ..io.coupled import PLATFORM_COLUMNS, ExternalForce, ExternalForceError
 from ..io.results import WRENCH_COLUMNS
 from . import conversions as cv
 from .params import ParameterError, declare, help_text
-from .runner import InputExecutor, run_node
+from .process import InputExecutor, run_node
 
 try:   # not in the ROS PyPI wheels; present on a full ROS install
     from tf2_msgs.msg import TFMessage

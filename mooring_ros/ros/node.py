@@ -35,7 +35,7 @@ from . import conversions as cv
 from .conversions import status
 from .params import declare, help_text
 from .pipeline import PARAMS, ParameterError, Pipeline
-from .runner import InputExecutor, run_node
+from .process import InputExecutor, run_node
 
 __all__ = ["MooringNode", "PARAMS", "main"]
 

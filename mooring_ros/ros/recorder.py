@@ -18,7 +18,7 @@ from ..bag import BagError
 from .bag import RosBagWriter, msg_class
 from .conversions import status
 from .params import ParameterError, declare, help_text
-from .runner import run_node
+from .process import run_node
 
 SKIP = ("/rosout", "/parameter_events")
 

@@ -153,7 +153,7 @@ def replay_live(bag, topic: str | None, rate: float) -> int:
 
     from .bag import msg_class
     from .conversions import sec_to_stamp
-    from .runner import teardown
+    from .process import teardown
 
     if not rate > 0:
         raise BagError(f"--rate: must be > 0, got {rate!r}")

@@ -19,7 +19,7 @@ from rosgraph_msgs.msg import Clock
 from ..io.motion import Harmonic, HarmonicMotion, MotionError, RaoMotion, TimeSeriesMotion
 from . import conversions as cv
 from .params import ParameterError, declare, help_text
-from .runner import run_node
+from .process import run_node
 
 PARAMS = {
     "harmonics": (["surge 5 100", "surge 0.5 8", "heave 3 17.5"],
