@@ -14,6 +14,7 @@ import importlib
 from rclpy.serialization import deserialize_message, serialize_message
 
 from ..bag import BagError, BagWriter
+from ..bag import read_messages as _read
 
 _PRIMITIVES = {"boolean": "bool", "octet": "byte", "double": "float64", "float": "float32",
                "char": "uint8", "wchar": "uint16"}
@@ -106,3 +107,8 @@ def decode(typ: str, text: str, data: bytes):
     if cls is None:
         cls = _classes[typ] = msg_class(typ)
     return deserialize_message(data, cls)
+
+
+def read_messages(bag, topics=None, **kwargs):
+    """:func:`mooring_ros.bag.read_messages` into rclpy messages (to publish or re-serialise)."""
+    return _read(bag, topics, decode=decode, **kwargs)

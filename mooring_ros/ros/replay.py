@@ -17,8 +17,7 @@ from pathlib import Path
 from ..core import config as cfgmod
 from ..core.config import config_path
 from ..io.results import CsvSink, Progress, wrench_in_axes
-from ..bag import (RECORD_ATTACHMENT, BagError, ReadReport, read_attachment, read_messages,
-                   topics_of)
+from ..bag import RECORD_ATTACHMENT, BagError, ReadReport, read_attachment, topics_of
 from ..bag.topics import MOTION_TYPES, pick_topics  # noqa: F401  (replay's own names)
 from ..io.message_fields import stamp_to_sec
 from . import bag as rosbag
@@ -91,10 +90,9 @@ def _replay(bag, spec: str, topic: str | None, output: str | None, csv: str | No
     body_handlers = {"/" + t: h for t, _, h in pipe.inputs()
                      if h.keywords.get("body") is not None and "/" + t in bag_topics}
     report = ReadReport()
-    msgs = list(read_messages(bag, [motion_topic] + ([twist_topic] if twist_topic else [])
-                              + list(body_handlers),
-                              skip_bad_chunks=skip_bad_chunks, report=report,
-                              decode=rosbag.decode))
+    msgs = list(rosbag.read_messages(bag, [motion_topic] + ([twist_topic] if twist_topic else [])
+                                     + list(body_handlers),
+                                     skip_bad_chunks=skip_bad_chunks, report=report))
     motion = [m for tp, _, _, m in msgs if tp == motion_topic]
     if not motion:
         raise BagError(f"bag: no messages on {motion_topic}")
@@ -184,7 +182,7 @@ def replay_live(bag, topic: str | None, rate: float) -> int:
         start_wall, start_bag = None, None
         executor.add_node(node)
         spun = time.monotonic()
-        for tp, _, t_ns, msg in read_messages(bag, list(pubs), decode=rosbag.decode):
+        for tp, _, t_ns, msg in rosbag.read_messages(bag, list(pubs)):
             t = t_ns * 1e-9
             if start_wall is None:
                 start_wall, start_bag = time.monotonic(), t
