@@ -170,7 +170,7 @@ def _point_odom(position, velocity, t, child="point4"):
     """nav_msgs/Odometry of a point: pose at ``position``, identity orientation, the twist's
     linear part ``velocity`` (child axes = world axes)."""
     from mooring_ros.ros import conversions as cv
-    from mooring_ros.ros.platform_motion import odometry
+    from mooring_ros.ros.motion_publisher import odometry
     motion = (lambda _t: (Pose(np.asarray(position, dtype=float)),
                           Twist(np.asarray(velocity, dtype=float))))
     return odometry(motion, t, cv.sec_to_stamp(t), "world", child)
@@ -178,7 +178,7 @@ def _point_odom(position, velocity, t, child="point4"):
 
 def _still_odom(t):
     from mooring_ros.ros import conversions as cv
-    from mooring_ros.ros.platform_motion import odometry
+    from mooring_ros.ros.motion_publisher import odometry
     return odometry(lambda _t: (Pose(), Twist()), t, cv.sec_to_stamp(t), "world", "platform")
 
 
@@ -290,7 +290,7 @@ def _point_bag(bag, dat, n=11):
     """/platform/odom (at rest) and /point4/odom (the point swaying 0.4 m, 3 s period) at the
     same stamps, 50 Hz from 0, as mooring_node records them; the config attached."""
     from builtin_interfaces.msg import Time
-    from mooring_ros.ros.bag import BagWriter
+    from mooring_ros.bag import BagWriter
     w = BagWriter(bag)
     w.add_config(Path(dat).read_bytes())
     for k in range(n):
@@ -333,7 +333,7 @@ def test_node_records_and_live_replay_publishes_the_coupled_point(rclpy_node, ro
     the point's input: replayed offline it gives the rows of ``simulate`` again."""
     from ros_graph import live_replay
     from mooring_ros.ros import conversions as cv
-    from mooring_ros.ros.bag import read_messages, topics_of
+    from mooring_ros.bag import read_messages, topics_of
     from mooring_ros.ros.replay import replay_offline
     dat = _coupled_clump(tmp_path)
     bag = _point_bag(tmp_path / "bag", dat)

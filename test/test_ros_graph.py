@@ -28,7 +28,7 @@ from mooring_ros.core.kinematics import Pose, Twist  # noqa: E402
 from mooring_ros.core.system import MooringSystem  # noqa: E402
 from mooring_ros.io.motion import Harmonic, HarmonicMotion  # noqa: E402
 from mooring_ros.ros import conversions as cv  # noqa: E402
-from mooring_ros.ros.platform_motion import odometry  # noqa: E402
+from mooring_ros.ros.motion_publisher import odometry  # noqa: E402
 
 
 SOLVER = "mooring_ros: solver"          # mooring_node's status on /diagnostics
@@ -202,7 +202,7 @@ def test_an_output_subscribed_mid_run_gets_every_tick_from_then_on(graph):
 
 def test_outputs_carry_the_input_stamp_exactly_live_and_recorded(graph, tmp_path):
     from builtin_interfaces.msg import Time as TimeMsg
-    from mooring_ros.ros.bag import read_messages
+    from mooring_ros.bag import read_messages
     bag = tmp_path / "rec"
     g = graph({"config": "ecn_conf1", "record_path": str(bag)})
     motion = HarmonicMotion([Harmonic("surge", 0.05, 2.0)])

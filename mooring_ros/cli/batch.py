@@ -17,5 +17,5 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    from ..batch import runner
+    from ..batch import dask_study as runner
     return runner.main(args)
