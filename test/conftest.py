@@ -14,6 +14,14 @@ def load(name: str) -> config.MooringConfig:
     return config.load(CONFIG_DIR / f"{name}.yaml")
 
 
+def cli_main(*args) -> int:
+    """``mooring_ros ARGS`` run in this process: the command line's entry point without a new
+    interpreter's start-up and imports (about 0.8 CPU s a call), for tests that use a command
+    only to make their reference; its exit code."""
+    from mooring_ros import cli
+    return cli.main([str(a) for a in args])
+
+
 @pytest.fixture(scope="session")
 def root() -> Path:
     return ROOT

@@ -13,6 +13,7 @@ import pytest
 
 from mooring_ros.batch import runner
 from mooring_ros.batch.cases import StudyError, load_study
+from conftest import cli_main
 
 CLI = [sys.executable, "-m", "mooring_ros.cli"]
 
@@ -103,9 +104,7 @@ def test_batch_cli_errors_exit_2(tmp_path):
 # ---------------------------------------------------------------------- running
 def simulate_csv(tmp_path, name, *args):
     out = tmp_path / f"ref_{name}.csv"
-    p = subprocess.run(CLI + ["simulate", *args, "--output", str(out), "--quiet"],
-                       capture_output=True, text=True, timeout=300)
-    assert p.returncode == 0, p.stderr
+    assert cli_main("simulate", *args, "--output", out, "--quiet") == 0
     return out
 
 
@@ -153,17 +152,13 @@ cases:
     assert (out / "cases" / "h3.csv").read_bytes() == refs["h1"].read_bytes()
     # the bag case against replay of the same bag (the node's data path), first 2 s
     rep = tmp_path / "replay.csv"
-    p = subprocess.run(CLI + ["replay", str(bag), "--csv", str(rep), "--quiet"],
-                       capture_output=True, text=True, timeout=300)
-    assert p.returncode == 0, p.stderr
+    assert cli_main("replay", bag, "--csv", rep, "--quiet") == 0
     a = np.loadtxt(out / "cases" / "bag.csv", delimiter=",", skiprows=1)
     b = np.loadtxt(rep, delimiter=",", skiprows=1)[:len(a)]
     assert np.allclose(a, b, rtol=1e-9, atol=1e-9)
     # the loads JSON is the one of `mooring_ros loads` on that CSV
-    p = subprocess.run(CLI + ["loads", str(out / "cases" / "h1.csv"), "--skip", "0.5", "--json",
-                              str(tmp_path / "h1.json"), "--config", "ecn_conf2"],
-                       capture_output=True, text=True)
-    assert p.returncode == 0, p.stderr
+    assert cli_main("loads", out / "cases" / "h1.csv", "--skip", "0.5", "--json",
+                    tmp_path / "h1.json", "--config", "ecn_conf2") == 0
     mine = json.loads((out / "cases" / "h1.loads.json").read_text())
     theirs = json.loads((tmp_path / "h1.json").read_text())
     for end, v in theirs.items():     # the CLI reads the CSV (10 digits): equal to 1e-8

@@ -9,15 +9,13 @@ import numpy as np
 import pytest
 import yaml
 
-from conftest import CONFIG_DIR
+from conftest import CONFIG_DIR, cli_main
 
 
 def compare(name, out):
-    p = subprocess.run([sys.executable, "-m", "mooring_ros.cli", "compare", name, "--harmonic",
-                        "surge", "0.125", "1.58", "--duration", str(8 * 1.58), "--skip",
-                        str(3 * 1.58), "--output-dt", "0.002", "--output", str(out), "--quiet"],
-                       capture_output=True, text=True, timeout=300)
-    assert p.returncode == 0, p.stderr
+    assert cli_main("compare", name, "--harmonic", "surge", "0.125", "1.58", "--duration",
+                    8 * 1.58, "--skip", 3 * 1.58, "--output-dt", "0.002", "--output", out,
+                    "--quiet") == 0
     return json.loads((out / "compare.json").read_text())
 
 
@@ -39,11 +37,9 @@ def test_ecn_dynamic_against_quasi_static(tmp_path):
     assert f2["max"]["diff_pct"] == pytest.approx(100 * (d - q) / q)
     assert (tmp_path / "c2" / "compare.png").stat().st_size > 1000
     # loads A --against B gives the same comparison from the two CSVs
-    p = subprocess.run([sys.executable, "-m", "mooring_ros.cli", "loads",
-                        str(tmp_path / "c2" / "dynamic.csv"), "--against",
-                        str(tmp_path / "c2" / "quasi_static.csv"), "--skip", str(3 * 1.58),
-                        "--json", str(tmp_path / "a.json")], capture_output=True, text=True)
-    assert p.returncode == 0, p.stderr
+    assert cli_main("loads", tmp_path / "c2" / "dynamic.csv", "--against",
+                    tmp_path / "c2" / "quasi_static.csv", "--skip", 3 * 1.58,
+                    "--json", tmp_path / "a.json") == 0
     a = json.loads((tmp_path / "a.json").read_text())["comparison"]["chain.fairlead"]
     assert a["del_4"]["diff_pct"] == pytest.approx(f2["del_4"]["diff_pct"], rel=1e-6)
 
