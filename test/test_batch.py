@@ -253,7 +253,10 @@ def test_killed_batch_resumes_without_redoing_finished_cases(tmp_path):
 
 @pytest.mark.slow
 def test_two_hundred_short_cases(tmp_path, client):
-    study = load_study(write(tmp_path / "c.yaml", _study_text(200, duration=1)))
+    # 0.2 s a case (was 1 s): what is checked is the study's bookkeeping over 200 cases on two
+    # workers, and a positive fairlead peak, which the static first row already has; a case
+    # costs 0.33 CPU s then (1.1 s at 1 s, most of the test's 260 s on a loaded machine)
+    study = load_study(write(tmp_path / "c.yaml", _study_text(200, duration=0.2)))
     statuses = runner.run_study(study, tmp_path / "study", client, progress=False)
     assert len(statuses) == 200 and all(s["status"] == "ok" for s in statuses)
     pids = {s["worker_pid"] for s in statuses}
