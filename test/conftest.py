@@ -1,4 +1,5 @@
 """Shared fixtures: repository paths and shipped configs."""
+import os
 from pathlib import Path
 
 import pytest
@@ -8,6 +9,17 @@ from mooring_ros.core import config
 ROOT = Path(__file__).resolve().parent.parent
 CONFIG_DIR = ROOT / "config"
 SHIPPED = ("ecn_conf1", "ecn_conf2", "oc4_semisubmersible", "umaine_spar", "umaine_tlp")
+
+
+def pytest_configure():
+    """Under pytest-xdist (``-n N``) each worker gets its own ROS domain, the session's
+    (scripts/ros_env.sh) plus the worker's index, so that the ROS graph tests of two workers
+    never see each other's topics; set before any test starts a process or rclpy, so every
+    ROS process of the worker inherits it."""
+    worker = os.environ.get("PYTEST_XDIST_WORKER", "")         # gw0, gw1, ...
+    if worker.startswith("gw") and "ROS_DOMAIN_ID" in os.environ:
+        base = int(os.environ["ROS_DOMAIN_ID"])
+        os.environ["ROS_DOMAIN_ID"] = str((base - 1 + int(worker[2:])) % 100 + 1)
 
 
 def load(name: str) -> config.MooringConfig:
@@ -30,7 +42,6 @@ def root() -> Path:
 @pytest.fixture(scope="session")
 def ros_env():
     """Loopback-only ROS settings with a fresh domain id, applied to this process too."""
-    import os
     from ros_graph import loopback_env
     env = loopback_env()
     for k in ("ROS_AUTOMATIC_DISCOVERY_RANGE", "RMW_IMPLEMENTATION", "ROS_DOMAIN_ID",
