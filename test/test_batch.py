@@ -13,6 +13,7 @@ import pytest
 
 from mooring_ros.batch import dask_study
 from mooring_ros.batch.cases import StudyError, load_study
+from conftest import cli_main
 
 CLI = [sys.executable, "-m", "mooring_ros.cli"]
 
@@ -103,9 +104,7 @@ def test_batch_cli_errors_exit_2(tmp_path):
 # ---------------------------------------------------------------------- running
 def simulate_csv(tmp_path, name, *args):
     out = tmp_path / f"ref_{name}.csv"
-    p = subprocess.run(CLI + ["simulate", *args, "--output", str(out), "--quiet"],
-                       capture_output=True, text=True, timeout=300)
-    assert p.returncode == 0, p.stderr
+    assert cli_main("simulate", *args, "--output", out, "--quiet") == 0
     return out
 
 
@@ -153,17 +152,13 @@ cases:
     assert (out / "cases" / "h3.csv").read_bytes() == refs["h1"].read_bytes()
     # the bag case against replay of the same bag (the node's data path), first 2 s
     rep = tmp_path / "replay.csv"
-    p = subprocess.run(CLI + ["replay", str(bag), "--csv", str(rep), "--quiet"],
-                       capture_output=True, text=True, timeout=300)
-    assert p.returncode == 0, p.stderr
+    assert cli_main("replay", bag, "--csv", rep, "--quiet") == 0
     a = np.loadtxt(out / "cases" / "bag.csv", delimiter=",", skiprows=1)
     b = np.loadtxt(rep, delimiter=",", skiprows=1)[:len(a)]
     assert np.allclose(a, b, rtol=1e-9, atol=1e-9)
     # the loads JSON is the one of `mooring_ros loads` on that CSV
-    p = subprocess.run(CLI + ["loads", str(out / "cases" / "h1.csv"), "--skip", "0.5", "--json",
-                              str(tmp_path / "h1.json"), "--config", "ecn_conf2"],
-                       capture_output=True, text=True)
-    assert p.returncode == 0, p.stderr
+    assert cli_main("loads", out / "cases" / "h1.csv", "--skip", "0.5", "--json",
+                    tmp_path / "h1.json", "--config", "ecn_conf2") == 0
     mine = json.loads((out / "cases" / "h1.loads.json").read_text())
     theirs = json.loads((tmp_path / "h1.json").read_text())
     for end, v in theirs.items():     # the CLI reads the CSV (10 digits): equal to 1e-8
@@ -258,7 +253,10 @@ def test_killed_batch_resumes_without_redoing_finished_cases(tmp_path):
 
 @pytest.mark.slow
 def test_two_hundred_short_cases(tmp_path, client):
-    study = load_study(write(tmp_path / "c.yaml", _study_text(200, duration=1)))
+    # 0.2 s a case (was 1 s): what is checked is the study's bookkeeping over 200 cases on two
+    # workers, and a positive fairlead peak, which the static first row already has; a case
+    # costs 0.33 CPU s then (1.1 s at 1 s, most of the test's 260 s on a loaded machine)
+    study = load_study(write(tmp_path / "c.yaml", _study_text(200, duration=0.2)))
     statuses = dask_study.run_study(study, tmp_path / "study", client, progress=False)
     assert len(statuses) == 200 and all(s["status"] == "ok" for s in statuses)
     pids = {s["worker_pid"] for s in statuses}
