@@ -108,12 +108,12 @@ def test_error_estimate_is_the_error_of_the_tick(name, period, amplitude, at):
     exact = copy.deepcopy(system)
     exact._set_dt(system.dt / 64)       # (white-box: the step, its control and window forced)
     system.fixed_dt = True
-    system.tolerance, system._check_now = 1e-12, True         # check this tick, keep its step
-    system.WINDOW = 10 ** 6                                    # ... as one window
+    system.tolerance, system.stepper.check_now = 1e-12, True  # check this tick, keep its step
+    system.stepper.WINDOW = 10 ** 6                            # ... as one window
     t1 = at + 0.01
     out, ref = system.step(t1, *motion(t1)), exact.step(t1, *motion(t1))
     actual = np.max(np.abs(out.fairlead_tension - ref.fairlead_tension)
-                    / np.maximum(ref.fairlead_tension, system._t_scale))
+                    / np.maximum(ref.fairlead_tension, system.stepper.t_scale))
     assert system.error_estimate == pytest.approx(actual, rel=0.3)
 
 

@@ -1,0 +1,102 @@
+"""The general path's substeps: an integrator's steps over an interval along the moving nodes'
+path, in pieces that end at the kinematics windows' edges (:class:`~.waves.NodeKinematics`),
+the substep loops compiled (kernel.advance_*) or, as a reference, the Python schemes."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from . import integrators, kernel
+from .kinematics import Hermite
+
+_NO_KIN = np.zeros((4, 0, 7))                  # the compiled step's window without kinematics
+#: schemes whose substep loop runs in the compiled kernel (central difference has its own branch)
+_COMPILED = {integrators.RK4: kernel.advance_rk4,
+             integrators.RungeKuttaNystrom: kernel.advance_rkn,
+             integrators.AdamsBashforthMoulton: kernel.advance_abm}
+
+
+def advance(lines, kin, start, path: Hermite, t0: float, t: float, n: int, integrator,
+            compiled_ok: bool, lines_ptr):
+    """``n`` steps of ``integrator`` from the state ``start`` (r, v, stick origins p0, ...,
+    kinematics windows' state) at ``t0`` to ``t`` along ``path``; ``start`` is left as it was,
+    and so are the seabed's stick origins. ``compiled_ok``: the compiled substep loops (else the
+    Python schemes); ``lines_ptr()``: the parallel force kernel's ranges or None. Returns (r, v,
+    the new stick origins, the integrator with its history, the steps taken); the caller
+    checks the state is finite."""
+    r, v, p0 = start[:3]
+    r, v = r.copy(), v.copy()
+    fair, anch = lines.moving, lines.fixed
+    lines.seabed.p0[:] = p0
+    anchor_pos = np.ascontiguousarray(lines.fixed_pos)
+    h = (t - t0) / n
+    if kin is not None:
+        kin.restore(start[5])
+    cd = isinstance(integrator, integrators.CentralDifference) and compiled_ok
+    compiled = None
+    if cd:
+        # the same scheme, its substep loop compiled (kernel.advance_central_difference)
+        have = integrator._a is not None
+        a = integrator._a.copy() if have else np.zeros_like(r)
+        integrator = integrators.CentralDifference()
+        data = lines.kernel_args()
+    elif type(integrator) in _COMPILED and compiled_ok:
+        # RK4, RKN and ABM: their substep loops compiled too (kernel.advance_rk4,
+        # advance_rkn, advance_abm)
+        data = lines.kernel_args()
+        compiled = _COMPILED[type(integrator)]
+    else:
+        def accel(tau, r, v):
+            p, pv, _ = path(tau)
+            r[fair], v[fair] = p, pv
+            r[anch], v[anch] = anchor_pos, 0.0
+            if kin is not None:
+                lines.fluid_at(tau, kin)
+            return lines.accelerations(r, v)
+
+    tk, tol, count = t0, 1e-6 * h, 0
+    while tk < t - tol:
+        # pieces end at the kinematics windows' edges (waves.NodeKinematics)
+        if kin is not None and tk >= kin.t1 - tol:
+            kin.advance(r, v)
+        tb = t if kin is None or kin.t1 >= t - tol else kin.t1
+        m = max(1, int(math.ceil((tb - tk) / h - 1e-6)))
+        hp = (tb - tk) / m
+        if cd:
+            a = kernel.advance_central_difference(
+                m, hp, tk, r, v, a, have, path.c0, path.c1, path.c2, path.c3, path.t0,
+                path.h, fair, anch, anchor_pos, data, kin is not None,
+                kin.coef if kin is not None else _NO_KIN, kin.t0 if kin else 0.0,
+                max(kin.t1 - kin.t0, 1e-300) if kin else 1.0, lines_ptr())
+            have = True
+        elif compiled is kernel.advance_abm:
+            hv, ha, count_h = integrator.arrays(r.shape[0], hp)
+            count_h = compiled(m, hp, tk, r, v, hv, ha, count_h, path.c0, path.c1, path.c2,
+                               path.c3, path.t0, path.h, fair, anch, anchor_pos, data,
+                               kin is not None, kin.coef if kin is not None else _NO_KIN,
+                               kin.t0 if kin else 0.0,
+                               max(kin.t1 - kin.t0, 1e-300) if kin else 1.0)
+            integrator.store(hv, ha, count_h)
+        elif compiled is not None:
+            compiled(m, hp, tk, r, v, path.c0, path.c1, path.c2, path.c3, path.t0, path.h,
+                     fair, anch, anchor_pos, data, kin is not None,
+                     kin.coef if kin is not None else _NO_KIN, kin.t0 if kin else 0.0,
+                     max(kin.t1 - kin.t0, 1e-300) if kin else 1.0)
+        else:
+            t_s = tk
+            for _ in range(m):
+                r, v = integrator.step(t_s, hp, r, v, accel)
+                t_s += hp
+                r[fair], v[fair] = path(t_s)[:2]
+                r[anch], v[anch] = anchor_pos, 0.0
+                if kin is not None:
+                    lines.fluid_at(t_s, kin)
+                lines.commit(r, None if integrator.ends_on_accepted_state else v)
+        tk = tb
+        count += m
+    if cd:
+        integrator._a = a
+    new_p0 = lines.seabed.p0.copy()
+    lines.seabed.p0[:] = p0
+    return r, v, new_p0, integrator, count
