@@ -1,5 +1,5 @@
 """RK4, RKN and ABM step in the compiled kernel (issue 12.2): the same arithmetic as the Python
-schemes of core/integrators.py, which stay as the reference (``MooringSystem.compiled = False``).
+schemes of test/reference_schemes.py, the reference (``use_python_schemes``).
 Checked on a seabed with friction (ECN), a platform mooring (OC4) and a network with free points
 (chain-polyester-clump), and the OC4 lines in a JONSWAP sea (fluid kinematics at every stage),
 over a prescribed motion with the step control on."""
@@ -12,11 +12,13 @@ from mooring_ros.core import config
 from mooring_ros.core.kinematics import Pose, Twist
 from mooring_ros.core.system import MooringSystem
 from conftest import CONFIG_DIR
+from reference_schemes import use_python_schemes
 
 
 def run(cfg, compiled, amplitude, period, ticks, dt_out):
     system = MooringSystem(cfg)
-    system.compiled = compiled
+    if not compiled:
+        use_python_schemes(system)
     out = []
     for k in range(ticks):
         t = k * dt_out
@@ -65,8 +67,8 @@ def test_one_call_tick_equals_the_python_central_difference(name, dt, tolerance,
                                                             period, dt_out):
     """Issue 12.3: the tick in one compiled call per window of the step control (body points,
     Hermite path, central-difference steps, end loads and outputs:
-    kernel.tick_central_difference) against the Python scheme of integrators.CentralDifference
-    driven piece by piece (``compiled = False``); the snap case refines its step."""
+    kernel.tick_central_difference) against the Python central difference of
+    reference_schemes driven piece by piece; the snap case refines its step."""
     cfg = config.load(CONFIG_DIR / f"{name}.yaml").with_solver(
         integrator="central_difference", dt=dt, tolerance=tolerance)
     ticks = 300

@@ -8,6 +8,7 @@ from mooring_ros.core import integrators
 from mooring_ros.core.kinematics import Pose
 from mooring_ros.core.system import MooringSystem, SolverDiverged, StabilityError
 from conftest import load
+import reference_schemes
 
 NAMES = ("central_difference", "rkn", "abm", "rk4")
 ORDER = {"central_difference": 2, "rkn": 4, "abm": 4, "rk4": 4}
@@ -15,7 +16,7 @@ ORDER = {"central_difference": 2, "rkn": 4, "abm": 4, "rk4": 4}
 
 def damped_error(name, n, zeta=0.05):
     """Error at t = 2 pi of x'' = -x - 2 zeta x', x(0) = 1, x'(0) = 0."""
-    it = integrators.create(name)
+    it = reference_schemes.create(name)
     r, v = np.array([[1.0]]), np.array([[0.0]])
     h = 2 * math.pi / n
     for i in range(n):
@@ -36,7 +37,7 @@ def test_order_of_accuracy(name):
 def test_declared_stability_limit_is_sharp(name):
     """Stable just inside the declared omega*h limit, unstable just outside it."""
     def grows(wh, steps=20000):
-        it = integrators.create(name)
+        it = reference_schemes.create(name)
         r, v = np.array([[1.0]]), np.array([[0.0]])
         for _ in range(steps):
             r, v = it.step(0.0, wh, r, v, lambda t, r, v: -r)
@@ -54,7 +55,7 @@ def test_abm_limit_is_safe_but_not_sharp():
     lim = integrators.create("abm").stability
 
     def amplitude(wh, zeta, steps=20000):
-        it = integrators.create("abm")
+        it = reference_schemes.create("abm")
         r, v = np.array([[1.0]]), np.array([[0.0]])
         peak = 1.0
         for _ in range(steps):
@@ -115,7 +116,7 @@ def test_damped_stability_estimate_is_safe(name, zeta):
     limit = it.stability * float(it.damped_factor(np.array(zeta)))
 
     def grows(wh, steps=3000):
-        s = integrators.create(name)
+        s = reference_schemes.create(name)
         r, v = np.array([[1.0]]), np.array([[0.0]])
         for _ in range(steps):
             r, v = s.step(0.0, wh, r, v, lambda t, r, v: -r - 2 * zeta * v)
@@ -130,20 +131,10 @@ def test_compiled_central_difference_loop_equals_the_python_scheme():
     above against exact solutions) gives the same state, with friction and snaps."""
     from mooring_ros.io.motion import Harmonic, HarmonicMotion
 
-    class PythonCD(integrators.Integrator):       # same scheme, not taking the compiled path
-        def __init__(self):
-            self.inner = integrators.CentralDifference()
-
-        def step(self, t, h, r, v, accel):
-            return self.inner.step(t, h, r, v, accel)
-
-        def reset(self):
-            self.inner.reset()
-
     cfg = load("ecn_conf2").with_line_type("din5685a_chain", compression=False)
     motion = HarmonicMotion([Harmonic("surge", 0.125, 1.58)])
     a, b = MooringSystem(cfg), MooringSystem(cfg)
-    b.integrator = PythonCD()
+    reference_schemes.use_python_schemes(b)   # the Python scheme, not the compiled path
     for k in range(200):
         t = 0.01 * k
         oa, ob = a.step(t, *motion(t)), b.step(t, *motion(t))

@@ -1,9 +1,10 @@
-"""Time integrators for X'' = a(t, X, X') (thesis eq. 4.87, section 4.4.5).
-
-Each scheme only combines accelerations; the physics lives in the ``accel`` callable, which also
-imposes the prescribed anchor and fairlead motion on the arrays it is given. ``stability`` is the
-largest omega*h for which the scheme is stable on an undamped oscillator (the imaginary-axis
-limit); :class:`~mooring_ros.core.system.MooringSystem` turns it into a stable time step.
+"""Time integrators for X'' = a(t, X, X') (thesis eq. 4.87, section 4.4.5): what the solver
+knows of each scheme besides its arithmetic, which is written once, compiled, in
+:mod:`.kernel.schemes` (the tests hold a plain Python version as their reference:
+test/reference_schemes.py): its name, its stability limit and order, and its history between
+steps. ``stability`` is the largest omega*h for which the scheme is stable on an undamped
+oscillator (the imaginary-axis limit); :class:`~mooring_ros.core.system.MooringSystem` turns it
+into a stable time step.
 
 - ``central_difference``: explicit central-difference scheme (velocity form, one evaluation per
   step), the thesis' first integrator;
@@ -17,11 +18,7 @@ limit); :class:`~mooring_ros.core.system.MooringSystem` turns it into a stable t
 """
 from __future__ import annotations
 
-from typing import Callable
-
 import numpy as np
-
-Accel = Callable[[float, np.ndarray, np.ndarray], np.ndarray]
 
 
 class Integrator:
@@ -44,10 +41,6 @@ class Integrator:
     def reset(self) -> None:
         """Forget any history (after a reset of the state or a jump in the motion)."""
 
-    def step(self, t: float, h: float, r: np.ndarray, v: np.ndarray,
-             accel: Accel) -> tuple[np.ndarray, np.ndarray]:
-        raise NotImplementedError
-
 
 class CentralDifference(Integrator):
     """x_{n+1} = x_n + h v_{n+1/2}, v_{n+1/2} = v_n + h/2 a_n; one evaluation per step.
@@ -61,7 +54,7 @@ class CentralDifference(Integrator):
     evaluations = 1
 
     def __init__(self):
-        self._a = None
+        self._a = None           # the last acceleration (N, 3), None before the first step
 
     def damped_factor(self, zeta):
         # the predicted velocity is an explicit Euler step of the damping, which lowers the
@@ -72,99 +65,48 @@ class CentralDifference(Integrator):
     def reset(self) -> None:
         self._a = None
 
-    def step(self, t, h, r, v, accel):
-        if self._a is None:
-            self._a = accel(t, r, v)
-        v_half = v + 0.5 * h * self._a
-        r1 = r + h * v_half
-        a1 = accel(t + h, r1, v_half + 0.5 * h * self._a)
-        self._a = a1
-        return r1, v_half + 0.5 * h * a1
-
 
 class RungeKuttaNystrom(Integrator):
+    """4th-order Runge-Kutta-Nystrom for y'' = f(t, y, y') (Kreyszig), four evaluations."""
+
     name = "rkn"
     stability = 2.58
     evaluations = 4
     order = 4
     ends_on_accepted_state = False
 
-    def step(self, t, h, r, v, accel):
-        hh = 0.5 * h
-        k1 = accel(t, r.copy(), v.copy())
-        rm = r + hh * v + (h * h / 8.0) * k1
-        k2 = accel(t + hh, rm.copy(), v + hh * k1)
-        k3 = accel(t + hh, rm, v + hh * k2)
-        k4 = accel(t + h, r + h * v + (h * h / 2.0) * k3, v + h * k3)
-        r1 = r + h * v + (h * h / 6.0) * (k1 + k2 + k3)
-        v1 = v + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
-        return r1, v1
-
 
 class RK4(Integrator):
+    """Classic Runge-Kutta on the first-order system (X, X'), four evaluations."""
+
     name = "rk4"
     stability = 2.82
     evaluations = 4
     order = 4
     ends_on_accepted_state = False
 
-    def step(self, t, h, r, v, accel):
-        hh = 0.5 * h
-        a1 = accel(t, r.copy(), v.copy())
-        r2, v2 = r + hh * v, v + hh * a1
-        a2 = accel(t + hh, r2, v2)
-        r3, v3 = r + hh * v2, v + hh * a2
-        a3 = accel(t + hh, r3, v3)
-        r4, v4 = r + h * v3, v + h * a3
-        a4 = accel(t + h, r4, v4)
-        r1 = r + (h / 6.0) * (v + 2.0 * v2 + 2.0 * v3 + v4)
-        v1 = v + (h / 6.0) * (a1 + 2.0 * a2 + 2.0 * a3 + a4)
-        return r1, v1
-
 
 class AdamsBashforthMoulton(Integrator):
+    """4th-order Adams-Bashforth predictor, Adams-Moulton corrector (PECE, two evaluations),
+    started with RK4 and restarted whenever the step size changes; its history: the last four
+    (velocity, acceleration) pairs and their step."""
+
     name = "abm"
     stability = 0.3      # no sharp limit: weakly unstable on the imaginary axis (see module doc)
     evaluations = 2
     order = 4
-    _AB = np.array([55.0, -59.0, 37.0, -9.0]) / 24.0
-    _AM = np.array([9.0, 19.0, -5.0, 1.0]) / 24.0
 
     def __init__(self):
-        self._rk = RK4()
         self.reset()
 
     def reset(self) -> None:
         self._hist: list[tuple[np.ndarray, np.ndarray]] = []   # (v, a), newest first
-        self._h = None
-
-    def step(self, t, h, r, v, accel):
-        if self._h is None or abs(h - self._h) > 1e-12 * h:
-            self._hist, self._h = [], h
-        if not self._hist:
-            self._hist.insert(0, (v.copy(), accel(t, r.copy(), v.copy())))
-        if len(self._hist) < 4:
-            r1, v1 = self._rk.step(t, h, r, v, accel)
-            self._hist.insert(0, (v1.copy(), accel(t + h, r1.copy(), v1.copy())))
-            return r1, v1
-        vs = [hv for hv, _ in self._hist]
-        as_ = [ha for _, ha in self._hist]
-        b = self._AB
-        rp = r + h * (b[0] * vs[0] + b[1] * vs[1] + b[2] * vs[2] + b[3] * vs[3])
-        vp = v + h * (b[0] * as_[0] + b[1] * as_[1] + b[2] * as_[2] + b[3] * as_[3])
-        ap = accel(t + h, rp, vp)
-        m = self._AM
-        r1 = r + h * (m[0] * vp + m[1] * vs[0] + m[2] * vs[1] + m[3] * vs[2])
-        v1 = v + h * (m[0] * ap + m[1] * as_[0] + m[2] * as_[1] + m[3] * as_[2])
-        a1 = accel(t + h, r1.copy(), v1.copy())
-        self._hist.insert(0, (v1.copy(), a1))
-        del self._hist[4:]
-        return r1, v1
+        self._h = None          # the step of the history
 
     def arrays(self, n_nodes: int, h: float) -> tuple[np.ndarray, np.ndarray, int]:
         """The history as arrays for the compiled scheme (kernel.advance_abm): velocities and
         accelerations (4, N, 3), newest first, and how many are valid; restarted (0) when the
-        step size ``h`` differs from the history's, as :meth:`step` does."""
+        step size ``h`` differs from the history's."""
         hv, ha = np.zeros((4, n_nodes, 3)), np.zeros((4, n_nodes, 3))
         if self._h is None or abs(h - self._h) > 1e-12 * h:
             self._hist, self._h = [], h

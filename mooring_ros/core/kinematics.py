@@ -26,12 +26,12 @@ def quaternion_from_euler(roll: float, pitch: float, yaw: float) -> np.ndarray:
 
 
 def rotation_matrix(q: np.ndarray) -> np.ndarray:
-    """Body-to-world rotation of a unit quaternion (x, y, z, w)."""
-    x, y, z, w = q / np.linalg.norm(q)
-    return np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+    """Body-to-world rotation of a unit quaternion (x, y, z, w) (kernel.rotation, the one
+    rotation of the package)."""
+    from .kernel import rotation
+    R = np.empty((3, 3))
+    rotation(np.ascontiguousarray(q, dtype=float), R)
+    return R
 
 
 def euler_rates_to_omega(roll: float, pitch: float, yaw: float,
@@ -73,22 +73,20 @@ def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 def check_motion(pose: Pose, twist: Twist) -> None:
     """Reject non-finite or malformed motion with a message naming the field."""
     parts = (pose.position, pose.orientation, twist.linear, twist.angular)
-    if all(type(a) is np.ndarray and a.dtype.kind == "f" and a.shape == (n,)
-           for a, n in zip(parts, (3, 4, 3, 3))) \
-            and math.isfinite(float(parts[0].sum() + parts[1].sum() + parts[2].sum()
-                                    + parts[3].sum())):
-        q = parts[1]                     # the common case: well-formed arrays, all finite
-    else:
-        for name, value, n in (("pose.position", pose.position, 3),
-                               ("pose.orientation", pose.orientation, 4),
-                               ("twist.linear", twist.linear, 3),
-                               ("twist.angular", twist.angular, 3)):
-            a = np.asarray(value, dtype=float)
-            if a.shape != (n,):
-                raise ValueError(f"{name}: expected {n} values, got shape {a.shape}")
-            if not math.isfinite(float(a.sum())):
-                raise ValueError(f"{name}: must be finite, got {a.tolist()}")
-        q = np.asarray(pose.orientation, dtype=float)
+    from .kernel import motion_ok
+    if all(type(a) is np.ndarray and a.dtype == np.float64 and a.shape == (n,)
+           for a, n in zip(parts, (3, 4, 3, 3))) and motion_ok(*parts):
+        return                           # the common case (kernel.motion_ok, the one check)
+    for name, value, n in (("pose.position", pose.position, 3),
+                           ("pose.orientation", pose.orientation, 4),
+                           ("twist.linear", twist.linear, 3),
+                           ("twist.angular", twist.angular, 3)):
+        a = np.asarray(value, dtype=float)
+        if a.shape != (n,):
+            raise ValueError(f"{name}: expected {n} values, got shape {a.shape}")
+        if not math.isfinite(float(a.sum())):
+            raise ValueError(f"{name}: must be finite, got {a.tolist()}")
+    q = np.asarray(pose.orientation, dtype=float)
     norm = math.sqrt(float(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]))
     if abs(norm - 1.0) > 1e-3:
         raise ValueError(f"pose.orientation: quaternion norm {norm:.6g} is not 1")

@@ -20,8 +20,9 @@ them from the YAML mapping.
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
+
+from .kinematics import quaternion_from_euler, rotation_matrix
 
 POINT_KINDS = ("fixed", "body", "free", "coupled")
 DEFAULT_BODY = "platform"
@@ -67,21 +68,11 @@ class Failure:
     tension: float | None = None
 
 
-def pose_rotation(pose) -> list[list[float]]:
-    """R = Rz(yaw) Ry(pitch) Rx(roll) of a six-DOF pose (as core.kinematics, without numpy)."""
-    _, _, _, r, p, y = pose
-    cr, sr, cp, sp, cy, sy = math.cos(r), math.sin(r), math.cos(p), math.sin(p), math.cos(y), \
-        math.sin(y)
-    return [[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-            [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-            [-sp, cp * sr, cp * cr]]
-
-
 def world_position(point: Point, bodies: dict[str, Body]) -> tuple[float, float, float]:
     """Position of ``point`` in the world frame with every body at its initial pose."""
     if point.kind != "body":
         return point.position
     pose = bodies[point.body].initial_pose
-    R = pose_rotation(pose)
+    R = rotation_matrix(quaternion_from_euler(*pose[3:]))
     b = point.position
-    return tuple(pose[i] + sum(R[i][k] * b[k] for k in range(3)) for i in range(3))
+    return tuple(pose[i] + sum(float(R[i, k]) * b[k] for k in range(3)) for i in range(3))

@@ -54,7 +54,8 @@ class Stepper:
         self.sea, self.kinematics_dt = out.sea, cfg.environment.waves.kinematics_dt
         self.mode = cfg.solver.mode
         self.integrator = integrators.create(cfg.solver.integrator)
-        self.compiled = True                  # False: the Python schemes (a reference)
+        #: the substeps of the general path (tests put a Python reference in its place)
+        self.substeps = advance
         dt = cfg.solver.dt
         self.tolerance = cfg.solver.tolerance
         self.fixed_dt = dt > 0.0              # an expert's step: kept, only checked
@@ -83,6 +84,11 @@ class Stepper:
                      np.append(L.first_seg, len(L.l0)).astype(np.int64))
         self.threads = threads
         self.parallel = L.n_lines > 1 and threads > 1
+
+    @property
+    def compiled(self) -> bool:
+        """Whether the substeps are the compiled ones (not a test's reference)."""
+        return self.substeps is advance
 
     @property
     def dt(self) -> float:
@@ -314,8 +320,8 @@ class Stepper:
         and leaves the system at its last good state.
         """
         kin = self.kin
-        r, v, new_p0, integrator, count = advance(self.lines, kin, start, path, t0, t, n,
-                                                  integrator, self.compiled, self._lines_ptr)
+        r, v, new_p0, integrator, count = self.substeps(self.lines, kin, start, path, t0, t,
+                                                        n, integrator, self._lines_ptr)
         if not math.isfinite(float(r.sum()) + float(v.sum())):   # (any NaN or inf shows)
             self.integrator.reset()
             if kin is not None:                 # the kinematics windows as at the start

@@ -1,6 +1,6 @@
 """The general path's substeps: an integrator's steps over an interval along the moving nodes'
 path, in pieces that end at the kinematics windows' edges (:class:`~.waves.NodeKinematics`),
-the substep loops compiled (kernel.advance_*) or, as a reference, the Python schemes."""
+the substep loops compiled (kernel.advance_*)."""
 from __future__ import annotations
 
 import math
@@ -18,13 +18,13 @@ _COMPILED = {integrators.RK4: kernel.advance_rk4,
 
 
 def advance(lines, kin, start, path: Hermite, t0: float, t: float, n: int, integrator,
-            compiled_ok: bool, lines_ptr):
+            lines_ptr):
     """``n`` steps of ``integrator`` from the state ``start`` (r, v, stick origins p0, ...,
     kinematics windows' state) at ``t0`` to ``t`` along ``path``; ``start`` is left as it was,
-    and so are the seabed's stick origins. ``compiled_ok``: the compiled substep loops (else the
-    Python schemes); ``lines_ptr()``: the parallel force kernel's ranges or None. Returns (r, v,
-    the new stick origins, the integrator with its history, the steps taken); the caller
-    checks the state is finite."""
+    and so are the seabed's stick origins; the substep loops are compiled (kernel.advance_*,
+    each scheme written once). ``lines_ptr()``: the parallel force kernel's ranges or None.
+    Returns (r, v, the new stick origins, the integrator with its history, the steps taken);
+    the caller checks the state is finite."""
     r, v, p0 = start[:3]
     r, v = r.copy(), v.copy()
     fair, anch = lines.moving, lines.fixed
@@ -33,27 +33,18 @@ def advance(lines, kin, start, path: Hermite, t0: float, t: float, n: int, integ
     h = (t - t0) / n
     if kin is not None:
         kin.restore(start[5])
-    cd = isinstance(integrator, integrators.CentralDifference) and compiled_ok
-    compiled = None
+    cd = isinstance(integrator, integrators.CentralDifference)
     if cd:
         # the same scheme, its substep loop compiled (kernel.advance_central_difference)
         have = integrator._a is not None
         a = integrator._a.copy() if have else np.zeros_like(r)
         integrator = integrators.CentralDifference()
         data = lines.kernel_args()
-    elif type(integrator) in _COMPILED and compiled_ok:
+    else:
         # RK4, RKN and ABM: their substep loops compiled too (kernel.advance_rk4,
         # advance_rkn, advance_abm)
         data = lines.kernel_args()
         compiled = _COMPILED[type(integrator)]
-    else:
-        def accel(tau, r, v):
-            p, pv, _ = path(tau)
-            r[fair], v[fair] = p, pv
-            r[anch], v[anch] = anchor_pos, 0.0
-            if kin is not None:
-                lines.fluid_at(tau, kin)
-            return lines.accelerations(r, v)
 
     tk, tol, count = t0, 1e-6 * h, 0
     while tk < t - tol:
@@ -78,21 +69,11 @@ def advance(lines, kin, start, path: Hermite, t0: float, t: float, n: int, integ
                                kin.t0 if kin else 0.0,
                                max(kin.t1 - kin.t0, 1e-300) if kin else 1.0)
             integrator.store(hv, ha, count_h)
-        elif compiled is not None:
+        else:
             compiled(m, hp, tk, r, v, path.c0, path.c1, path.c2, path.c3, path.t0, path.h,
                      fair, anch, anchor_pos, data, kin is not None,
                      kin.coef if kin is not None else _NO_KIN, kin.t0 if kin else 0.0,
                      max(kin.t1 - kin.t0, 1e-300) if kin else 1.0)
-        else:
-            t_s = tk
-            for _ in range(m):
-                r, v = integrator.step(t_s, hp, r, v, accel)
-                t_s += hp
-                r[fair], v[fair] = path(t_s)[:2]
-                r[anch], v[anch] = anchor_pos, 0.0
-                if kin is not None:
-                    lines.fluid_at(t_s, kin)
-                lines.commit(r, None if integrator.ends_on_accepted_state else v)
         tk = tb
         count += m
     if cd:

@@ -175,7 +175,7 @@ class MooringSystem:
     r = _stepper_attr("r", "The nodes' positions (N, 3), m.")
     v = _stepper_attr("v", "The nodes' velocities (N, 3), m/s.")
     integrator = _stepper_attr("integrator", "The time scheme (integrators.Integrator).")
-    compiled = _stepper_attr("compiled", "False: the Python schemes (a test reference).")
+    compiled = _read_only("stepper", "compiled", "False: a test's reference substeps.")
     tolerance = _stepper_attr("tolerance", "The accuracy control's tolerance (0: off).")
     fixed_dt = _stepper_attr("fixed_dt", "Whether the step is the config's (only checked).")
     level = _stepper_attr("level", "The step in use is the stable step / 2**level.")

@@ -1,6 +1,7 @@
 """The one-call tick of a single body in still water (:func:`tick_central_difference`) and the
-outputs' compiled parts: the body's points (:func:`rigid_points`, the one rotation of a
-quaternion), the motion check (:func:`motion_ok`), the end loads and their assembly."""
+outputs' compiled parts: the one rotation of a quaternion (:func:`rotation`), the body's points
+(:func:`rigid_points`), the one motion check (:func:`motion_ok`), the end loads and their
+assembly."""
 from __future__ import annotations
 
 import math
@@ -14,14 +15,25 @@ from .schemes import advance_central_difference
 
 
 @njit(cache=True)
-def rigid_points(pos, quat, lin, ang, body, out_pos, out_vel, out_arm):
-    """World position, velocity and offset R b of body-fixed points b (kinematics.py maths)."""
+def rotation(quat, R):
+    """Body-to-world rotation R (3, 3) of the quaternion (x, y, z, w), normalised first: the
+    one rotation of the package (kinematics.rotation_matrix and :func:`rigid_points`)."""
     x, y, z, w = quat[0], quat[1], quat[2], quat[3]
     n = math.sqrt(x * x + y * y + z * z + w * w)
     x, y, z, w = x / n, y / n, z / n, w / n
-    R00, R01, R02 = 1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)
-    R10, R11, R12 = 2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)
-    R20, R21, R22 = 2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)
+    R[0, 0], R[0, 1], R[0, 2] = 1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)
+    R[1, 0], R[1, 1], R[1, 2] = 2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)
+    R[2, 0], R[2, 1], R[2, 2] = 2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)
+
+
+@njit(cache=True)
+def rigid_points(pos, quat, lin, ang, body, out_pos, out_vel, out_arm):
+    """World position, velocity and offset R b of body-fixed points b (R of :func:`rotation`)."""
+    R = np.empty((3, 3))
+    rotation(quat, R)
+    R00, R01, R02 = R[0, 0], R[0, 1], R[0, 2]
+    R10, R11, R12 = R[1, 0], R[1, 1], R[1, 2]
+    R20, R21, R22 = R[2, 0], R[2, 1], R[2, 2]
     for j in range(body.shape[0]):
         b0, b1, b2 = body[j, 0], body[j, 1], body[j, 2]
         a0 = R00 * b0 + R01 * b1 + R02 * b2
@@ -36,8 +48,9 @@ def rigid_points(pos, quat, lin, ang, body, out_pos, out_vel, out_arm):
 
 @njit(cache=True)
 def motion_ok(pos, quat, lin, ang):
-    """kinematics.check_motion's test of a well-formed motion, compiled: every component
-    finite and the quaternion's norm 1 within 1e-3."""
+    """The test of a well-formed motion (the one motion check; kinematics.check_motion names
+    the field that fails it): every component finite and the quaternion's norm 1 within
+    1e-3."""
     total = 0.0
     n2 = 0.0
     for c in range(3):
