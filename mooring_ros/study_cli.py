@@ -172,7 +172,7 @@ def print_compare(cmp: dict, stream=sys.stdout) -> None:
 
 # ---------------------------------------------------------------------- statics
 def statics_cmd(args) -> int:
-    from .statics import Statics
+    from .core.stiffness import Statics
     cfg = load_config(args.config)
     s = Statics(cfg)
     q = np.array(args.pose if args.pose is not None else cfg.initial_pose, dtype=float)

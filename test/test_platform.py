@@ -367,7 +367,7 @@ def test_oc4_yaw_decay_frequency_includes_the_wamit_yaw_added_mass(oc4_start):
     WAMIT value above (0.0131 Hz; without it 0.0155 Hz, as before the file had it). The
     OC4 Phase II yaw frequency itself (Robertson et al., OMAE2014-24040, Fig. 3) could not be
     read in a reachable source, so it is not compared here."""
-    from mooring_ros.statics import Statics
+    from mooring_ros.core.stiffness import Statics
     d = oc4_dict()
     izz = sum(c["inertia"][2] + c["mass"] * (c["cm"][0] ** 2 + c["cm"][1] ** 2)
               for c in d["components"])

@@ -7,7 +7,7 @@ import sys
 import numpy as np
 import pytest
 
-from mooring_ros.statics import Statics
+from mooring_ros.core.stiffness import Statics
 from conftest import load
 
 PLATFORMS = ["oc4_semisubmersible", "umaine_spar", "umaine_tlp"]
@@ -55,6 +55,25 @@ def test_stiffness_matches_moorpy_getCoupledStiffness(name, pose):
     ref = moorpy_system(cfg, pose).getCoupledStiffness(dx=0.05, dth=0.001, lines_only=True)
     K = Statics(cfg).stiffness(pose)
     assert_matrix_close(K, ref)
+
+
+def test_coupled_platform_stiffness_matches_moorpy_at_its_equilibrium():
+    """The coupled platform's mooring stiffness (core.coupling.prepare: the generalized force's
+    K by core.stiffness.stiffness, the one routine the statics command uses too) at the OC4
+    static equilibrium against MoorPy's getCoupledStiffness of the same lines at that pose."""
+    import math
+    from mooring_ros.core import coupling, platform_config
+    from mooring_ros.core.stiffness import STEPS, MooringStatics
+    from conftest import CONFIG_DIR
+    cfg = load("oc4_semisubmersible")
+    model = platform_config.load(CONFIG_DIR / "platforms" / "oc4_semisubmersible.yaml")
+    start = coupling.prepare(model, cfg)
+    q = start.q_equilibrium
+    assert np.all(np.abs(q[:3]) < 0.01) and np.all(np.abs(q[3:]) < math.radians(0.1))
+    ref = moorpy_system(cfg, q).getCoupledStiffness(dx=0.05, dth=0.001, lines_only=True)
+    assert_matrix_close(start.mooring_stiffness, ref)
+    assert np.array_equal(start.mooring_stiffness, MooringStatics(cfg).stiffness(q))
+    assert list(STEPS) == [1e-3] * 3 + [1e-4] * 3
 
 
 @pytest.mark.parametrize("name", PLATFORMS)

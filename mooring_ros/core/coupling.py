@@ -16,10 +16,10 @@ sea the lines see, same time origin): Morison strip theory when the platform YAM
 components passed as ``sea``.
 
 The start (:func:`prepare`): the static equilibrium of the platform on its quasi-static
-moorings (Newton on F0 - C q + F_mooring(q) = 0 with the mooring stiffness by central
-differences of the catenary statics), the 6x6 mooring stiffness there, the stability limit of
-the coupling (:func:`~mooring_ros.core.platform.stability_limit`) and the coupling step chosen
-from it (:func:`~mooring_ros.core.platform.choose_dt`).
+moorings (Newton on F0 - C q + F_mooring(q) = 0 with the mooring stiffness of
+:func:`~mooring_ros.core.stiffness.stiffness`), the 6x6 mooring stiffness there, the
+stability limit of the coupling (:func:`~mooring_ros.core.platform.stability_limit`) and the
+coupling step chosen from it (:func:`~mooring_ros.core.platform.choose_dt`).
 """
 from __future__ import annotations
 
@@ -30,31 +30,9 @@ import numpy as np
 
 from .config import MooringConfig
 from .platform import (PlatformModel, PlatformState, WaveComponent, choose_dt,
-                       mooring_generalized_force, pose_twist, stability_limit)
+                       mooring_generalized_force, stability_limit)
+from .stiffness import MooringStatics
 from .system import MooringSystem, Outputs
-
-STEPS = np.array([0.05, 0.05, 0.05, 5e-4, 5e-4, 5e-4])   # central-difference steps, m and rad
-
-
-class MooringStatics:
-    """Generalized mooring force of the catenary statics at platform coordinates q."""
-
-    def __init__(self, cfg: MooringConfig):
-        self.system = MooringSystem(cfg.with_solver(mode="quasi-static"))
-
-    def force(self, q: np.ndarray) -> np.ndarray:
-        pose, twist = pose_twist(q, np.zeros(6))
-        out = self.system.initialize(0.0, pose, twist)
-        return mooring_generalized_force(q, out.force, out.moment)
-
-    def stiffness(self, q: np.ndarray, steps: np.ndarray = STEPS) -> np.ndarray:
-        """K = -dF/dq (6x6) by central differences."""
-        K = np.zeros((6, 6))
-        for j in range(6):
-            dq = np.zeros(6)
-            dq[j] = steps[j]
-            K[:, j] = -(self.force(q + dq) - self.force(q - dq)) / (2 * steps[j])
-        return K
 
 
 def static_equilibrium(model: PlatformModel, statics: MooringStatics, tol: float = 1e-10,

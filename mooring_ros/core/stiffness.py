@@ -1,14 +1,17 @@
-"""Statics of a mooring system at a platform pose: line tensions and angles, laid lengths, the
-6x6 mooring stiffness matrix and offset-tension curves.
+"""The 6x6 mooring stiffness of a platform and the statics at a platform pose: line tensions
+and angles, laid lengths, offset-tension curves.
 
 Everything comes from the static (quasi-static) solution: one elastic catenary per line with
 seabed contact (thesis section 4.4.2, FAST's quasi-static model), through
 :class:`~mooring_ros.core.system.MooringSystem` in ``quasi-static`` mode, the same solver as
 ``simulate --mode quasi-static``.
 
-The stiffness matrix is ``K_ij = -dF_i / dq_j`` by central differences of the static mooring
-wrench ``F`` (force, and moment about the platform reference point, world axes) with respect to
-the pose coordinates ``q = (x, y, z, roll, pitch, yaw)`` (m, rad; R = Rz Ry Rx). The
+The stiffness is computed once, by :func:`stiffness`: ``K_ij = -dF_i / dq_j`` by central
+differences of a static mooring load ``F`` with respect to the pose coordinates
+``q = (x, y, z, roll, pitch, yaw)`` (m, rad; R = Rz Ry Rx), with the steps :data:`STEPS`. The
+``statics`` command differentiates the wrench (force, and moment about the platform reference
+point, world axes: :meth:`Statics.stiffness`); the coupled platform its generalized force
+(:meth:`MooringStatics.stiffness`, the moment as Euler-angle generalized forces). The
 translational 3x3 block is the Hessian of the lines' potential energy and so symmetric; the
 rotational blocks need not be (the moment of the pretension about the reference point adds
 load-dependent terms, and Euler angles are not a conservative parametrisation away from zero).
@@ -17,13 +20,52 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 
-from .core.catenary import CatenaryError
-from .core.config import MooringConfig
-from .core.kinematics import DOFS, Pose, Twist, fairlead_kinematics
-from .core.system import MooringSystem
+from .catenary import CatenaryError
+from .config import MooringConfig
+from .kinematics import DOFS, Pose, Twist, fairlead_kinematics
+from .platform import mooring_generalized_force, pose_twist
+from .system import MooringSystem
+
+#: the central-difference steps of :func:`stiffness`: 1 mm, 0.1 mrad (the catenary statics
+#: are smooth on that scale away from a line's lift-off or slackening; test_stiffness checks
+#: the result against MoorPy's)
+STEPS = np.array([1e-3, 1e-3, 1e-3, 1e-4, 1e-4, 1e-4])
+
+
+def stiffness(force: Callable[[np.ndarray], np.ndarray], q, steps: np.ndarray = STEPS
+              ) -> np.ndarray:
+    """6x6 ``K = -dF/dq`` of the load ``force(q)`` (6) at ``q`` by central differences with
+    ``steps`` (m and rad)."""
+    q = np.asarray(q, dtype=float)
+    K = np.empty((6, 6))
+    for j in range(6):
+        h = steps[j]
+        e = np.zeros(6)
+        e[j] = h
+        K[:, j] = -(force(q + e) - force(q - e)) / (2.0 * h)
+    K[K == 0.0] = 0.0      # no negative zeros
+    return K
+
+
+class MooringStatics:
+    """Generalized mooring force of the catenary statics at platform coordinates q (the
+    coupled platform's, :mod:`~mooring_ros.core.coupling`)."""
+
+    def __init__(self, cfg: MooringConfig):
+        self.system = MooringSystem(cfg.with_solver(mode="quasi-static"))
+
+    def force(self, q: np.ndarray) -> np.ndarray:
+        pose, twist = pose_twist(q, np.zeros(6))
+        out = self.system.initialize(0.0, pose, twist)
+        return mooring_generalized_force(q, out.force, out.moment)
+
+    def stiffness(self, q: np.ndarray) -> np.ndarray:
+        """K = -dF/dq (6x6) of the generalized force (:func:`stiffness`)."""
+        return stiffness(self.force, q)
 
 
 @dataclass
@@ -72,17 +114,9 @@ class Statics:
                 horizontal_tension=float(c.HF), vertical_tension=float(c.VF)))
         return res
 
-    def stiffness(self, q, dx: float = 1e-3, dth: float = 1e-4) -> np.ndarray:
-        """6x6 ``K = -dF/dq`` by central differences (steps ``dx`` m, ``dth`` rad)."""
-        q = np.asarray(q, dtype=float)
-        K = np.empty((6, 6))
-        for j in range(6):
-            h = dx if j < 3 else dth
-            e = np.zeros(6)
-            e[j] = h
-            K[:, j] = -(self.wrench(q + e) - self.wrench(q - e)) / (2.0 * h)
-        K[K == 0.0] = 0.0      # no negative zeros
-        return K
+    def stiffness(self, q) -> np.ndarray:
+        """6x6 ``K = -dF/dq`` of the world wrench (:func:`stiffness`)."""
+        return stiffness(self.wrench, q)
 
     def sweep(self, q, dof: str, offsets) -> np.ndarray:
         """Fairlead tensions (rows: offsets, columns: lines) and the mooring force along ``dof``
