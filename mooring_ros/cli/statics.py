@@ -34,7 +34,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    from ..statics import Statics
+    from ..core.stiffness import Statics
     cfg = load_config(args.config)
     s = Statics(cfg)
     q = np.array(args.pose if args.pose is not None else cfg.initial_pose, dtype=float)
