@@ -84,7 +84,7 @@ def _error_classes():
 
 def test_every_user_input_error_subclasses_the_one_base():
     classes = _error_classes()
-    internal = {"mooring_ros.core.system._NonFinite"}          # caught where raised
+    internal = {"mooring_ros.core.stepping._NonFinite"}          # caught where raised
     expected = {"ConfigError", "MoorDynFileError", "WaveFileError", "CatenaryError",
                 "StabilityError", "SolverDiverged", "StaticsError", "MotionError",
                 "ChannelError", "ExternalForceError", "PlatformError", "TableError",
