@@ -36,7 +36,7 @@ from mooring_ros.core import config  # noqa: E402
 from mooring_ros.core import system as system_mod  # noqa: E402
 from mooring_ros.core.system import MooringSystem  # noqa: E402
 from mooring_ros.io.motion import Harmonic, HarmonicMotion  # noqa: E402
-from moordyn_runner import run_moordyn  # noqa: E402
+from support.moordyn_runner import run_moordyn  # noqa: E402
 
 COUPLING = 0.01
 ECN_PERIOD = 1.58

@@ -72,7 +72,7 @@ def harmonic(cfg, period, periods, ramp, moordyn_dt=None):
     times = motion.times(periods * period, 0.005)
     if moordyn_dt:
         sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "test"))
-        from moordyn_runner import run_moordyn   # the tests' MoorDyn reference runner
+        from support.moordyn_runner import run_moordyn   # the tests' MoorDyn reference runner
         ten, _, _ = run_moordyn(cfg, motion, times, dt=moordyn_dt, friction=0.5)
         return tension_loops.HarmonicRun(times, A * np.sin(2 * np.pi * times / period), ten, ten,
                                          np.zeros((len(times), 6)), period, A)

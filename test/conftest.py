@@ -1,14 +1,10 @@
-"""Shared fixtures: repository paths and shipped configs."""
+"""Shared fixtures (the helpers are in the ``support`` package beside this file)."""
 import os
 from pathlib import Path
 
 import pytest
 
-from mooring_ros.core import config
-
-ROOT = Path(__file__).resolve().parent.parent
-CONFIG_DIR = ROOT / "config"
-SHIPPED = ("ecn_conf1", "ecn_conf2", "oc4_semisubmersible", "umaine_spar", "umaine_tlp")
+from support import ROOT
 
 
 def pytest_configure():
@@ -22,18 +18,6 @@ def pytest_configure():
         os.environ["ROS_DOMAIN_ID"] = str((base - 1 + int(worker[2:])) % 100 + 1)
 
 
-def load(name: str) -> config.MooringConfig:
-    return config.load(CONFIG_DIR / f"{name}.yaml")
-
-
-def cli_main(*args) -> int:
-    """``mooring_ros ARGS`` run in this process: the command line's entry point without a new
-    interpreter's start-up and imports (about 0.8 CPU s a call), for tests that use a command
-    only to make their reference; its exit code."""
-    from mooring_ros import cli
-    return cli.main([str(a) for a in args])
-
-
 @pytest.fixture(scope="session")
 def root() -> Path:
     return ROOT
@@ -42,7 +26,7 @@ def root() -> Path:
 @pytest.fixture(scope="session")
 def ros_env():
     """Loopback-only ROS settings with a fresh domain id, applied to this process too."""
-    from ros_graph import loopback_env
+    from support.ros_graph import loopback_env
     env = loopback_env()
     for k in ("ROS_AUTOMATIC_DISCOVERY_RANGE", "RMW_IMPLEMENTATION", "ROS_DOMAIN_ID",
               "FASTRTPS_DEFAULT_PROFILES_FILE", "FASTDDS_DEFAULT_PROFILES_FILE"):

@@ -94,7 +94,7 @@ _WAVE_KEYS = {
 }
 
 
-def _waves(d: Any, depth: float, base_dir: Path | None) -> Waves:
+def waves_from_dict(d: Any, depth: float, base_dir: Path | None) -> Waves:
     """Parse ``environment.waves`` (each type takes only its own keys)."""
     from . import waves as wv
     p = "environment.waves"
@@ -222,7 +222,7 @@ def from_dict(data: dict, source: str = "<dict>", base_dir: Path | None = None
     depth = number(e["depth"], "environment.depth", positive=True)
     env = Environment(g=number(e["g"], "environment.g", positive=True),
                       rho_w=number(e["rho_w"], "environment.rho_w", nonneg=True),
-                      depth=depth, waves=_waves(e["waves"], depth, base_dir),
+                      depth=depth, waves=waves_from_dict(e["waves"], depth, base_dir),
                       **_current(e["current"], depth))
     seabed = _seabed(top["seabed"])
 

@@ -201,9 +201,19 @@ class MooringSystem:
     _flv = _read_only("stepper", "flv", "The moving nodes' last velocities.")
     dt = _read_only("stepper", "dt", "The internal step in use, s.")
 
-    def _set_dt(self, value: float) -> None:
-        """Force the step (white-box tests only: no stability check)."""
-        self.stepper.h_max, self.stepper.level = float(value), 0
+    def set_dt(self, value: float, check: bool = True) -> None:
+        """Set the internal step to ``value`` s from the next step on (as MoorDyn's SetDt; the
+        step control refines below it). Above the integrator's stable limit it raises
+        :class:`StabilityError` unless ``check`` is False, which keeps a step known to be
+        unstable (to exercise the divergence handling)."""
+        value = float(value)
+        if not (math.isfinite(value) and value > 0.0):
+            raise StabilityError(f"dt: must be a finite number > 0, got {value!r}")
+        if check and value > self.dt_limit:
+            raise StabilityError(f"dt: {value:g} s exceeds the stable limit "
+                                 f"{self.dt_limit:.4g} s of the {self.cfg.solver.integrator} "
+                                 "integrator")
+        self.stepper.h_max, self.stepper.level = value, 0
 
     # ------------------------------------------------------------------ public state
     @property

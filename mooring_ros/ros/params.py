@@ -62,7 +62,7 @@ def declare(node, specs: dict) -> dict:
     return coerce_all(specs, {name: node.get_parameter(name).value for name in specs})
 
 
-def _format(value) -> str:
+def format_value(value) -> str:
     if value is None:
         return "unset"
     if isinstance(value, bool):
@@ -70,7 +70,7 @@ def _format(value) -> str:
     if isinstance(value, str):
         return repr(value)
     if isinstance(value, (list, tuple)):
-        return "[" + ", ".join(_format(v) for v in value) + "]"
+        return "[" + ", ".join(format_value(v) for v in value) + "]"
     return repr(value)
 
 
@@ -81,7 +81,7 @@ def help_text(prog: str, summary: str, specs: dict, topics: list[tuple[str, str,
     lines += textwrap.wrap(summary, 96)
     lines += ["", "parameters (-p NAME:=VALUE; default in brackets):"]
     for name, (default, desc) in specs.items():
-        lines.append(f"  {name} [{_format(default)}]")
+        lines.append(f"  {name} [{format_value(default)}]")
         lines += textwrap.wrap(desc, 92, initial_indent=" " * 6, subsequent_indent=" " * 6)
     lines += ["", "topics and services:"]
     width = max(len(t) for _, t, _ in topics)
