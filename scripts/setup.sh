@@ -15,4 +15,6 @@ fi
 # the package's bytecode cache, also where PYTHONDONTWRITEBYTECODE is set (a process then
 # compiles mooring_ros' sources on every start: ~0.08 s of bench/startup.py's start-up)
 .venv/bin/python -m compileall -q mooring_ros
+# the solver's numba kernels into their cache (a fresh clone's first run would compile them)
+.venv/bin/python scripts/warm_kernels.py
 echo "mooring_ros is installed in .venv ($(.venv/bin/python --version))"

@@ -1,0 +1,51 @@
+"""Compile the solver's numba kernels once into their on-disk cache (scripts/setup.sh runs it).
+
+numba compiles each kernel on its first call and keeps it next to the source (cache=True); on a
+fresh clone that first call costs tens of seconds of CPU in whichever process meets it first
+(the first test, the demo's node). This walks every kernel a shipped config reaches: each
+integrator on a classic and a network config, the quasi-static catenary, waves on the lines,
+the lines in parallel, the node's plausibility checks.
+"""
+from __future__ import annotations
+
+import sys
+import time
+
+import numpy as np
+
+from mooring_ros.core.config import load_config
+from mooring_ros.core.kinematics import Pose, Twist
+from mooring_ros.core.system import MooringSystem
+from mooring_ros.core.model import Waves
+from mooring_ros.session import Session
+from mooring_ros.session.settings import defaults
+
+INTEGRATORS = ("central_difference", "rkn", "abm", "rk4")
+
+
+def _run(cfg, ticks: int = 3) -> None:
+    system = MooringSystem(cfg)
+    pose = Pose.from_euler(*cfg.initial_pose)
+    for k in range(ticks):
+        system.step(0.01 * k, pose, Twist(linear=np.array([0.1, 0.0, 0.0])))
+
+
+def main() -> int:
+    began = time.monotonic()
+    for name in ("oc4_semisubmersible", "chain_polyester_clump"):
+        cfg = load_config(name)
+        for integrator in INTEGRATORS:
+            for tolerance in (0.0, cfg.solver.tolerance):
+                _run(cfg.with_solver(integrator=integrator, tolerance=tolerance, dt=0.0))
+    oc4 = load_config("oc4_semisubmersible")
+    _run(oc4.with_solver(mode="quasi-static"))
+    _run(oc4.with_solver(threads=2))
+    _run(oc4.with_environment(waves=Waves(type="regular", height=2.0, period=10.0)))
+    Session(defaults(config="oc4_semisubmersible"), lambda *a: None)   # the node's checks
+    print(f"warm_kernels: numba kernels compiled in {time.monotonic() - began:.0f} s",
+          file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
