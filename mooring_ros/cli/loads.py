@@ -67,7 +67,8 @@ def main(args: argparse.Namespace) -> int:
     settings = _settings(args, records)
     ends = analysis.analyse_ends(records, settings, skip=args.skip)
     result = {n: e.values for n, e in ends.items()}
-    print_loads(analysis.json_safe(result))
+    print_loads(analysis.json_safe(result), reasons={n: e.reasons for n, e in ends.items()
+                                                     if e.reasons})
     if args.against:
         from ..loads import compare
         ref = analysis.analyse([record.read(p) for p in args.against], settings, skip=args.skip)

@@ -3,22 +3,50 @@ comparisons, the JSON files."""
 from __future__ import annotations
 
 import json
+import math
 import sys
 from pathlib import Path
 
 
-def print_loads(result: dict, stream=sys.stdout) -> None:
+def cell(v, width: int, spec: str) -> str:
+    """``v`` right-aligned in ``width`` by ``spec``; ``-`` when it is undefined (None, NaN)."""
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return f"{'-':>{width}}"
+    sign, spec = ("+", spec[1:]) if spec.startswith("+") else ("", spec)
+    return f"{v:>{sign}{width}{spec}}"
+
+
+def print_reasons(reasons: dict, stream=None) -> None:
+    """Each reason once, with the statistics and line ends it leaves undefined (``-``):
+    ``reasons`` is ``{end: {statistic: reason}}`` (statistic ``"all"``: every one)."""
+    stream = sys.stdout if stream is None else stream
+    by: dict[str, dict[str, list[str]]] = {}
+    for end, rs in reasons.items():
+        for stat, why in rs.items():
+            by.setdefault(why, {}).setdefault(end, []).append(stat)
+    for why, ends in by.items():
+        groups: dict[tuple, list[str]] = {}          # the same statistics: one list of ends
+        for end, stats in ends.items():
+            groups.setdefault(tuple(stats), []).append(end)
+        what = "; ".join(("every statistic" if s == ("all",) else ", ".join(s)) + " of "
+                         + ", ".join(e) for s, e in groups.items())
+        print(f"-: {what}: {why}", file=stream)
+
+
+def print_loads(result: dict, stream=None, reasons: dict | None = None) -> None:
+    stream = sys.stdout if stream is None else stream
     slopes = list(next(iter(result.values()))["del"])
     head = (f"{'line end':<22}{'max':>12}{'min':>12}{'mean':>12}{'std':>11}{'tz':>8}{'mpm':>12}"
             + "".join(f"{'DEL m=' + m:>12}" for m in slopes) + f"{'damage':>11}")
     print(head + "\n" + "-" * len(head), file=stream)
     for n, v in result.items():
-        dmg = "-" if v["damage"] is None else f"{v['damage']:.3g}"
-        print(f"{n:<22}{v['max']:>12.5g}{v['min']:>12.5g}{v['mean']:>12.5g}{v['std']:>11.4g}"
-              f"{v['tz']:>8.3g}{v['mpm']:>12.5g}"
-              + "".join(f"{v['del'][m]:>12.5g}" for m in slopes) + f"{dmg:>11}", file=stream)
+        print(f"{n:<22}" + cell(v["max"], 12, ".5g") + cell(v["min"], 12, ".5g")
+              + cell(v["mean"], 12, ".5g") + cell(v["std"], 11, ".4g") + cell(v["tz"], 8, ".3g")
+              + cell(v["mpm"], 12, ".5g") + "".join(cell(v["del"][m], 12, ".5g") for m in slopes)
+              + cell(v["damage"], 11, ".3g"), file=stream)
     print("forces in N, tz in s; DEL at the equivalent cycles of --neq (default 1 Hz)",
           file=stream)
+    print_reasons(reasons or {}, stream)
 
 
 def write_json(path, obj, what: str) -> None:
@@ -31,20 +59,32 @@ def write_json(path, obj, what: str) -> None:
         raise OSError(f"{what}: cannot write {str(p)!r}: {exc.strerror}") from None
 
 
-def print_compare(cmp: dict, stream=sys.stdout) -> None:
+def print_compare(cmp: dict, stream=None) -> None:
+    """The percentages; ``-`` where one is undefined, and why (a quantity of the reference that
+    is zero or undefined)."""
+    stream = sys.stdout if stream is None else stream
     qty = list(next(iter(cmp.values())))
     w = max(22, max(len(n) for n in cmp) + 2)
     print(f"\n{'line end':<{w}}" + "".join(f"{q + ' dyn/qs %':>16}" for q in qty), file=stream)
+    reasons: dict = {}
     for n, row in cmp.items():
-        print(f"{n:<{w}}" + "".join(f"{row[q]['diff_pct']:>+16.1f}" for q in qty), file=stream)
+        print(f"{n:<{w}}" + "".join(cell(row[q]["diff_pct"], 16, "+.1f") for q in qty),
+              file=stream)
+        for q in qty:
+            if row[q].get("reason"):
+                reasons.setdefault(n, {})[f"{q} dyn/qs %"] = row[q]["reason"]
+    print_reasons(reasons, stream)
 
 
-def print_motion(cmp: dict, stream=sys.stdout) -> None:
+def print_motion(cmp: dict, stream=None) -> None:
+    stream = sys.stdout if stream is None else stream
     print(f"\n{'platform DOF':<14}{'std dyn':>13}{'std qs':>13}{'dyn/qs %':>10}"
           f"{'ampl dyn':>13}{'ampl qs':>13}{'dyn/qs %':>10}", file=stream)
     for dof, row in cmp.items():
         s, a = row["std"], row["amplitude"]
-        print(f"{dof:<14}{s['dynamic']:>13.5g}{s['quasi_static']:>13.5g}{s['diff_pct']:>+10.1f}"
-              f"{a['dynamic']:>13.5g}{a['quasi_static']:>13.5g}{a['diff_pct']:>+10.1f}",
+        print(f"{dof:<14}" + cell(s["dynamic"], 13, ".5g") + cell(s["quasi_static"], 13, ".5g")
+              + cell(s["diff_pct"], 10, "+.1f") + cell(a["dynamic"], 13, ".5g")
+              + cell(a["quasi_static"], 13, ".5g") + cell(a["diff_pct"], 10, "+.1f"),
               file=stream)
-    print("platform motion: x, y, z in m; roll, pitch, yaw in rad", file=stream)
+    print("platform motion: x, y, z in m; roll, pitch, yaw in rad; - where the quasi-static "
+          "value is 0", file=stream)

@@ -4,11 +4,16 @@
     {"<line>.<end>": {"max", "min", "mean", "std", "tz", "mpm", "del": {"3", "4"}, "damage"}}
 
 (``"gumbel"`` is added when several seeds are analysed together.) Forces in N, periods in s.
+
+A statistic that cannot be computed from a record is NaN here and null in the JSON; the reason
+is kept (:attr:`EndLoads.reasons`) for the table: a period needs two up-crossings of the mean, a
+line end with a NaN sample has no statistic, and a record whose values overflow double
+precision (1e300 N) has none of those that overflow.
 """
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -17,6 +22,7 @@ from .record import Record
 from ..core.schema import UsageError
 
 DEFAULT_SLOPES = (3.0, 4.0)
+SLOPE_RANGE = (1.0, 20.0)       # S-N / T-N inverse slopes: 3 to 5 for steel, up to ~14 for fibres
 
 
 @dataclass(frozen=True)
@@ -28,13 +34,16 @@ class LoadSettings:
     diameters: dict[str, float] | None = None   # line -> nominal diameter (m); None: no damage
 
     def __post_init__(self):
+        lo, hi = SLOPE_RANGE
         for m in self.slopes:
-            if not (m > 0.0 and math.isfinite(m)):
-                raise UsageError(f"--m: slopes must be > 0, got {m!r}")
-        if self.n_eq is not None and not self.n_eq > 0.0:
-            raise UsageError(f"--neq: must be > 0, got {self.n_eq!r}")
-        if self.mpm_duration is not None and not self.mpm_duration > 0.0:
-            raise UsageError(f"--mpm-duration: must be > 0 s, got {self.mpm_duration!r}")
+            if not lo <= m <= hi:
+                raise UsageError(f"--m: S-N slopes must be between {lo:g} and {hi:g}, got {m!r}")
+        if self.n_eq is not None and not (self.n_eq > 0.0 and math.isfinite(self.n_eq)):
+            raise UsageError(f"--neq: must be > 0 and finite, got {self.n_eq!r}")
+        if self.mpm_duration is not None and not (self.mpm_duration > 0.0
+                                                  and math.isfinite(self.mpm_duration)):
+            raise UsageError(f"--mpm-duration: must be > 0 s and finite, got "
+                             f"{self.mpm_duration!r}")
         fatigue.tn_curve(self.tn_curve)
 
 
@@ -50,9 +59,54 @@ class EndLoads:
     values: dict
     ranges: np.ndarray
     counts: np.ndarray
+    reasons: dict = field(default_factory=dict)     # statistic -> why it is undefined (NaN)
+
+
+def _undefined(name: str, records: list[Record], s: LoadSettings, reason: str) -> EndLoads:
+    nan = float("nan")
+    values = {k: nan for k in ("max", "min", "mean", "std", "tz", "mpm")}
+    values.update({"del": {slope_key(m): nan for m in s.slopes},
+                   "damage": None if not (s.diameters and name.rsplit(".", 1)[0]
+                                          in s.diameters) else nan})
+    if len(records) > 1:
+        values["gumbel"] = {"mu": nan, "beta": nan, "p90": nan, "seeds": len(records)}
+    return EndLoads(name, values, np.zeros(0), np.zeros(0), {"all": reason})
+
+
+def _not_finite(name: str, records: list[Record]) -> str | None:
+    for r in records:
+        bad = ~np.isfinite(r.series[name])
+        if bad.any():
+            k = int(np.argmax(bad))
+            x = float(r.series[name][k])
+            return (f"{'NaN' if math.isnan(x) else x} value at t = {r.t[k]:g} s"
+                    + (f" of {r.source}" if r.source else ""))
+    return None
+
+
+def _reasons(values: dict, tz_crossings: bool) -> dict:
+    """Why each NaN statistic of ``values`` is undefined."""
+    out = {}
+    for k, v in values.items():
+        flat = v.items() if isinstance(v, dict) else [(None, v)]
+        for sub, x in flat:
+            if isinstance(x, float) and not math.isfinite(x):
+                key = k if sub is None else (f"DEL m={sub}" if k == "del" else f"{k} {sub}")
+                out[key] = ("fewer than two up-crossings of the mean"
+                            if k == "tz" and not tz_crossings
+                            else "overflows double precision (values too large)")
+    return out
 
 
 def _end(name: str, records: list[Record], s: LoadSettings) -> EndLoads:
+    bad = _not_finite(name, records)
+    if bad:
+        return _undefined(name, records, s, f"a {bad}")
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        return _end_finite(name, records, s)
+
+
+def _end_finite(name: str, records: list[Record], s: LoadSettings) -> EndLoads:
     xs = [r.series[name] for r in records]
     allx = np.concatenate(xs)
     duration = float(sum(r.duration for r in records))
@@ -80,7 +134,10 @@ def _end(name: str, records: list[Record], s: LoadSettings) -> EndLoads:
               "mpm": stats.rayleigh_mpm(mean, m0, m2, D), "del": dels, "damage": damage}
     if len(records) > 1:
         values["gumbel"] = stats.gumbel_fit([np.max(x) for x in xs])
-    return EndLoads(name, values, ranges, counts)
+    values = {k: (float("nan") if isinstance(v, float) and not math.isfinite(v) else v)
+              for k, v in values.items()}
+    return EndLoads(name, values, ranges, counts,
+                    _reasons(values, tz_crossings=bool(np.any(np.isfinite(tz_each)))))
 
 
 def analyse_ends(records: list[Record], settings: LoadSettings | None = None,

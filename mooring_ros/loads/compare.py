@@ -6,6 +6,7 @@ difference of the dynamic from the quasi-static one in per cent,
 """
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -17,6 +18,26 @@ def pct(a: float, b: float) -> float:
     return float(100.0 * (a - b) / b) if b != 0.0 else float("nan")
 
 
+def _finite(v) -> bool:
+    return isinstance(v, (int, float)) and math.isfinite(v)
+
+
+def diff(a, b, what: str) -> dict:
+    """``{"dynamic", "quasi_static", "diff_pct"}``, with ``"reason"`` when the percentage is
+    undefined (NaN): the reference is zero or one of the two is undefined."""
+    row = {"dynamic": a, "quasi_static": b, "diff_pct": float("nan")}
+    if not _finite(b):
+        row["reason"] = f"the reference's {what} is undefined"
+    elif not _finite(a):
+        row["reason"] = f"the {what} is undefined"
+    elif b == 0.0:
+        row["reason"] = (f"the reference's {what} is 0 (no tension cycles): no percentage"
+                         if what.startswith("DEL") else f"the reference's {what} is 0")
+    else:
+        row["diff_pct"] = pct(a, b)
+    return row
+
+
 def compare(dynamic: dict, quasi_static: dict) -> dict:
     """``{"<line>.<end>": {"max": {"dynamic", "quasi_static", "diff_pct"}, "del_<m>": ...}}``
     from two ``loads`` results (:func:`mooring_ros.loads.analyse`)."""
@@ -26,12 +47,10 @@ def compare(dynamic: dict, quasi_static: dict) -> dict:
     out = {}
     for end, a in dynamic.items():
         b = quasi_static[end]
-        row = {"max": {"dynamic": a["max"], "quasi_static": b["max"],
-                       "diff_pct": pct(a["max"], b["max"])}}
+        row = {"max": diff(a["max"], b["max"], "maximum tension")}
         for m, v in a["del"].items():
             if m in b["del"]:
-                row[f"del_{m}"] = {"dynamic": v, "quasi_static": b["del"][m],
-                                   "diff_pct": pct(v, b["del"][m])}
+                row[f"del_{m}"] = diff(v, b["del"][m], f"DEL m={m}")
         out[end] = row
     return out
 
@@ -76,12 +95,10 @@ def compare_study(groups: list[dict]) -> dict:
         for end, ex in dyn["extreme"].items():
             if end not in qs["extreme"]:
                 continue
-            row = {"max": {"dynamic": ex["value"], "quasi_static": qs["extreme"][end]["value"],
-                           "diff_pct": pct(ex["value"], qs["extreme"][end]["value"])}}
+            row = {"max": diff(ex["value"], qs["extreme"][end]["value"], "maximum tension")}
             for m, v in dyn["lifetime_del"].get(end, {}).items():
                 q = qs["lifetime_del"].get(end, {}).get(m)
                 if q is not None:
-                    row[f"del_{m}"] = {"dynamic": v["value"], "quasi_static": q["value"],
-                                       "diff_pct": pct(v["value"], q["value"])}
+                    row[f"del_{m}"] = diff(v["value"], q["value"], f"DEL m={m}")
             out[f"{config} {end}"] = row
     return out

@@ -70,7 +70,10 @@ def spectral_moments(t: np.ndarray, x: np.ndarray, orders=(0, 2)) -> dict[int, f
 
 
 def rayleigh_mpm(mean: float, m0: float, m2: float, duration: float) -> float:
-    """Most probable maximum over ``duration`` of a narrow-band Gaussian process (N)."""
+    """Most probable maximum over ``duration`` of a narrow-band Gaussian process (N); NaN when
+    the moments overflow."""
+    if not (math.isfinite(m0) and math.isfinite(m2)):
+        return float("nan")
     if not (m0 > 0.0 and m2 > 0.0):
         return float(mean)
     tz = 2 * math.pi * math.sqrt(m0 / m2)

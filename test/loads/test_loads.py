@@ -235,3 +235,100 @@ def test_loads_of_a_bag_equal_those_of_its_replayed_csv(root, tmp_path):
         assert a[k]["max"] == pytest.approx(b[k]["max"], rel=1e-6)
         assert a[k]["mean"] == pytest.approx(b[k]["mean"], rel=1e-6)
     assert read(bag).config_text is not None
+
+
+def _write_run(path, t, columns):
+    """A ``simulate``-like CSV: time, then ``<line>.<end>_tension`` columns ({name: values})."""
+    names = list(columns)
+    rows = ["time," + ",".join(names)]
+    for k, tk in enumerate(t):
+        rows.append(",".join([repr(float(tk))] + [repr(float(columns[n][k])) for n in names]))
+    path.write_text("\n".join(rows) + "\n")
+    return path
+
+
+T = np.linspace(0.0, 20.0, 401)
+SINE = 1e6 + 1e5 * np.sin(2 * np.pi * T / 4.0)
+DEGENERATE = {
+    # a slow drift: the mean is crossed upwards once (the demo's anchors after --skip 20)
+    "drift": ({"a.fairlead_tension": SINE, "a.anchor_tension": 5e5 + 1e4 * T}, ["tz"]),
+    "constant": ({"a.fairlead_tension": SINE, "a.anchor_tension": np.full_like(T, 7e5)},
+                 ["tz"]),
+    "nan": ({"a.fairlead_tension": SINE,
+             "a.anchor_tension": np.where(T == 5.0, np.nan, SINE)}, ["max", "std", "tz"]),
+    "huge": ({"a.fairlead_tension": SINE,
+              "a.anchor_tension": np.where(SINE > 1e6, 1e300, 1.0)}, ["std", "del"]),
+}
+
+
+@pytest.mark.parametrize("case", list(DEGENERATE))
+def test_loads_prints_undefined_statistics_as_dash_and_null(case, tmp_path, capsys):
+    """A statistic that cannot be computed is '-' in the table with its reason once, null in
+    the JSON, exit 0; the other line end is untouched."""
+    from support import cli_main
+    columns, undefined = DEGENERATE[case]
+    csv = _write_run(tmp_path / f"{case}.csv", T, columns)
+    js = tmp_path / "l.json"
+    assert cli_main("loads", csv, "--json", js) == 0
+    out = capsys.readouterr().out
+    res = json.loads(js.read_text())
+    for k in undefined:
+        v = res["a.anchor"][k]
+        assert v is None or all(x is None for x in v.values()), (k, v)
+    fair = res["a.fairlead"]
+    assert fair["tz"] == pytest.approx(4.0, rel=1e-3) and fair["max"] == pytest.approx(1.1e6)
+    row = next(ln for ln in out.splitlines() if ln.startswith("a.anchor"))
+    table = [ln for ln in out.splitlines() if ln.startswith("a.")]
+    assert " - " in row + " " and not any("nan" in ln or "inf" in ln for ln in table)
+    reasons = [ln for ln in out.splitlines() if ln.startswith("-: ")]
+    assert len(reasons) == 1 and "a.anchor" in reasons[0]
+    why = {"drift": "up-crossings", "constant": "up-crossings", "nan": "a NaN value at t = 5 s of nan.csv",
+           "huge": "overflows"}[case]
+    assert why in reasons[0]
+
+
+def test_loads_of_two_rows_and_of_a_demo_like_bag(tmp_path, capsys):
+    from support import cli_main
+    from support.bag_files import results_bag
+    two = _write_run(tmp_path / "two.csv", [0.0, 0.1], {"a.fairlead_tension": [1e6, 1.1e6],
+                                                        "a.anchor_tension": [9e5, 9e5]})
+    js = tmp_path / "two.json"
+    assert cli_main("loads", two, "--json", js) == 0
+    res = json.loads(js.read_text())
+    assert res["a.fairlead"]["tz"] is None and res["a.fairlead"]["max"] == 1.1e6
+    # the demo's bag: a line whose tension drifts has no up-crossing period
+    bag = tmp_path / "run_bag"
+    ten = np.stack([SINE, 5e5 + 1e4 * T, SINE[::-1], SINE], axis=1)
+    results_bag(bag, 1000.0 + T, ["line1", "line2"], ten, wrench=np.zeros((len(T), 6)))
+    js = tmp_path / "bag.json"
+    assert cli_main("loads", bag, "--skip", "2", "--json", js) == 0
+    res = json.loads(js.read_text())
+    assert res["line1.anchor"]["tz"] is None
+    assert res["line1.fairlead"]["tz"] == pytest.approx(4.0, rel=1e-3)
+    assert "-: tz of line1.anchor: fewer than two up-crossings" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("args, field", [(["--m", "1e300"], "--m"), (["--m", "0"], "--m"),
+                                         (["--neq", "inf"], "--neq"),
+                                         (["--mpm-duration", "nan"], "--mpm-duration")])
+def test_loads_refuses_absurd_settings(args, field, tmp_path, capsys):
+    from support import cli_main
+    csv = _write_run(tmp_path / "r.csv", T, {"a.fairlead_tension": SINE})
+    assert cli_main("loads", csv, *args) == 2
+    err = capsys.readouterr().err
+    assert field in err and args[1].replace("1e300", "1e+300") in err.replace("1e+300", "1e+300")
+    assert "Traceback" not in err
+
+
+def test_loads_against_a_zero_del_reference_says_why(tmp_path, capsys):
+    from support import cli_main
+    dyn = _write_run(tmp_path / "d.csv", T, {"a.fairlead_tension": SINE})
+    ref = _write_run(tmp_path / "q.csv", T, {"a.fairlead_tension": np.full_like(T, 1e6)})
+    js = tmp_path / "c.json"
+    assert cli_main("loads", dyn, "--against", ref, "--json", js) == 0
+    out = capsys.readouterr().out
+    assert "nan" not in out
+    assert "DEL m=3 is 0 (no tension cycles)" in out
+    cmp = json.loads(js.read_text())["comparison"]["a.fairlead"]
+    assert cmp["del_3"]["diff_pct"] is None and "no tension cycles" in cmp["del_3"]["reason"]
+    assert cmp["max"]["diff_pct"] == pytest.approx(10.0)

@@ -57,3 +57,42 @@ def motion_bag(path: Path, config: str = "ecn_conf1", harmonics=(("surge", 0.1, 
         stamps.append(ns)
     w.close()
     return stamps
+
+
+def results_bag(path: Path, t, names, tensions, wrench=None, poses=None,
+                config: str | None = None) -> None:
+    """A bag of a run as the node records it: ``/mooring/tensions`` (Float64MultiArray, rows
+    per line, columns fairlead, anchor: ``tensions`` is (n, 2 L)), ``/mooring/wrench``
+    (``wrench`` (n, 6)) and ``/platform/odom`` (``poses`` (n, 6): x, y, z, roll, pitch, yaw),
+    at log times ``t`` (s)."""
+    import numpy as np
+    from mooring_ros.core.kinematics import Pose
+    w = BagWriter(path)
+    if config:
+        w.add_config(config_path(config).read_bytes())
+    for k, tk in enumerate(t):
+        ns = int(round(tk * 1e9))
+        stamp = Time(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
+        m = codec.message("std_msgs/msg/Float64MultiArray")
+        m.layout.dim = [{"label": "line:" + ",".join(names), "size": len(names),
+                         "stride": 2 * len(names)},
+                        {"label": "end:fairlead,anchor", "size": 2, "stride": 2}]
+        m.data = [float(v) for v in tensions[k]]
+        w.write("/mooring/tensions", m, ns)
+        if wrench is not None:
+            ws = codec.message("geometry_msgs/msg/WrenchStamped")
+            ws.header.stamp.sec, ws.header.stamp.nanosec = stamp.sec, stamp.nanosec
+            ws.header.frame_id = "platform"
+            f, q = ws.wrench.force, ws.wrench.torque
+            f.x, f.y, f.z, q.x, q.y, q.z = map(float, wrench[k])
+            w.write("/mooring/wrench", ws, ns)
+        if poses is not None:
+            pose = Pose.from_euler(*map(float, poses[k]))
+            om = codec.message(ODOMETRY)
+            om.header.stamp.sec, om.header.stamp.nanosec = stamp.sec, stamp.nanosec
+            om.header.frame_id, om.child_frame_id = "world", "platform"
+            p, qq = om.pose.pose.position, om.pose.pose.orientation
+            p.x, p.y, p.z = map(float, pose.position)
+            qq.x, qq.y, qq.z, qq.w = map(float, pose.orientation)
+            w.write("/platform/odom", om, ns)
+    w.close()
