@@ -12,4 +12,4 @@ mkdir -p out
 rm -rf out/demo_bag
 .venv/bin/mooring_demo --duration "${DEMO_DURATION:-200}" --log out/demo_run.csv \
     --platform-log out/demo_platform.csv --record out/demo_bag
-.venv/bin/python scripts/plot_run.py out/demo_run.csv out/demo_run.png out/demo_platform.csv
+.venv/bin/mooring_ros plot out/demo_run.csv --platform out/demo_platform.csv --output out/demo_run.png

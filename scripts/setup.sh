@@ -11,7 +11,7 @@ if [ ! -x .venv/bin/python ]; then
 fi
 .venv/bin/python -m pip install --quiet --upgrade pip
 .venv/bin/python -m pip install --quiet -r requirements/ros.txt -r requirements/test.txt
-.venv/bin/python -m pip install --quiet -e .
+.venv/bin/python -m pip install --quiet -e ".[plot]"
 # the package's bytecode cache, also where PYTHONDONTWRITEBYTECODE is set (a process then
 # compiles mooring_ros' sources on every start: ~0.08 s of bench/startup.py's start-up)
 .venv/bin/python -m compileall -q mooring_ros

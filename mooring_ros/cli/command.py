@@ -13,10 +13,10 @@ import logging
 import sys
 
 from ..core.schema import MooringInputError
-from . import (batch, compare, convert, loads, replay, simulate, startup, statics,  # noqa: F401
-               view)
+from . import (batch, compare, convert, loads, plot, replay, simulate, startup,  # noqa: F401
+               statics, view)
 
-VERBS = ("simulate", "replay", "view", "convert", "loads", "statics", "compare", "batch")
+VERBS = ("simulate", "replay", "view", "convert", "loads", "plot", "statics", "compare", "batch")
 USER_ERRORS = (MooringInputError, OSError)
 
 

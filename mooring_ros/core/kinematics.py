@@ -25,6 +25,14 @@ def quaternion_from_euler(roll: float, pitch: float, yaw: float) -> np.ndarray:
                      cr * cp * cy + sr * sp * sy])
 
 
+def euler_from_quaternion(q) -> list[float]:
+    """roll, pitch, yaw (rad) of a unit quaternion (x, y, z, w), R = Rz(yaw) Ry(pitch) Rx(roll)
+    (REP-103): the inverse of :func:`quaternion_from_euler`."""
+    R = rotation_matrix(np.asarray(q, dtype=float))
+    return [float(np.arctan2(R[2, 1], R[2, 2])), float(-np.arcsin(np.clip(R[2, 0], -1.0, 1.0))),
+            float(np.arctan2(R[1, 0], R[0, 0]))]
+
+
 def rotation_matrix(q: np.ndarray) -> np.ndarray:
     """Body-to-world rotation of a unit quaternion (x, y, z, w) (kernel.rotation, the one
     rotation of the package)."""

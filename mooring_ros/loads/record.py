@@ -70,27 +70,38 @@ def from_table(header: list[str], data: np.ndarray, source: str = "") -> Record:
     return Record(t, series, source)
 
 
-def read_csv(path: str | Path) -> Record:
+def read_table(path: str | Path, what: str = "RESULTS") -> tuple[list[str], np.ndarray]:
+    """(header, data) of a CSV of numbers; ``what`` names the argument in the errors."""
     p = Path(path)
     try:
         with p.open(newline="") as f:
             rows = [r for r in csv.reader(f) if r]
     except OSError as exc:
-        raise RecordError(f"RESULTS: cannot read {str(p)!r}: {exc.strerror}") from None
+        raise RecordError(f"{what}: cannot read {str(p)!r}: {exc.strerror}") from None
+    except UnicodeDecodeError:
+        raise RecordError(f"{what}: {str(p)!r} is not a text CSV") from None
     if not rows:
-        raise RecordError(f"RESULTS: {str(p)!r} is empty")
+        raise RecordError(f"{what}: {str(p)!r} is empty")
     header = [h.strip() for h in rows[0]]
     data = []
     for n, row in enumerate(rows[1:], start=2):
         if len(row) != len(header):
-            raise RecordError(f"RESULTS: {p.name} line {n}: expected {len(header)} values, got "
+            raise RecordError(f"{what}: {p.name} line {n}: expected {len(header)} values, got "
                               f"{len(row)}")
         try:
             data.append([float(v) for v in row])
         except ValueError:
-            raise RecordError(f"RESULTS: {p.name} line {n}: not a number in "
+            raise RecordError(f"{what}: {p.name} line {n}: not a number in "
                               f"{','.join(row)}") from None
-    return from_table(header, np.array(data).reshape(-1, len(header)), p.name)
+    if header[0] != "time":
+        raise RecordError(f"{what}: {p.name}: the first column must be 'time', got "
+                          f"{header[0]!r}")
+    return header, np.array(data).reshape(-1, len(header))
+
+
+def read_csv(path: str | Path) -> Record:
+    header, data = read_table(path)
+    return from_table(header, data, Path(path).name)
 
 
 def read_bag(path: str | Path, topic: str = TENSIONS_TOPIC) -> Record:

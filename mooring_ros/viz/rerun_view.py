@@ -33,7 +33,7 @@ from __future__ import annotations
 import numpy as np
 import yaml
 
-from ..core.kinematics import DOFS, rotation_matrix
+from ..core.kinematics import DOFS, euler_from_quaternion
 from ..bag import SEA_ATTACHMENT, BagError, ReadReport, read_attachment, read_messages
 from ..bag.topics import MOTION_TYPES
 from ..io.message_fields import cloud_to_array, tension_rgb
@@ -168,9 +168,7 @@ class RerunLogger:
 
 def euler(x: float, y: float, z: float, w: float) -> list[float]:
     """roll, pitch, yaw (rad) of a quaternion, R = Rz(yaw) Ry(pitch) Rx(roll) (REP-103)."""
-    R = rotation_matrix(np.array([x, y, z, w], dtype=float))
-    return [float(np.arctan2(R[2, 1], R[2, 2])), float(-np.arcsin(np.clip(R[2, 0], -1.0, 1.0))),
-            float(np.arctan2(R[1, 0], R[0, 0]))]
+    return euler_from_quaternion([x, y, z, w])
 
 
 def config_names_depth(text: bytes | str | None, source: str = "mooring_config.yaml"):
