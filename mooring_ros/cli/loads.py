@@ -2,17 +2,18 @@
 
     mooring_ros loads RESULTS... [--skip S] [--m M ...] [--neq N] [--mpm-duration S]
         [--tn-curve NAME] [--diameter D] [--config CONFIG] [--json OUT.json] [--plot DIR]
-        [--against OTHER]
+        [--against OTHER] [--mbs N] [--consequence-class {1,2}] [--dff F]
 """
 from __future__ import annotations
 
 import argparse
+import math
 from pathlib import Path
 
 from ..core import config as cfgmod
 from ..core.config import load_config
 from ..core.schema import UsageError
-from .report import print_compare, print_loads, write_json
+from .report import print_compare, print_loads, print_strength, write_json
 
 HELP = "statistics, extremes and fatigue of line tensions"
 
@@ -38,37 +39,56 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--plot", help="write time series, exceedance and rainflow PNGs here")
     parser.add_argument("--against", nargs="+",
                         help="quasi-static (reference) results: compare RESULTS with them")
+    parser.add_argument("--mbs", type=float,
+                        help="minimum breaking strength of every line, N, for the utilisation "
+                             "(default: the config's line-type mbl, or its chain grade and "
+                             "diameter by DNV-OS-E302)")
+    parser.add_argument("--consequence-class", type=int, default=1,
+                        help="DNV-OS-E301 consequence class of the utilisation: 1 (partial "
+                             "factors 1.10 mean, 1.50 dynamic) or 2 (1.40, 2.10); default 1")
+    parser.add_argument("--dff", type=float, default=5.0,
+                        help="design fatigue factor of the fatigue life (default 5)")
 
 
 def _settings(args, records):
-    from ..loads.analysis import LoadSettings, diameters_from_config
-    diameters = None
+    """The analysis settings and where each line's MBS comes from ({line: text})."""
+    from ..loads.analysis import LoadSettings, diameters_from_config, mbs_from_config
+    diameters, mbs, sources = None, None, {}
     names = {k.rsplit(".", 1)[0] for k in records[0].series}
+    cfg = None
+    if args.config:
+        cfg = load_config(args.config)
+    elif records[0].config_text is not None and (args.diameter is None or args.mbs is None):
+        import yaml
+        cfg = cfgmod.from_dict(yaml.safe_load(records[0].config_text), source="bag config")
     if args.diameter is not None:
-        if not args.diameter > 0.0:
-            raise UsageError(f"--diameter: must be > 0 m, got {args.diameter!r}")
+        if not (args.diameter > 0.0 and math.isfinite(args.diameter)):
+            raise UsageError(f"--diameter: must be > 0 m and finite, got {args.diameter!r}")
         diameters = {n: args.diameter for n in names}
-    else:
-        cfg = None
-        if args.config:
-            cfg = load_config(args.config)
-        elif records[0].config_text is not None:
-            import yaml
-            cfg = cfgmod.from_dict(yaml.safe_load(records[0].config_text), source="bag config")
-        if cfg is not None:
-            diameters = diameters_from_config(cfg)
+    elif cfg is not None:
+        diameters = diameters_from_config(cfg)
+    if args.mbs is not None:
+        if not (args.mbs > 0.0 and math.isfinite(args.mbs)):
+            raise UsageError(f"--mbs: must be > 0 N and finite, got {args.mbs!r}")
+        mbs, sources = {n: args.mbs for n in names}, {n: "--mbs" for n in names}
+    elif cfg is not None:
+        found = mbs_from_config(cfg)
+        mbs = {n: v for n, (v, _) in found.items()}
+        sources = {n: src for n, (_, src) in found.items()}
     return LoadSettings(slopes=tuple(args.m), n_eq=args.neq, mpm_duration=args.mpm_duration,
-                        tn_curve=args.tn_curve, diameters=diameters)
+                        tn_curve=args.tn_curve, diameters=diameters, mbs=mbs or None,
+                        consequence_class=args.consequence_class, dff=args.dff), sources
 
 
 def main(args: argparse.Namespace) -> int:
     from ..loads import analysis, record
     records = [record.read(p) for p in args.results]
-    settings = _settings(args, records)
+    settings, sources = _settings(args, records)
     ends = analysis.analyse_ends(records, settings, skip=args.skip)
     result = {n: e.values for n, e in ends.items()}
     print_loads(analysis.json_safe(result), reasons={n: e.reasons for n, e in ends.items()
                                                      if e.reasons})
+    print_strength(analysis.json_safe(result), sources)
     if args.against:
         from ..loads import compare
         ref = analysis.analyse([record.read(p) for p in args.against], settings, skip=args.skip)

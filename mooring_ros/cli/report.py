@@ -49,6 +49,40 @@ def print_loads(result: dict, stream=None, reasons: dict | None = None) -> None:
     print_reasons(reasons or {}, stream)
 
 
+def print_strength(result: dict, sources: dict | None = None, stream=None) -> None:
+    """Utilisation (DNV-OS-E301) and fatigue life per line end, when the lines have an MBS or
+    a T-N damage (``result``: the JSON-safe loads)."""
+    stream = sys.stdout if stream is None else stream
+    rows = {n: v for n, v in result.items() if v.get("utilisation") or v.get("fatigue")}
+    if not rows:
+        return
+    first = next(iter(rows.values()))
+    cc = (first.get("utilisation") or {}).get("consequence_class")
+    dff = (first.get("fatigue") or {}).get("dff")
+    head = (f"\n{'line end':<22}{'MBS':>12}{'T_d':>12}{'S_c':>12}{'utilisation':>12}"
+            f"{'margin':>12}{'damage/yr':>11}{'life (yr)':>11}")
+    print(head + "\n" + "-" * (len(head) - 1), file=stream)
+    for n, v in rows.items():
+        u, f = v.get("utilisation") or {}, v.get("fatigue") or {}
+        print(f"{n:<22}" + cell(u.get("mbs"), 12, ".5g") + cell(u.get("design_tension"), 12, ".5g")
+              + cell(u.get("capacity"), 12, ".5g") + cell(u.get("utilisation"), 12, ".3f")
+              + cell(u.get("margin"), 12, ".4g") + cell(f.get("annual_damage"), 11, ".3g")
+              + cell(f.get("life_years"), 11, ".4g"), file=stream)
+    notes = []
+    if cc is not None:
+        notes.append(f"DNV-OS-E301 dynamic analysis, consequence class {cc}: T_d = g_mean T_mean "
+                     "+ g_dyn (MPM - T_mean), S_c = 0.95 MBS, utilisation T_d / S_c, margin "
+                     "S_c - T_d (N); the MPM over --mpm-duration (DNV: 3 h, 10800 s)")
+    if dff is not None:
+        notes.append(f"fatigue: the record's damage as a year of its sea state, life = 1 / "
+                     f"(DFF {dff:g} x damage/yr); - where there is no damage (no cycles)")
+    srcs = sorted(set((sources or {}).values()))
+    if srcs:
+        notes.append("MBS from " + "; ".join(srcs))
+    for t in notes:
+        print(t, file=stream)
+
+
 def write_json(path, obj, what: str) -> None:
     from ..loads.analysis import json_safe
     p = Path(path)

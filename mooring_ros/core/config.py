@@ -74,6 +74,11 @@ def _line_type(name: str, d: dict, path: str) -> LineType:
                        else number(f["damping_ratio"], f"{path}.damping_ratio", nonneg=True)),
         beta=None if f["beta"] is None else number(f["beta"], f"{path}.beta", nonneg=True),
         compression=boolean(f["compression"], f"{path}.compression"),
+        mbl=None if f["mbl"] is None else number(f["mbl"], f"{path}.mbl", positive=True),
+        grade=None if f["grade"] is None else choice(f["grade"], f"{path}.grade", CHAIN_GRADES),
+        nominal_diameter=(None if f["nominal_diameter"] is None else
+                          number(f["nominal_diameter"], f"{path}.nominal_diameter",
+                                 positive=True)),
     )
     if lt.damping_ratio is None and lt.beta is None:
         lt = replace(lt, damping_ratio=0.0)
@@ -81,7 +86,8 @@ def _line_type(name: str, d: dict, path: str) -> LineType:
 
 
 LINE_TYPE_KEYS = ("mass_per_length", "EA", "diameter", "density", "Cdn", "Cdt", "Cmn",
-                  "damping_ratio", "beta", "compression")
+                  "damping_ratio", "beta", "compression", "mbl", "grade", "nominal_diameter")
+CHAIN_GRADES = ("R3", "R3S", "R4", "R4S", "R5")     # DNV-OS-E302 offshore mooring chain
 _WAVE_KEYS = {
     "none": (),
     "regular": ("height", "period", "frequency", "direction", "phase"),

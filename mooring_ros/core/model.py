@@ -146,6 +146,9 @@ class LineType:
     damping_ratio: float | None = 0.0   # structural damping, fraction of critical (segment mode)
     beta: float | None = None           # or the Rayleigh coefficient of eq. 4.6, s
     compression: bool = False        # chain carries no compression: EA acts only when stretched
+    mbl: float | None = None         # minimum breaking strength, N (for utilisation; loads)
+    grade: str | None = None         # chain grade R3, R3S, R4, R4S, R5: MBS by DNV-OS-E302
+    nominal_diameter: float | None = None   # chain bar / rope diameter d, m (None: diameter)
 
     @property
     def rho_c(self) -> float:

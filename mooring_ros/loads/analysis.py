@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import fatigue, stats
+from . import fatigue, stats, strength
 from .record import Record
 from ..core.schema import UsageError
 
@@ -32,6 +32,9 @@ class LoadSettings:
     mpm_duration: float | None = None   # None: the (mean) duration of the records
     tn_curve: str = "studless_chain"
     diameters: dict[str, float] | None = None   # line -> nominal diameter (m); None: no damage
+    mbs: dict[str, float] | None = None         # line -> minimum breaking strength (N)
+    consequence_class: int = 1                  # DNV-OS-E301: 1 or 2
+    dff: float = 5.0                            # design fatigue factor of the fatigue life
 
     def __post_init__(self):
         lo, hi = SLOPE_RANGE
@@ -45,6 +48,11 @@ class LoadSettings:
             raise UsageError(f"--mpm-duration: must be > 0 s and finite, got "
                              f"{self.mpm_duration!r}")
         fatigue.tn_curve(self.tn_curve)
+        strength.check_class(self.consequence_class)
+        strength.check_dff(self.dff)
+        for line, v in (self.mbs or {}).items():
+            if not (v > 0.0 and math.isfinite(v)):
+                raise UsageError(f"MBS of {line}: must be > 0 N and finite, got {v!r}")
 
 
 def slope_key(m: float) -> str:
@@ -68,6 +76,8 @@ def _undefined(name: str, records: list[Record], s: LoadSettings, reason: str) -
     values.update({"del": {slope_key(m): nan for m in s.slopes},
                    "damage": None if not (s.diameters and name.rsplit(".", 1)[0]
                                           in s.diameters) else nan})
+    values["utilisation"] = None
+    values["fatigue"] = None
     if len(records) > 1:
         values["gumbel"] = {"mu": nan, "beta": nan, "p90": nan, "seeds": len(records)}
     return EndLoads(name, values, np.zeros(0), np.zeros(0), {"all": reason})
@@ -88,6 +98,8 @@ def _reasons(values: dict, tz_crossings: bool) -> dict:
     """Why each NaN statistic of ``values`` is undefined."""
     out = {}
     for k, v in values.items():
+        if k in ("utilisation", "fatigue"):     # undefined with the statistics they use
+            continue
         flat = v.items() if isinstance(v, dict) else [(None, v)]
         for sub, x in flat:
             if isinstance(x, float) and not math.isfinite(x):
@@ -132,6 +144,11 @@ def _end_finite(name: str, records: list[Record], s: LoadSettings) -> EndLoads:
     values = {"max": float(np.max(allx)), "min": float(np.min(allx)), "mean": mean,
               "std": float(np.std(allx)), "tz": tz,
               "mpm": stats.rayleigh_mpm(mean, m0, m2, D), "del": dels, "damage": damage}
+    values["utilisation"] = (strength.utilisation(mean, values["mpm"], s.mbs[line],
+                                                  s.consequence_class)
+                             if s.mbs and line in s.mbs else None)
+    values["fatigue"] = (strength.fatigue_life(damage, duration, s.dff)
+                         if damage is not None else None)
     if len(records) > 1:
         values["gumbel"] = stats.gumbel_fit([np.max(x) for x in xs])
     values = {k: (float("nan") if isinstance(v, float) and not math.isfinite(v) else v)
@@ -173,5 +190,17 @@ def json_safe(obj):
 
 
 def diameters_from_config(cfg) -> dict[str, float]:
-    """Nominal diameter per line: the line type's ``diameter`` of the config (m)."""
-    return {ln.name: float(ln.type.diameter) for ln in cfg.lines}
+    """Nominal diameter per line: the line type's ``nominal_diameter``, else its ``diameter``
+    (m)."""
+    return {ln.name: float(ln.type.nominal_diameter if ln.type.nominal_diameter is not None
+                           else ln.type.diameter) for ln in cfg.lines}
+
+
+def mbs_from_config(cfg) -> dict[str, tuple[float, str]]:
+    """(MBS in N, its source) per line whose type has an ``mbl`` or a chain ``grade``."""
+    out = {}
+    for ln in cfg.lines:
+        m = strength.line_type_mbs(ln.type)
+        if m is not None:
+            out[ln.name] = m
+    return out

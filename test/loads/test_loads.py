@@ -156,7 +156,8 @@ def test_analyse_schema_skip_and_seeds():
     res = analyse([rec], LoadSettings(diameters={"l1": 0.1}), skip=10.0)
     assert list(res) == ["l1.fairlead", "l1.anchor"]
     v = res["l1.fairlead"]
-    assert set(v) == {"max", "min", "mean", "std", "tz", "mpm", "del", "damage"}
+    assert set(v) == {"max", "min", "mean", "std", "tz", "mpm", "del", "damage", "utilisation",
+                      "fatigue"}
     assert set(v["del"]) == {"3", "4"}
     assert v["max"] == pytest.approx(1.1e6, rel=1e-6)
     assert v["std"] == pytest.approx(1e5 / math.sqrt(2), rel=1e-3)
@@ -332,3 +333,90 @@ def test_loads_against_a_zero_del_reference_says_why(tmp_path, capsys):
     cmp = json.loads(js.read_text())["comparison"]["a.fairlead"]
     assert cmp["del_3"]["diff_pct"] is None and "no tension cycles" in cmp["del_3"]["reason"]
     assert cmp["max"]["diff_pct"] == pytest.approx(10.0)
+
+
+@pytest.mark.parametrize("grade, c", [("R3", 0.0223), ("R3S", 0.0249), ("R4", 0.0274),
+                                      ("R4S", 0.0304), ("R5", 0.0320)])
+def test_chain_mbs_by_the_dnv_os_e302_rule(grade, c):
+    """MBS = c d^2 (44 - 0.08 d) kN, d in mm (DNV-OS-E302, the factors of the issue)."""
+    from mooring_ros.loads.strength import chain_mbs
+    for d_mm in (19.0, 76.0, 120.0, 200.0):
+        assert chain_mbs(grade, d_mm / 1e3) == pytest.approx(
+            c * d_mm ** 2 * (44.0 - 0.08 * d_mm) * 1e3, rel=1e-12)
+    # R3 76 mm by hand: 0.0223 x 5776 x (44 - 6.08) = 0.0223 x 5776 x 37.92 = 4884.3 kN
+    if grade == "R3":
+        assert chain_mbs("R3", 0.076) == pytest.approx(4884.3e3, rel=1e-5)
+    with pytest.raises(ValueError, match="nominal diameter"):
+        chain_mbs(grade, 0.7)
+
+
+def test_utilisation_and_fatigue_life_by_hand():
+    from mooring_ros.loads.strength import fatigue_life, utilisation
+    # T_mean 1 MN, MPM 1.5 MN, MBS 4 MN: S_c = 3.8 MN
+    u1 = utilisation(1e6, 1.5e6, 4e6, 1)       # 1.10 x 1 + 1.50 x 0.5 = 1.85 MN
+    assert u1["design_tension"] == pytest.approx(1.85e6)
+    assert u1["utilisation"] == pytest.approx(1.85 / 3.8) and u1["margin"] == pytest.approx(1.95e6)
+    u2 = utilisation(1e6, 1.5e6, 4e6, 2)       # 1.40 x 1 + 2.10 x 0.5 = 2.45 MN
+    assert u2["utilisation"] == pytest.approx(2.45 / 3.8)
+    # 1e-6 in one hour: 8.766e-3 a year; life with DFF 5: 1 / (5 x 8.766e-3) = 22.82 years
+    f = fatigue_life(1e-6, 3600.0, 5.0)
+    assert f["annual_damage"] == pytest.approx(8.766e-3)
+    assert f["life_years"] == pytest.approx(22.815, rel=1e-4)
+
+
+def _graded_config(tmp_path, **line_type):
+    import yaml
+    from support import CONFIG_DIR
+    cfg = yaml.safe_load((CONFIG_DIR / "oc4_semisubmersible.yaml").read_text())
+    name = next(iter(cfg["line_types"]))
+    cfg["line_types"][name].update(line_type)
+    p = tmp_path / "graded.yaml"
+    p.write_text(yaml.safe_dump(cfg))
+    return p
+
+
+def test_loads_cli_utilisation_from_a_chain_grade(tmp_path, capsys):
+    """The config's line type: R3 chain of 76 mm nominal diameter; the utilisation of every line
+    end by DNV-OS-E301 from the loads' own mean and MPM, and the fatigue life."""
+    from support import cli_main
+    cols = {f"line{i}.{e}_tension": SINE * (1 + 0.1 * i) for i in (1, 2, 3)
+            for e in ("fairlead", "anchor")}
+    csv = _write_run(tmp_path / "r.csv", T, cols)
+    cfg = _graded_config(tmp_path, grade="R3", nominal_diameter=0.076)
+    js = tmp_path / "l.json"
+    assert cli_main("loads", csv, "--config", cfg, "--consequence-class", "2", "--dff", "8",
+                    "--json", js) == 0
+    out = capsys.readouterr().out
+    assert "consequence class 2" in out and "R3 76 mm (DNV-OS-E302)" in out
+    for end, v in json.loads(js.read_text()).items():
+        u = v["utilisation"]
+        assert u["mbs"] == pytest.approx(4884.3e3, rel=1e-5)
+        t_d = 1.4 * v["mean"] + 2.1 * (v["mpm"] - v["mean"])
+        assert u["utilisation"] == pytest.approx(t_d / (0.95 * 4884.3e3), rel=1e-5)
+        f = v["fatigue"]
+        assert f["life_years"] == pytest.approx(20.0 / (8 * v["damage"] * 365.25 * 86400),
+                                                rel=1e-9)
+    # an MBS given: every line
+    assert cli_main("loads", csv, "--mbs", "1e7", "--json", js) == 0
+    assert json.loads(js.read_text())["line1.anchor"]["utilisation"]["mbs"] == 1e7
+
+
+@pytest.mark.parametrize("args, field", [
+    (["--consequence-class", "3"], "--consequence-class"), (["--dff", "0"], "--dff"),
+    (["--mbs", "-5"], "--mbs"), (["--mbs", "inf"], "--mbs")])
+def test_loads_cli_refuses_bad_strength_options(args, field, tmp_path, capsys):
+    from support import cli_main
+    csv = _write_run(tmp_path / "r.csv", T, {"a.fairlead_tension": SINE})
+    assert cli_main("loads", csv, *args) == 2
+    assert field in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("key, value, words", [("grade", "R6", ["grade", "R6"]),
+                                               ("mbl", -1.0, ["mbl", "-1"]),
+                                               ("nominal_diameter", 0.0, ["nominal_diameter"])])
+def test_config_refuses_bad_strength_keys(key, value, words, tmp_path):
+    from mooring_ros.core.config import load_config
+    from mooring_ros.core.schema import MooringInputError
+    with pytest.raises(MooringInputError) as e:
+        load_config(_graded_config(tmp_path, **{key: value}))
+    assert all(w in str(e.value) for w in words)
