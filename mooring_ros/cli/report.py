@@ -120,5 +120,8 @@ def print_motion(cmp: dict, stream=None) -> None:
               + cell(s["diff_pct"], 10, "+.1f") + cell(a["dynamic"], 13, ".5g")
               + cell(a["quasi_static"], 13, ".5g") + cell(a["diff_pct"], 10, "+.1f"),
               file=stream)
-    print("platform motion: x, y, z in m; roll, pitch, yaw in rad; - where the quasi-static "
-          "value is 0", file=stream)
+    print("platform motion: x, y, z in m; roll, pitch, yaw in rad", file=stream)
+    zero = [dof for dof, row in cmp.items()
+            if any(not math.isfinite(row[k]["diff_pct"]) for k in ("std", "amplitude"))]
+    if zero:
+        print(f"-: dyn/qs % of {', '.join(zero)}: the quasi-static value is 0", file=stream)

@@ -420,3 +420,16 @@ def test_config_refuses_bad_strength_keys(key, value, words, tmp_path):
     with pytest.raises(MooringInputError) as e:
         load_config(_graded_config(tmp_path, **{key: value}))
     assert all(w in str(e.value) for w in words)
+
+
+def test_compare_platform_table_prints_a_dash_for_a_zero_reference(capsys):
+    """A DOF the quasi-static run does not move (sway of a surge run): '-' and why, no +nan."""
+    from mooring_ros.cli.report import print_motion
+    from mooring_ros.loads.motion_stats import compare_motion
+    dyn = {d: {"std": 1.0, "amplitude": 2.0} for d in ("x", "y", "z", "roll", "pitch", "yaw")}
+    qs = {d: {"std": 0.5, "amplitude": 1.0} for d in dyn}
+    qs["y"] = {"std": 0.0, "amplitude": 0.0}
+    print_motion(compare_motion(dyn, qs))
+    out = capsys.readouterr().out
+    assert "nan" not in out and "-: dyn/qs % of y: the quasi-static value is 0" in out
+    assert next(ln for ln in out.splitlines() if ln.startswith("x ")).split()[3] == "+100.0"
