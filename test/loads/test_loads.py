@@ -433,3 +433,27 @@ def test_compare_platform_table_prints_a_dash_for_a_zero_reference(capsys):
     out = capsys.readouterr().out
     assert "nan" not in out and "-: dyn/qs % of y: the quasi-static value is 0" in out
     assert next(ln for ln in out.splitlines() if ln.startswith("x ")).split()[3] == "+100.0"
+
+
+def test_loads_plot_rainflow_one_panel_per_end_and_colours_shared():
+    """The rainflow figure has one panel per line end (not six overlapping histograms), and a
+    line end has the same colour in the time series, the exceedance and the rainflow figures."""
+    from matplotlib.colors import to_hex
+    from mooring_ros.loads.analysis import analyse_ends
+    from mooring_ros.loads.plots import exceedance_figure, rainflow_figure, timeseries_figure
+    t = np.linspace(0.0, 40.0, 801)
+    rec = _record(t, **{f"l{i}.{e}": 1e6 * i + 1e5 * np.sin(2 * np.pi * t / (3 + i))
+                        for i in (1, 2, 3) for e in ("fairlead", "anchor")})
+    ends = analyse_ends([rec])
+    rf = rainflow_figure(ends)
+    panels = [a for a in rf.axes if a.get_visible()]
+    assert sorted(a.get_title() for a in panels) == sorted(ends)
+    assert [a.get_title() for a in panels[:2]] == ["l1.fairlead", "l1.anchor"]
+    ts, ex = timeseries_figure([rec], ends), exceedance_figure([rec], ends)
+    for n in ends:
+        c_rf = to_hex(next(a for a in panels if a.get_title() == n).patches[0].get_facecolor())
+        c_ex = to_hex(next(ln for ln in ex.axes[0].get_lines() if ln.get_label() == n)
+                      .get_color())
+        c_ts = to_hex(next(ln for a in ts.axes for ln in a.get_lines() if ln.get_label() == n)
+                      .get_color())
+        assert c_rf == c_ex == c_ts
