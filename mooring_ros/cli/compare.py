@@ -60,7 +60,7 @@ def main(args: argparse.Namespace) -> int:
     out = Path(args.output)
     out.mkdir(parents=True, exist_ok=True)
     settings = analysis.LoadSettings(slopes=tuple(args.m))
-    res = {}
+    res, recs = {}, {}
     for mode in ("dynamic", "quasi-static"):
         system = MooringSystem(cfg.with_solver(mode=mode))
         mem = MemorySink()
@@ -68,6 +68,7 @@ def main(args: argparse.Namespace) -> int:
         run(system, motion, times, [CsvSink(csv, system.names), mem],
             Progress(f"compare {mode}", float(times[-1]), enabled=not args.quiet))
         rec = record.from_table(csv_header(system.names), mem.array(), csv.name)
+        recs[mode] = rec
         res[mode] = analysis.analyse([rec], settings, skip=args.skip)
     cmp = compare.compare(res["dynamic"], res["quasi-static"])
     print_compare(cmp)
@@ -75,7 +76,9 @@ def main(args: argparse.Namespace) -> int:
                                       "quasi_static": res["quasi-static"],
                                       "comparison": cmp}, "--output")
     compare.plot(cmp, out / "compare.png", f"{cfg.name}: dynamic against quasi-static")
-    print(f"wrote {out}/dynamic.csv, quasi_static.csv, compare.json, compare.png",
+    compare.plot_overlay(recs, out / "tensions.png",
+                         f"{cfg.name}: line-end tensions, dynamic against quasi-static")
+    print(f"wrote {out}/dynamic.csv, quasi_static.csv, compare.json, compare.png, tensions.png",
           file=sys.stderr)
     return 0
 
@@ -93,7 +96,7 @@ def compare_coupled(args, cfg) -> int:
     out.mkdir(parents=True, exist_ok=True)
     settings = analysis.LoadSettings(slopes=tuple(args.m))
     start = prepare(model, cfg)          # the static equilibrium: the same for both models
-    res, motion, series = {}, {}, {}
+    res, motion, series, recs = {}, {}, {}, {}
     for mode in ("dynamic", "quasi-static"):
         run = CoupledRun(model, cfg.with_solver(mode=mode), offset=offset, external=external,
                          start=start)
@@ -101,8 +104,8 @@ def compare_coupled(args, cfg) -> int:
         run_to_csv(run, args.duration, csv, f"compare {mode} + {model.name}", args.quiet,
                    announce=mode == "dynamic")
         header, data = read_csv(csv)
-        res[mode] = analysis.analyse([record.from_table(header, data, csv.name)], settings,
-                                     skip=args.skip)
+        recs[mode] = record.from_table(header, data, csv.name)
+        res[mode] = analysis.analyse([recs[mode]], settings, skip=args.skip)
         series[mode] = platform_motion.read_motion(header, data, csv.name)
         motion[mode] = platform_motion.motion_stats(*series[mode], skip=args.skip)
     cmp = compare.compare(res["dynamic"], res["quasi-static"])
@@ -116,6 +119,7 @@ def compare_coupled(args, cfg) -> int:
     title = f"{cfg.name} + {model.name}: dynamic against quasi-static"
     compare.plot(cmp, out / "compare.png", title)
     platform_motion.plot_motion(series, out / "platform.png", title)
-    print(f"wrote {out}/dynamic.csv, quasi_static.csv, compare.json, compare.png, platform.png",
-          file=sys.stderr)
+    compare.plot_overlay(recs, out / "tensions.png", f"{title}: line-end tensions")
+    print(f"wrote {out}/dynamic.csv, quasi_static.csv, compare.json, compare.png, platform.png, "
+          "tensions.png", file=sys.stderr)
     return 0

@@ -91,13 +91,17 @@ def main(args: argparse.Namespace) -> int:
     print_strength(analysis.json_safe(result), sources)
     if args.against:
         from ..loads import compare
-        ref = analysis.analyse([record.read(p) for p in args.against], settings, skip=args.skip)
+        refs = [record.read(p) for p in args.against]
+        ref = analysis.analyse(refs, settings, skip=args.skip)
         cmp = compare.compare(result, ref)
         print_compare(cmp)
         result = {"dynamic": result, "quasi_static": ref, "comparison": cmp}
         if args.plot:
             Path(args.plot).mkdir(parents=True, exist_ok=True)
             compare.plot(cmp, Path(args.plot) / "compare.png")
+            compare.plot_overlay({f"{records[0].source or 'results'}": records[0],
+                                  f"{refs[0].source or 'reference'} (reference)": refs[0]},
+                                 Path(args.plot) / "against.png")
     if args.json:
         write_json(args.json, result, "--json")
     if args.plot:

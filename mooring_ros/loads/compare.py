@@ -82,6 +82,46 @@ def plot(result: dict, path: str | Path, title: str = "") -> Path:
     return p
 
 
+def overlay_figure(records: dict, title: str = ""):
+    """The tension of every line end (a panel each: fairlead | anchor of a line in a row) of
+    every run in ``records`` (``{label: Record}``: the dynamic run solid, the reference dashed
+    on top), in kN against time."""
+    from .plots import _pyplot
+    plt = _pyplot()
+    first = next(iter(records.values()))
+    lines = list(dict.fromkeys(n.rsplit(".", 1)[0] for n in first.series))
+    fig, axes = plt.subplots(len(lines), 2, figsize=(12, 2.4 * len(lines) + 0.9), sharex=True,
+                             squeeze=False)
+    styles = [{"lw": 1.6, "color": "C0"}, {"lw": 1.1, "ls": "--", "color": "C3"},
+              {"lw": 1.0, "ls": ":", "color": "C2"}]
+    for i, line in enumerate(lines):
+        for j, end in enumerate(("fairlead", "anchor")):
+            ax, name = axes[i, j], f"{line}.{end}"
+            for k, (label, rec) in enumerate(records.items()):
+                if name in rec.series:
+                    ax.plot(rec.t, rec.series[name] / 1e3, label=label,
+                            **styles[k % len(styles)])
+            ax.set_title(name, fontsize=9)
+            ax.set_ylabel("tension (kN)")
+            ax.grid(alpha=0.3)
+    axes[0, 0].legend(fontsize=8)
+    for ax in axes[-1]:
+        ax.set_xlabel("time (s)")
+    fig.suptitle(title or " against ".join(records))
+    fig.tight_layout()
+    return fig
+
+
+def plot_overlay(records: dict, path: str | Path, title: str = "") -> Path:
+    from .plots import _pyplot
+    plt = _pyplot()
+    fig = overlay_figure(records, title)
+    p = Path(path)
+    fig.savefig(p, dpi=100)
+    plt.close(fig)
+    return p
+
+
 def compare_study(groups: list[dict]) -> dict:
     """Dynamic against quasi-static per config from a ``batch`` summary's groups
     (``summary.json``): the extreme of extremes and the lifetime-weighted DELs, keyed

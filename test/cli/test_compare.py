@@ -36,6 +36,7 @@ def test_ecn_dynamic_against_quasi_static(tmp_path):
     d, q = c2["dynamic"]["chain.fairlead"]["max"], c2["quasi_static"]["chain.fairlead"]["max"]
     assert f2["max"]["diff_pct"] == pytest.approx(100 * (d - q) / q)
     assert (tmp_path / "c2" / "compare.png").stat().st_size > 1000
+    assert (tmp_path / "c2" / "tensions.png").read_bytes()[:4] == b"\x89PNG"
     # loads A --against B gives the same comparison from the two CSVs
     assert cli_main("loads", tmp_path / "c2" / "dynamic.csv", "--against",
                     tmp_path / "c2" / "quasi_static.csv", "--skip", 3 * 1.58,
@@ -108,7 +109,7 @@ def test_coupled_surge_decay_dynamic_against_quasi_static(tmp_path):
                                            / sx["quasi_static"])
     assert set(res["comparison"]) == {f"line{i}.{e}" for i in (1, 2, 3)
                                       for e in ("fairlead", "anchor")}
-    for png in ("compare.png", "platform.png"):
+    for png in ("compare.png", "platform.png", "tensions.png"):
         assert (out / png).stat().st_size > 1000
 
 

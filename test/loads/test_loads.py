@@ -457,3 +457,22 @@ def test_loads_plot_rainflow_one_panel_per_end_and_colours_shared():
         c_ts = to_hex(next(ln for a in ts.axes for ln in a.get_lines() if ln.get_label() == n)
                       .get_color())
         assert c_rf == c_ex == c_ts
+
+
+def test_loads_against_overlays_the_reference(tmp_path, capsys):
+    """--against with --plot: against.png, each line end's panel holding both runs (the
+    reference dashed)."""
+    from support import cli_main
+    from mooring_ros.loads.compare import overlay_figure
+    dyn = _write_run(tmp_path / "d.csv", T, {"a.fairlead_tension": SINE,
+                                              "a.anchor_tension": 0.9 * SINE})
+    ref = _write_run(tmp_path / "q.csv", T, {"a.fairlead_tension": 0.8 * SINE,
+                                              "a.anchor_tension": 0.7 * SINE})
+    assert cli_main("loads", dyn, "--against", ref, "--plot", tmp_path / "p") == 0
+    assert (tmp_path / "p" / "against.png").read_bytes()[:4] == b"\x89PNG"
+    fig = overlay_figure({"d.csv": read(dyn), "q.csv (reference)": read(ref)})
+    assert [a.get_title() for a in fig.axes] == ["a.fairlead", "a.anchor"]
+    for a, k in zip(fig.axes, (1.0, 0.9)):
+        d, q = a.get_lines()
+        assert d.get_ydata() == pytest.approx(k * SINE / 1e3)
+        assert q.get_linestyle() == "--" and q.get_label() == "q.csv (reference)"
