@@ -76,6 +76,9 @@ def print_strength(result: dict, sources: dict | None = None, stream=None) -> No
     if dff is not None:
         notes.append(f"fatigue: the record's damage as a year of its sea state, life = 1 / "
                      f"(DFF {dff:g} x damage/yr); - where there is no damage (no cycles)")
+    if cc is None:
+        notes.append("utilisation: - without an MBS (--mbs, or a line type's mbl, or its chain "
+                     "grade and nominal_diameter)")
     srcs = sorted(set((sources or {}).values()))
     if srcs:
         notes.append("MBS from " + "; ".join(srcs))
