@@ -16,7 +16,7 @@ import numpy as np
 from ..core.kinematics import euler_from_quaternion
 from ..io.coupled import PLATFORM_COLUMNS
 from ..io.results import WRENCH_COLUMNS
-from .record import TENSIONS_TOPIC, RecordError, read_bag, read_table
+from .record import RecordError, read_bag, read_table
 
 WRENCH_TOPIC = "/mooring/wrench"
 

@@ -67,8 +67,8 @@ def test_plot_of_a_simulate_csv_with_a_failure_and_a_platform_log(failed_run, tm
     fl = _data_lines(axes[0])
     labels = [ln.get_label() for ln in fl]
     assert labels == ["line1", "line2", "line3 (= line1)"]
-    assert fl[0].get_linestyle() != fl[2].get_linestyle() and fl[2].get_marker() not in ("",
-                                                                                        "None")
+    assert fl[0].get_linestyle() != fl[2].get_linestyle()
+    assert fl[2].get_marker() not in ("", "None")
     # the pitch in degrees: 0.05 rad sin(t)
     pitch = _data_lines(axes[5])[1]
     assert float(np.max(pitch.get_ydata())) == pytest.approx(math.degrees(0.05), rel=1e-3)

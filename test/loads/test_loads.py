@@ -465,9 +465,9 @@ def test_loads_against_overlays_the_reference(tmp_path, capsys):
     from support import cli_main
     from mooring_ros.loads.compare import overlay_figure
     dyn = _write_run(tmp_path / "d.csv", T, {"a.fairlead_tension": SINE,
-                                              "a.anchor_tension": 0.9 * SINE})
+                                             "a.anchor_tension": 0.9 * SINE})
     ref = _write_run(tmp_path / "q.csv", T, {"a.fairlead_tension": 0.8 * SINE,
-                                              "a.anchor_tension": 0.7 * SINE})
+                                             "a.anchor_tension": 0.7 * SINE})
     assert cli_main("loads", dyn, "--against", ref, "--plot", tmp_path / "p") == 0
     assert (tmp_path / "p" / "against.png").read_bytes()[:4] == b"\x89PNG"
     fig = overlay_figure({"d.csv": read(dyn), "q.csv (reference)": read(ref)})

@@ -65,7 +65,6 @@ def results_bag(path: Path, t, names, tensions, wrench=None, poses=None,
     per line, columns fairlead, anchor: ``tensions`` is (n, 2 L)), ``/mooring/wrench``
     (``wrench`` (n, 6)) and ``/platform/odom`` (``poses`` (n, 6): x, y, z, roll, pitch, yaw),
     at log times ``t`` (s)."""
-    import numpy as np
     from mooring_ros.core.kinematics import Pose
     w = BagWriter(path)
     if config:
