@@ -49,11 +49,19 @@ class CsvSink:
     """time, per line fairlead and anchor tension (N), the wrench (N, N m; world axes unless
     the caller rotated it, see :func:`wrench_in_axes`), the wave elevation above the platform
     origin (m), ``time_from_start`` (s since the first row), then any ``extra_columns``, whose
-    values ``write`` takes as ``extra``. Every value is written at full double precision;
-    ``time`` is the exact input stamp when the writer is given it (``stamp_ns``), so epoch
-    stamps keep their nanoseconds."""
+    values ``write`` takes as ``extra``. Every value is written at full double precision (the
+    shortest text that reads back to the same double, Python's ``repr``); ``time`` is the
+    exact input stamp when the writer is given it (``stamp_ns``), so epoch stamps keep their
+    nanoseconds.
 
-    def __init__(self, path: str | Path, line_names: list[str], extra_columns=()):
+    Rows are gathered in blocks of ``block`` rows and formatted and written a block at a time;
+    the header and the first row (the static equilibrium) are flushed at once, and
+    :meth:`close` writes what is gathered."""
+
+    BLOCK = 1024
+
+    def __init__(self, path: str | Path, line_names: list[str], extra_columns=(),
+                 block: int | None = None):
         self.path = Path(path)
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
@@ -61,29 +69,65 @@ class CsvSink:
         except OSError as exc:
             raise OSError(f"--output: cannot write {str(self.path)!r}: {exc.strerror}") from None
         self._w = csv.writer(self._f)
-        self._w.writerow(csv_header(line_names, wave_elevation=True) + ["time_from_start"]
-                         + list(extra_columns))
+        self.header = (csv_header(line_names, wave_elevation=True) + ["time_from_start"]
+                       + list(extra_columns))
+        self._w.writerow(self.header)
+        self._n_lines, self._n_extra = len(line_names), len(extra_columns)
+        self._block = np.empty((block or self.BLOCK, len(self.header)))
+        self._stamps: list[str | None] = []
+        self._rows = 0               # rows gathered in the block
+        self.written = 0             # rows written to the file
         self._start: float | int | None = None
 
     def write(self, out: Outputs, extra=(), stamp_ns: int | None = None) -> None:
-        row = list(map(repr, csv_row(out, wave_elevation=True)))
-        first = self._start is None
+        b, i, n = self._block, self._rows, self._n_lines
+        row = b[i]
+        t = float(out.t)
+        row[0] = t
+        row[1:2 * n + 1:2] = out.fairlead_tension
+        row[2:2 * n + 2:2] = out.anchor_tension
+        row[2 * n + 1:2 * n + 4] = out.force
+        row[2 * n + 4:2 * n + 7] = out.moment
+        row[2 * n + 7] = float(out.wave_elevation)
         if stamp_ns is not None:
             stamp_ns = int(stamp_ns)
             if self._start is None:
                 self._start = stamp_ns
-            row[0] = stamp_text(stamp_ns)
-            since = (stamp_ns - self._start) * 1e-9
+            self._stamps.append(stamp_text(stamp_ns))
+            row[2 * n + 8] = (stamp_ns - self._start) * 1e-9
         else:
             if self._start is None:
-                self._start = float(out.t)
-            since = float(out.t) - self._start
-        self._w.writerow(row + [repr(since)] + [repr(float(v)) for v in extra])
-        if first:          # the header and the first row (the static equilibrium) at once
-            self._f.flush()
+                self._start = t
+            self._stamps.append(None)
+            row[2 * n + 8] = t - self._start
+        if self._n_extra:
+            row[2 * n + 9:] = [float(v) for v in extra]
+        self._rows = i + 1
+        if self.written == 0 or self._rows == len(b):   # the first row (the static
+            self.flush()                                 # equilibrium) at once
+
+    def flush(self) -> None:
+        """Format and write the rows gathered so far."""
+        if not self._rows:
+            return
+        rows = self._block[:self._rows].tolist()
+        if any(s is not None for s in self._stamps):
+            for r, s in zip(rows, self._stamps):
+                if s is not None:
+                    r[0] = s
+        self._w.writerows(rows)
+        self._f.flush()
+        self.written += self._rows
+        self._rows = 0
+        self._stamps.clear()
 
     def close(self) -> None:
-        self._f.close()
+        if self._f.closed:
+            return
+        try:
+            self.flush()
+        finally:
+            self._f.close()
 
 
 def wrench_in_axes(out: Outputs, pose, axes: str) -> Outputs:
@@ -119,11 +163,15 @@ class Progress:
         self.last = self.t0
         self.sim0: float | None = start
 
-    def update(self, t: float, extra: str = "", force: bool = False) -> None:
+    def update(self, t: float, extra="", force: bool = False) -> None:
+        """``extra``: text after the line, or a function giving it (called only when the line
+        is printed)."""
         if self.sim0 is None:
             self.sim0 = t
+        if not self.enabled:
+            return
         now = time.monotonic()
-        if not self.enabled or (not force and now - self.last < self.every):
+        if not force and now - self.last < self.every:
             return
         self.last = now
         wall = max(now - self.t0, 1e-9)
@@ -131,6 +179,8 @@ class Progress:
         total = max(self.end - self.sim0, 1e-12)
         rtf = done / wall
         eta = (total - done) / rtf if rtf > 0 else float("inf")
+        if callable(extra):
+            extra = extra()
         self.stream.write(f"\r{self.label}: t = {done:.2f} / {total:.2f} s "
                           f"({100 * done / total:3.0f} %), {rtf:.1f}x real time, "
                           f"ETA {eta:.0f} s {extra}")
@@ -154,19 +204,19 @@ def run(system: MooringSystem, motion: Callable, times: np.ndarray, sinks: list,
     try:
         others = getattr(motion, "bodies", None)
         points = getattr(motion, "coupled", None)
-        for t in times:
-            pose, twist = motion(float(t))
-            bodies = others(float(t)) if others else None
-            coupled = points(float(t)) if points else None
+        for t in np.asarray(times, dtype=float).tolist():
+            pose, twist = motion(t)
+            bodies = others(t) if others else None
+            coupled = points(t) if points else None
             if guard is not None:
-                guard(float(t), pose, bodies, coupled)
-            out = system.step(float(t), pose, twist, bodies=bodies or None, coupled=coupled)
+                guard(t, pose, bodies, coupled)
+            out = system.step(t, pose, twist, bodies=bodies or None, coupled=coupled)
             written = wrench_in_axes(out, pose, axes)
             for s in sinks:
                 s.write(written)
             if progress:
-                progress.update(float(t), f"fairlead tension {np.max(out.fairlead_tension):.4g} N "
-                                          "(largest line)")
+                progress.update(t, lambda: f"fairlead tension {np.max(out.fairlead_tension):.4g}"
+                                           " N (largest line)")
         if progress and out is not None:
             progress.finish(out.t)
     finally:
