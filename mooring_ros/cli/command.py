@@ -13,6 +13,7 @@ import logging
 import sys
 
 from ..core.schema import MooringInputError
+from ..io.results import RunStopped
 from . import (batch, compare, convert, loads, replay, simulate, startup, statics,  # noqa: F401
                view)
 
@@ -40,6 +41,9 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return _verb(args.command).main(args)
+    except RunStopped as exc:       # rows kept (io.results.run): where and why it stopped
+        print(f"mooring_ros: {'error' if exc.error else args.command}: {exc}", file=sys.stderr)
+        return exc.code
     except USER_ERRORS as exc:
         print(f"mooring_ros: error: {exc}", file=sys.stderr)
         return 2

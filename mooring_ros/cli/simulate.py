@@ -25,7 +25,7 @@ from ..core.kinematics import DOFS, Twist, fairlead_kinematics
 from ..core.system import MooringSystem
 from ..io.motion import (POINT_AXES, Harmonic, HarmonicMotion, MotionError, MultiBodyMotion,
                          PointHarmonic, PointSeries, RaoMotion, TimeSeriesMotion)
-from ..io.results import CsvSink, Progress, run
+from ..io.results import CsvSink, Progress, close_sinks, run
 from .options import (AXES, TearingError, add_environment, environment_args, finite, strain,
                       tearing_options)
 
@@ -252,7 +252,11 @@ def _simulate(args: argparse.Namespace) -> int:
     sinks = [CsvSink(args.output, system.names)]
     if args.channels:
         from ..io.channels import ChannelSink
-        sinks.append(ChannelSink(args.channels, system, list(cfg.outputs)))
+        try:
+            sinks.append(ChannelSink(args.channels, system, list(cfg.outputs)))
+        except BaseException:
+            close_sinks(sinks, keep=False)      # refused before the first step: no file
+            raise
     sinks.append(_FirstRow())
     progress = Progress(f"simulate {cfg.name}", float(times[-1]), enabled=not args.quiet,
                         start=float(times[0]))

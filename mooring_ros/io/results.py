@@ -10,6 +10,7 @@ from typing import Callable, Iterable, Protocol
 
 import numpy as np
 
+from ..core.schema import MooringInputError
 from ..core.system import MooringSystem, Outputs
 
 WRENCH_COLUMNS = ("force_x", "force_y", "force_z", "moment_x", "moment_y", "moment_z")
@@ -199,30 +200,127 @@ def run(system: MooringSystem, motion: Callable, times: np.ndarray, sinks: list,
     wrench in ``axes`` (:func:`wrench_in_axes`). A ``motion`` with ``bodies(t)`` and
     ``coupled(t)`` (:class:`~mooring_ros.io.motion.MultiBodyMotion`) also moves the other
     bodies and the coupled points. ``guard(t, pose, bodies, coupled)``, if given, is called
-    before each step and may raise to stop the run (the tearing check of ``simulate``)."""
+    before each step and may raise to stop the run (the tearing check of ``simulate``).
+
+    A run that stops (an exception in a step or a sink, SIGINT or SIGTERM, taken between steps:
+    :class:`StopSignals`) closes its sinks, which keeps every row computed so far, flushed; an interrupt, or a
+    refused input (MooringInputError, OSError) after the first row, raises :class:`RunStopped`
+    naming where and why (other exceptions, bugs, go on as they are). A run stopped before its
+    first row removes the sinks' files (:func:`close_sinks`)."""
     out = None
+    others = getattr(motion, "bodies", None)
+    points = getattr(motion, "coupled", None)
     try:
-        others = getattr(motion, "bodies", None)
-        points = getattr(motion, "coupled", None)
-        for t in np.asarray(times, dtype=float).tolist():
-            pose, twist = motion(t)
-            bodies = others(t) if others else None
-            coupled = points(t) if points else None
-            if guard is not None:
-                guard(t, pose, bodies, coupled)
-            out = system.step(t, pose, twist, bodies=bodies or None, coupled=coupled)
-            written = wrench_in_axes(out, pose, axes)
-            for s in sinks:
-                s.write(written)
-            if progress:
-                progress.update(t, lambda: f"fairlead tension {np.max(out.fairlead_tension):.4g}"
-                                           " N (largest line)")
-        if progress and out is not None:
-            progress.finish(out.t)
-    finally:
-        for s in sinks:
-            s.close()
+        with StopSignals() as stop:
+            for t in np.asarray(times, dtype=float).tolist():
+                pose, twist = motion(t)
+                bodies = others(t) if others else None
+                coupled = points(t) if points else None
+                if guard is not None:
+                    guard(t, pose, bodies, coupled)
+                stop.check()
+                out = system.step(t, pose, twist, bodies=bodies or None, coupled=coupled)
+                written = wrench_in_axes(out, pose, axes)
+                for s in sinks:
+                    s.write(written)
+                if progress:
+                    progress.update(t, lambda: f"fairlead tension "
+                                               f"{np.max(out.fairlead_tension):.4g} N "
+                                               "(largest line)")
+            stop.check()
+    except BaseException as exc:
+        if progress and progress.enabled and progress.last > progress.t0:
+            progress.stream.write("\n")           # (after the status line)
+        close_sinks(sinks, keep=out is not None)
+        if isinstance(exc, (KeyboardInterrupt, Terminated)) or (
+                out is not None and isinstance(exc, (MooringInputError, OSError))):
+            raise RunStopped(exc, None if out is None else float(out.t),
+                             [s for s in sinks if getattr(s, "path", None)]) from exc
+        raise
+    close_sinks(sinks, keep=True)
+    if progress and out is not None:
+        progress.finish(out.t)
     return out
+
+
+def close_sinks(sinks: list, keep: bool = True) -> None:
+    """Close every sink (all of them, even when one fails; the first failure is raised);
+    with ``keep`` False (a run refused before its first row) the files of the sinks that have
+    a ``path`` are removed: such a run writes no file."""
+    err = None
+    for s in sinks:
+        try:
+            s.close()
+            if not keep and getattr(s, "path", None) is not None:
+                Path(s.path).unlink(missing_ok=True)
+        except Exception as exc:        # noqa: BLE001 (closing the others first)
+            err = err or exc
+    if err is not None:
+        raise err
+
+
+class Terminated(BaseException):
+    """SIGTERM during a run (see :class:`StopSignals`): stops it as KeyboardInterrupt does."""
+
+
+class StopSignals:
+    """SIGINT and SIGTERM, while a run is in this context (main thread only), only note that
+    they came; :meth:`check`, called between steps, raises KeyboardInterrupt or
+    :class:`Terminated` then. (An exception raised by a handler at any point of the step, in
+    the middle of a compiled call's dispatch, can crash the interpreter.)"""
+
+    def __init__(self):
+        self.got: int | None = None
+        self._old: dict = {}
+
+    def __enter__(self) -> "StopSignals":
+        import signal
+        import threading
+        if threading.current_thread() is threading.main_thread():
+            for sig in (signal.SIGINT, signal.SIGTERM):
+                if signal.getsignal(sig) in (signal.default_int_handler, signal.SIG_DFL):
+                    self._old[sig] = signal.signal(sig, self._note)
+        return self
+
+    def _note(self, signum, frame) -> None:
+        self.got = self.got or signum
+
+    def check(self) -> None:
+        import signal
+        if self.got is not None:
+            got, self.got = self.got, None
+            raise KeyboardInterrupt() if got == signal.SIGINT else Terminated()
+
+    def __exit__(self, *exc) -> None:
+        import signal
+        for sig, old in self._old.items():
+            signal.signal(sig, old)
+        self._old.clear()
+
+
+class RunStopped(Exception):
+    """A run that stopped: ``cause`` (the exception), ``t`` (the time of the
+    last row written, s; None before the first), the files that keep the rows (``sinks`` with
+    a ``path``); ``code`` is the exit status (130 Ctrl-C, 143 SIGTERM, 2 an error: ``error``
+    True, reported as the command's other errors are)."""
+
+    def __init__(self, cause: BaseException, t: float | None, sinks=()):
+        self.cause, self.t = cause, t
+        self.files = [str(s.path) for s in sinks]
+        rows = [getattr(s, "written", None) for s in sinks]
+        where = "before its first row" if t is None else f"after the row at t = {t:.6g} s"
+        kept = ", ".join(f"{f} ({n} rows)" if n is not None else f
+                         for f, n in zip(self.files, rows))
+        kept = f"; kept {kept}" if kept and t is not None else ""
+        if isinstance(cause, (KeyboardInterrupt, Terminated)):
+            self.code = 130 if isinstance(cause, KeyboardInterrupt) else 143
+            self.error = False
+            why = "interrupted (SIGINT)" if self.code == 130 else "terminated (SIGTERM)"
+            text = f"{why} {where}{kept}"
+        else:
+            self.code, self.error = 2, True
+            text = f"{cause} (stopped {where}{kept})"
+        super().__init__(text)
 
 
 class MemorySink:
