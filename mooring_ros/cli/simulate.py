@@ -25,6 +25,7 @@ from ..core.kinematics import DOFS, Twist, fairlead_kinematics
 from ..core.system import MooringSystem
 from ..io.motion import (POINT_AXES, Harmonic, HarmonicMotion, MotionError, MultiBodyMotion,
                          PointHarmonic, PointSeries, RaoMotion, TimeSeriesMotion)
+from ..io.parquet import is_parquet
 from ..io.results import CsvSink, Progress, close_sinks, run
 from .options import (AXES, TearingError, add_environment, environment_args, finite, strain,
                       tearing_options)
@@ -63,7 +64,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="axes of the force and moment columns (default world; mooring_node "
                              "publishes platform axes by default)")
     tearing_options(parser)
-    parser.add_argument("--output", required=True, help="results CSV")
+    parser.add_argument("--output", required=True,
+                        help="results CSV, or Parquet with a .parquet (.pq) name: the same "
+                             "columns and doubles, for large runs (needs pyarrow)")
     parser.add_argument("--quiet", action="store_true", help="no progress line")
     parser.add_argument("--channels", metavar="CHANNELS.csv",
                         help="also write the config's MoorDyn OUTPUTS channels under MoorDyn's "
@@ -249,7 +252,11 @@ def _simulate(args: argparse.Namespace) -> int:
     guard = _guard(system, args)
     if not args.quiet:
         system.set_progress(lambda line: print(f"mooring_ros: {line}", file=sys.stderr))
-    sinks = [CsvSink(args.output, system.names)]
+    if is_parquet(args.output):
+        from ..io.parquet import ParquetSink
+        sinks = [ParquetSink(args.output, system.names)]
+    else:
+        sinks = [CsvSink(args.output, system.names)]
     if args.channels:
         from ..io.channels import ChannelSink
         try:

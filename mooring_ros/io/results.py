@@ -64,21 +64,23 @@ class CsvSink:
     def __init__(self, path: str | Path, line_names: list[str], extra_columns=(),
                  block: int | None = None):
         self.path = Path(path)
-        try:
-            self.path.parent.mkdir(parents=True, exist_ok=True)
-            self._f = self.path.open("w", newline="")
-        except OSError as exc:
-            raise OSError(f"--output: cannot write {str(self.path)!r}: {exc.strerror}") from None
-        self._w = csv.writer(self._f)
         self.header = (csv_header(line_names, wave_elevation=True) + ["time_from_start"]
                        + list(extra_columns))
-        self._w.writerow(self.header)
+        try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            self._open()
+        except OSError as exc:
+            raise OSError(f"--output: cannot write {str(self.path)!r}: {exc.strerror}") from None
         self._n_lines, self._n_extra = len(line_names), len(extra_columns)
         self._block = np.empty((block or self.BLOCK, len(self.header)))
         self._stamps: list[str | None] = []
         self._rows = 0               # rows gathered in the block
         self.written = 0             # rows written to the file
         self._start: float | int | None = None
+
+    def _open(self) -> None:
+        self._f = self.path.open("w", newline="")
+        csv.writer(self._f).writerow(self.header)
 
     def write(self, out: Outputs, extra=(), stamp_ns: int | None = None) -> None:
         b, i, n = self._block, self._rows, self._n_lines
@@ -111,16 +113,21 @@ class CsvSink:
         """Format and write the rows gathered so far."""
         if not self._rows:
             return
-        rows = self._block[:self._rows].tolist()
+        self._emit(self._block[:self._rows])
+        self.written += self._rows
+        self._rows = 0
+        self._stamps.clear()
+
+    def _emit(self, block: np.ndarray) -> None:
+        rows = block.tolist()
         if any(s is not None for s in self._stamps):
             for r, s in zip(rows, self._stamps):
                 if s is not None:
                     r[0] = s
-        self._w.writerows(rows)
+        # csv.writer's bytes (repr of each float, ',' and '\r\n'; no field here needs quotes)
+        # without its cost per field
+        self._f.write("".join([",".join(map(str, r)) + "\r\n" for r in rows]))
         self._f.flush()
-        self.written += self._rows
-        self._rows = 0
-        self._stamps.clear()
 
     def close(self) -> None:
         if self._f.closed:
