@@ -267,7 +267,7 @@ def _simulate(args: argparse.Namespace) -> int:
     sinks.append(_FirstRow())
     progress = Progress(f"simulate {cfg.name}", float(times[-1]), enabled=not args.quiet,
                         start=float(times[0]))
-    run(system, motion, times, sinks, progress, axes=args.wrench_axes, guard=guard)
+    run(system, motion, times, sinks, progress, axes=args.wrench_axes, guard=guard, stops=True)
     if not args.quiet:
         print(f"wrote {len(times)} rows to {args.output} (wrench in {args.wrench_axes} axes)",
               file=sys.stderr)

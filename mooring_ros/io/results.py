@@ -202,23 +202,24 @@ class Progress:
 
 def run(system: MooringSystem, motion: Callable, times: np.ndarray, sinks: list,
         progress: Progress | None = None, axes: str = "world",
-        guard: Callable | None = None) -> Outputs:
+        guard: Callable | None = None, stops: bool = False) -> Outputs:
     """Drive ``system`` through ``motion`` at ``times``; every output goes to every sink, its
     wrench in ``axes`` (:func:`wrench_in_axes`). A ``motion`` with ``bodies(t)`` and
     ``coupled(t)`` (:class:`~mooring_ros.io.motion.MultiBodyMotion`) also moves the other
     bodies and the coupled points. ``guard(t, pose, bodies, coupled)``, if given, is called
     before each step and may raise to stop the run (the tearing check of ``simulate``).
+    The sinks are closed however the run ends (the rows written so far are kept, flushed).
 
-    A run that stops (an exception in a step or a sink, SIGINT or SIGTERM, taken between steps:
-    :class:`StopSignals`) closes its sinks, which keeps every row computed so far, flushed; an interrupt, or a
-    refused input (MooringInputError, OSError) after the first row, raises :class:`RunStopped`
-    naming where and why (other exceptions, bugs, go on as they are). A run stopped before its
-    first row removes the sinks' files (:func:`close_sinks`)."""
+    With ``stops`` (the command line's rule, issue 26 item 15): SIGINT and SIGTERM are taken
+    between steps (:class:`StopSignals`); an interrupt, or a refused input (MooringInputError,
+    OSError) after the first row, raises :class:`RunStopped` naming where and why (other
+    exceptions, bugs, go on as they are); a run stopped before its first row removes the sinks'
+    files (:func:`close_sinks`)."""
     out = None
     others = getattr(motion, "bodies", None)
     points = getattr(motion, "coupled", None)
     try:
-        with StopSignals() as stop:
+        with StopSignals(enabled=stops) as stop:
             for t in np.asarray(times, dtype=float).tolist():
                 pose, twist = motion(t)
                 bodies = others(t) if others else None
@@ -238,9 +239,9 @@ def run(system: MooringSystem, motion: Callable, times: np.ndarray, sinks: list,
     except BaseException as exc:
         if progress and progress.enabled and progress.last > progress.t0:
             progress.stream.write("\n")           # (after the status line)
-        close_sinks(sinks, keep=out is not None)
-        if isinstance(exc, (KeyboardInterrupt, Terminated)) or (
-                out is not None and isinstance(exc, (MooringInputError, OSError))):
+        close_sinks(sinks, keep=out is not None or not stops)
+        if stops and (isinstance(exc, (KeyboardInterrupt, Terminated)) or (
+                out is not None and isinstance(exc, (MooringInputError, OSError)))):
             raise RunStopped(exc, None if out is None else float(out.t),
                              [s for s in sinks if getattr(s, "path", None)]) from exc
         raise
@@ -271,19 +272,21 @@ class Terminated(BaseException):
 
 
 class StopSignals:
-    """SIGINT and SIGTERM, while a run is in this context (main thread only), only note that
-    they came; :meth:`check`, called between steps, raises KeyboardInterrupt or
-    :class:`Terminated` then. (An exception raised by a handler at any point of the step, in
-    the middle of a compiled call's dispatch, can crash the interpreter.)"""
+    """SIGINT and SIGTERM, while a run is in this context (main thread only; nothing unless
+    ``enabled``), only note that they came; :meth:`check`, called between steps, raises
+    KeyboardInterrupt or :class:`Terminated` then. (An exception raised by a handler at any
+    point of the step, in the middle of a compiled call's dispatch, can crash the
+    interpreter.)"""
 
-    def __init__(self):
+    def __init__(self, enabled: bool = True):
         self.got: int | None = None
         self._old: dict = {}
+        self.enabled = enabled
 
     def __enter__(self) -> "StopSignals":
         import signal
         import threading
-        if threading.current_thread() is threading.main_thread():
+        if self.enabled and threading.current_thread() is threading.main_thread():
             for sig in (signal.SIGINT, signal.SIGTERM):
                 if signal.getsignal(sig) in (signal.default_int_handler, signal.SIG_DFL):
                     self._old[sig] = signal.signal(sig, self._note)
