@@ -119,8 +119,9 @@ def _child_cpu() -> float:
 
 def whole(duration: float, rounds: int, folder: Path, roots=(ROOT,),
           suffix: str = "csv") -> list[tuple[str, str, float, float]]:
-    """Wall and CPU (user + system) seconds of whole ``simulate`` processes, 0.01 s and 1 s output alternately (and
-    each checkout of ``roots`` in turn, its ``mooring_ros`` package on this Python)."""
+    """Wall and CPU (user + system) seconds of whole ``simulate`` processes, 0.01 s and 1 s
+    output alternately (and each checkout of ``roots`` in turn, its ``mooring_ros`` package
+    on this Python)."""
     out = []
     for _ in range(rounds):
         for root, dt in ((r, dt) for r in roots for dt in ("0.01", "1")):
