@@ -10,6 +10,7 @@ from typing import Callable, Iterable, Protocol
 
 import numpy as np
 
+from ..core.schema import MooringInputError
 from ..core.system import MooringSystem, Outputs
 
 WRENCH_COLUMNS = ("force_x", "force_y", "force_z", "moment_x", "moment_y", "moment_z")
@@ -49,41 +50,92 @@ class CsvSink:
     """time, per line fairlead and anchor tension (N), the wrench (N, N m; world axes unless
     the caller rotated it, see :func:`wrench_in_axes`), the wave elevation above the platform
     origin (m), ``time_from_start`` (s since the first row), then any ``extra_columns``, whose
-    values ``write`` takes as ``extra``. Every value is written at full double precision;
-    ``time`` is the exact input stamp when the writer is given it (``stamp_ns``), so epoch
-    stamps keep their nanoseconds."""
+    values ``write`` takes as ``extra``. Every value is written at full double precision (the
+    shortest text that reads back to the same double, Python's ``repr``); ``time`` is the
+    exact input stamp when the writer is given it (``stamp_ns``), so epoch stamps keep their
+    nanoseconds.
 
-    def __init__(self, path: str | Path, line_names: list[str], extra_columns=()):
+    Rows are gathered in blocks of ``block`` rows and formatted and written a block at a time;
+    the header and the first row (the static equilibrium) are flushed at once, and
+    :meth:`close` writes what is gathered."""
+
+    BLOCK = 1024
+
+    def __init__(self, path: str | Path, line_names: list[str], extra_columns=(),
+                 block: int | None = None):
         self.path = Path(path)
+        self.header = (csv_header(line_names, wave_elevation=True) + ["time_from_start"]
+                       + list(extra_columns))
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
-            self._f = self.path.open("w", newline="")
+            self._open()
         except OSError as exc:
             raise OSError(f"--output: cannot write {str(self.path)!r}: {exc.strerror}") from None
-        self._w = csv.writer(self._f)
-        self._w.writerow(csv_header(line_names, wave_elevation=True) + ["time_from_start"]
-                         + list(extra_columns))
+        self._n_lines, self._n_extra = len(line_names), len(extra_columns)
+        self._block = np.empty((block or self.BLOCK, len(self.header)))
+        self._stamps: list[str | None] = []
+        self._rows = 0               # rows gathered in the block
+        self.written = 0             # rows written to the file
         self._start: float | int | None = None
 
+    def _open(self) -> None:
+        self._f = self.path.open("w", newline="")
+        csv.writer(self._f).writerow(self.header)
+
     def write(self, out: Outputs, extra=(), stamp_ns: int | None = None) -> None:
-        row = list(map(repr, csv_row(out, wave_elevation=True)))
-        first = self._start is None
+        b, i, n = self._block, self._rows, self._n_lines
+        row = b[i]
+        t = float(out.t)
+        row[0] = t
+        row[1:2 * n + 1:2] = out.fairlead_tension
+        row[2:2 * n + 2:2] = out.anchor_tension
+        row[2 * n + 1:2 * n + 4] = out.force
+        row[2 * n + 4:2 * n + 7] = out.moment
+        row[2 * n + 7] = float(out.wave_elevation)
         if stamp_ns is not None:
             stamp_ns = int(stamp_ns)
             if self._start is None:
                 self._start = stamp_ns
-            row[0] = stamp_text(stamp_ns)
-            since = (stamp_ns - self._start) * 1e-9
+            self._stamps.append(stamp_text(stamp_ns))
+            row[2 * n + 8] = (stamp_ns - self._start) * 1e-9
         else:
             if self._start is None:
-                self._start = float(out.t)
-            since = float(out.t) - self._start
-        self._w.writerow(row + [repr(since)] + [repr(float(v)) for v in extra])
-        if first:          # the header and the first row (the static equilibrium) at once
-            self._f.flush()
+                self._start = t
+            self._stamps.append(None)
+            row[2 * n + 8] = t - self._start
+        if self._n_extra:
+            row[2 * n + 9:] = [float(v) for v in extra]
+        self._rows = i + 1
+        if self.written == 0 or self._rows == len(b):   # the first row (the static
+            self.flush()                                 # equilibrium) at once
+
+    def flush(self) -> None:
+        """Format and write the rows gathered so far."""
+        if not self._rows:
+            return
+        self._emit(self._block[:self._rows])
+        self.written += self._rows
+        self._rows = 0
+        self._stamps.clear()
+
+    def _emit(self, block: np.ndarray) -> None:
+        rows = block.tolist()
+        if any(s is not None for s in self._stamps):
+            for r, s in zip(rows, self._stamps):
+                if s is not None:
+                    r[0] = s
+        # csv.writer's bytes (repr of each float, ',' and '\r\n'; no field here needs quotes)
+        # without its cost per field
+        self._f.write("".join([",".join(map(str, r)) + "\r\n" for r in rows]))
+        self._f.flush()
 
     def close(self) -> None:
-        self._f.close()
+        if self._f.closed:
+            return
+        try:
+            self.flush()
+        finally:
+            self._f.close()
 
 
 def wrench_in_axes(out: Outputs, pose, axes: str) -> Outputs:
@@ -119,11 +171,15 @@ class Progress:
         self.last = self.t0
         self.sim0: float | None = start
 
-    def update(self, t: float, extra: str = "", force: bool = False) -> None:
+    def update(self, t: float, extra="", force: bool = False) -> None:
+        """``extra``: text after the line, or a function giving it (called only when the line
+        is printed)."""
         if self.sim0 is None:
             self.sim0 = t
+        if not self.enabled:
+            return
         now = time.monotonic()
-        if not self.enabled or (not force and now - self.last < self.every):
+        if not force and now - self.last < self.every:
             return
         self.last = now
         wall = max(now - self.t0, 1e-9)
@@ -131,6 +187,8 @@ class Progress:
         total = max(self.end - self.sim0, 1e-12)
         rtf = done / wall
         eta = (total - done) / rtf if rtf > 0 else float("inf")
+        if callable(extra):
+            extra = extra()
         self.stream.write(f"\r{self.label}: t = {done:.2f} / {total:.2f} s "
                           f"({100 * done / total:3.0f} %), {rtf:.1f}x real time, "
                           f"ETA {eta:.0f} s {extra}")
@@ -144,35 +202,135 @@ class Progress:
 
 def run(system: MooringSystem, motion: Callable, times: np.ndarray, sinks: list,
         progress: Progress | None = None, axes: str = "world",
-        guard: Callable | None = None) -> Outputs:
+        guard: Callable | None = None, stops: bool = False) -> Outputs:
     """Drive ``system`` through ``motion`` at ``times``; every output goes to every sink, its
     wrench in ``axes`` (:func:`wrench_in_axes`). A ``motion`` with ``bodies(t)`` and
     ``coupled(t)`` (:class:`~mooring_ros.io.motion.MultiBodyMotion`) also moves the other
     bodies and the coupled points. ``guard(t, pose, bodies, coupled)``, if given, is called
-    before each step and may raise to stop the run (the tearing check of ``simulate``)."""
+    before each step and may raise to stop the run (the tearing check of ``simulate``).
+    The sinks are closed however the run ends (the rows written so far are kept, flushed).
+
+    With ``stops`` (the command line's rule, issue 26 item 15): SIGINT and SIGTERM are taken
+    between steps (:class:`StopSignals`); an interrupt, or a refused input (MooringInputError,
+    OSError) after the first row, raises :class:`RunStopped` naming where and why (other
+    exceptions, bugs, go on as they are); a run stopped before its first row removes the sinks'
+    files (:func:`close_sinks`)."""
     out = None
+    others = getattr(motion, "bodies", None)
+    points = getattr(motion, "coupled", None)
     try:
-        others = getattr(motion, "bodies", None)
-        points = getattr(motion, "coupled", None)
-        for t in times:
-            pose, twist = motion(float(t))
-            bodies = others(float(t)) if others else None
-            coupled = points(float(t)) if points else None
-            if guard is not None:
-                guard(float(t), pose, bodies, coupled)
-            out = system.step(float(t), pose, twist, bodies=bodies or None, coupled=coupled)
-            written = wrench_in_axes(out, pose, axes)
-            for s in sinks:
-                s.write(written)
-            if progress:
-                progress.update(float(t), f"fairlead tension {np.max(out.fairlead_tension):.4g} N "
-                                          "(largest line)")
-        if progress and out is not None:
-            progress.finish(out.t)
-    finally:
-        for s in sinks:
-            s.close()
+        with StopSignals(enabled=stops) as stop:
+            for t in np.asarray(times, dtype=float).tolist():
+                pose, twist = motion(t)
+                bodies = others(t) if others else None
+                coupled = points(t) if points else None
+                if guard is not None:
+                    guard(t, pose, bodies, coupled)
+                stop.check()
+                out = system.step(t, pose, twist, bodies=bodies or None, coupled=coupled)
+                written = wrench_in_axes(out, pose, axes)
+                for s in sinks:
+                    s.write(written)
+                if progress:
+                    progress.update(t, lambda: f"fairlead tension "
+                                               f"{np.max(out.fairlead_tension):.4g} N "
+                                               "(largest line)")
+            stop.check()
+    except BaseException as exc:
+        if progress and progress.enabled and progress.last > progress.t0:
+            progress.stream.write("\n")           # (after the status line)
+        close_sinks(sinks, keep=out is not None or not stops)
+        if stops and (isinstance(exc, (KeyboardInterrupt, Terminated)) or (
+                out is not None and isinstance(exc, (MooringInputError, OSError)))):
+            raise RunStopped(exc, None if out is None else float(out.t),
+                             [s for s in sinks if getattr(s, "path", None)]) from exc
+        raise
+    close_sinks(sinks, keep=True)
+    if progress and out is not None:
+        progress.finish(out.t)
     return out
+
+
+def close_sinks(sinks: list, keep: bool = True) -> None:
+    """Close every sink (all of them, even when one fails; the first failure is raised);
+    with ``keep`` False (a run refused before its first row) the files of the sinks that have
+    a ``path`` are removed: such a run writes no file."""
+    err = None
+    for s in sinks:
+        try:
+            s.close()
+            if not keep and getattr(s, "path", None) is not None:
+                Path(s.path).unlink(missing_ok=True)
+        except Exception as exc:        # noqa: BLE001 (closing the others first)
+            err = err or exc
+    if err is not None:
+        raise err
+
+
+class Terminated(BaseException):
+    """SIGTERM during a run (see :class:`StopSignals`): stops it as KeyboardInterrupt does."""
+
+
+class StopSignals:
+    """SIGINT and SIGTERM, while a run is in this context (main thread only; nothing unless
+    ``enabled``), only note that they came; :meth:`check`, called between steps, raises
+    KeyboardInterrupt or :class:`Terminated` then. (An exception raised by a handler at any
+    point of the step, in the middle of a compiled call's dispatch, can crash the
+    interpreter.)"""
+
+    def __init__(self, enabled: bool = True):
+        self.got: int | None = None
+        self._old: dict = {}
+        self.enabled = enabled
+
+    def __enter__(self) -> "StopSignals":
+        import signal
+        import threading
+        if self.enabled and threading.current_thread() is threading.main_thread():
+            for sig in (signal.SIGINT, signal.SIGTERM):
+                if signal.getsignal(sig) in (signal.default_int_handler, signal.SIG_DFL):
+                    self._old[sig] = signal.signal(sig, self._note)
+        return self
+
+    def _note(self, signum, frame) -> None:
+        self.got = self.got or signum
+
+    def check(self) -> None:
+        import signal
+        if self.got is not None:
+            got, self.got = self.got, None
+            raise KeyboardInterrupt() if got == signal.SIGINT else Terminated()
+
+    def __exit__(self, *exc) -> None:
+        import signal
+        for sig, old in self._old.items():
+            signal.signal(sig, old)
+        self._old.clear()
+
+
+class RunStopped(Exception):
+    """A run that stopped: ``cause`` (the exception), ``t`` (the time of the
+    last row written, s; None before the first), the files that keep the rows (``sinks`` with
+    a ``path``); ``code`` is the exit status (130 Ctrl-C, 143 SIGTERM, 2 an error: ``error``
+    True, reported as the command's other errors are)."""
+
+    def __init__(self, cause: BaseException, t: float | None, sinks=()):
+        self.cause, self.t = cause, t
+        self.files = [str(s.path) for s in sinks]
+        rows = [getattr(s, "written", None) for s in sinks]
+        where = "before its first row" if t is None else f"after the row at t = {t:.6g} s"
+        kept = ", ".join(f"{f} ({n} rows)" if n is not None else f
+                         for f, n in zip(self.files, rows))
+        kept = f"; kept {kept}" if kept and t is not None else ""
+        if isinstance(cause, (KeyboardInterrupt, Terminated)):
+            self.code = 130 if isinstance(cause, KeyboardInterrupt) else 143
+            self.error = False
+            why = "interrupted (SIGINT)" if self.code == 130 else "terminated (SIGTERM)"
+            text = f"{why} {where}{kept}"
+        else:
+            self.code, self.error = 2, True
+            text = f"{cause} (stopped {where}{kept})"
+        super().__init__(text)
 
 
 class MemorySink:
