@@ -307,6 +307,25 @@ class LineSet:
         """
         return tuple(x.copy() for x in self._evaluate(r, v, friction))
 
+    def net_forces(self, r: np.ndarray, v: np.ndarray, tau: float | None = None,
+                   kin=None) -> np.ndarray:
+        """The net force on every node at (r, v) without its inertia, (N, 3) (a copy): the
+        adjacent segments' tensions with damping, the node's wet weight, fluid loads and seabed
+        force, MoorDyn's ``Fnet`` of a line node (its ``FAIRTEN``/``ANCHTEN`` are the end
+        nodes' magnitudes). With ``kin`` the fluid is set at sea time ``tau`` first. The
+        kernel's buffers and the fluid at the nodes are left as they were (the scheme's last
+        evaluation)."""
+        keep = list(self._buffers()) + [self._ct, self._cn, self.Fg, self.fluid_U,
+                                        self.fluid_A, self.fluid_eta]
+        saved = [a.copy() for a in keep]
+        try:
+            if kin is not None:
+                self.fluid_at(tau, kin)
+            return self._evaluate(r, v, True)[0].copy()
+        finally:
+            for a, b in zip(keep, saved):
+                a[...] = b
+
     def accelerations(self, r: np.ndarray, v: np.ndarray) -> np.ndarray:
         """Nodal accelerations (eq. 4.87); rows of the anchors and fairleads are zero."""
         F, am, q, _ = self._evaluate(r, v, True)

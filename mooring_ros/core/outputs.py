@@ -28,8 +28,9 @@ class Outputs:
     segment rests on the seabed (quasi-static: the catenary's HA and VA); ``force`` and
     ``moment`` are the sums on the (first) body, the moment taken about its reference point.
     ``fairlead_line_tension`` and ``anchor_line_tension`` are the axial tensions of the end
-    segments, MoorDyn's FAIRTEN and ANCHTEN (they differ from the end loads by about half a
-    segment's weight). Released ends (line failure) have all of these zero.
+    segments, MoorDyn's API ``GetLineFairTen`` (they differ from the end loads by about half a
+    segment's weight; MoorDyn's output channels FAIRTEN/ANCHTEN are the end node's net force,
+    :meth:`MooringSystem.net_forces`). Released ends (line failure) have all of these zero.
     ``wave_elevation`` is the free-surface elevation above the (first) body's origin.
     """
 
@@ -51,7 +52,7 @@ class Outputs:
     anchor_uplift: np.ndarray | None = None  # (L,) bool, uplift on an anchor on the seabed
     events: tuple = ()                       # failures that happened in this step (text)
     fairlead_line_tension: np.ndarray | None = None  # (L,) axial tension of the end-B segment
-    anchor_line_tension: np.ndarray | None = None    # (L,) ... of the end-A segment (ANCHTEN)
+    anchor_line_tension: np.ndarray | None = None    # (L,) ... of the end-A segment
     wave_elevation: float = 0.0      # free-surface elevation above the (first) body's origin, m
 
     def wrench_in_body(self, pose: Pose) -> tuple[np.ndarray, np.ndarray]:
@@ -194,6 +195,15 @@ class OutputAssembler:
                          np.ascontiguousarray(acc_moving), self.released.ravel(), L.node_acc,
                          f_end)
         return f_end, L.segment_force
+
+    def net_forces(self, st) -> np.ndarray:
+        """MoorDyn's ``Fnet`` of every line node at the state of ``st`` (N, 3): the net force
+        on the node, inertia excluded (:meth:`LineSet.net_forces`); zero on a released end."""
+        L = self.lines
+        v = st.v if st.v is not None and st.mode != "quasi-static" else np.zeros_like(st.r)
+        F = L.net_forces(st.r, v, st.t - st.t_init if st.kin is not None else None, st.kin)
+        F[L.end_nodes[self.released.ravel()]] = 0.0
+        return F
 
     def fairlead_tension(self, state, acc: np.ndarray) -> np.ndarray:
         """Tensions at end B of a candidate end state (r, v, p0, ...) of the current tick.

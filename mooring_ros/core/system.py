@@ -395,6 +395,15 @@ class MooringSystem:
             out = self.out.check_failures(st, out, arm)
         return out
 
+    def net_forces(self) -> np.ndarray:
+        """The net force on every line node at the current state, inertia excluded (N, 3):
+        MoorDyn's ``Fnet``, whose magnitude at an end node its output file writes as
+        ``FAIRTEN``/``ANCHTEN`` (the end segment's tension plus the node's half-segment wet
+        weight, fluid loads and seabed force); zero on a released end."""
+        if self.stepper.t is None:
+            raise RuntimeError("net_forces: the system has not been stepped yet")
+        return self.out.net_forces(self.stepper)
+
     def line_nodes(self, j: int) -> slice:
         """The rows of line ``j``'s nodes (:meth:`Topology.line_nodes`)."""
         return self._topology.line_nodes(j)

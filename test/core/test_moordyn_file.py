@@ -218,7 +218,8 @@ def test_wavekin_1_takes_the_sea_of_a_yaml_overlay(tmp_path, caplog):
 
 
 def test_static_tensions_match_moordyn_on_the_same_file(tmp_path):
-    """Static fairlead (FAIRTEN) and anchor (ANCHTEN) tension of every line within 1 % of MoorDyn
+    """Static end-segment tensions at end B and end A (MoorDyn's API GetLineFairTen and
+    |GetLineNodeTen(l, 0)|) of every line within 1 % of MoorDyn
     running the same file (MoorDyn's initial-condition solve, TmaxIC 60 s, threshIC 5e-4; here
     the Newton statics of the discretised lines)."""
     path = _write(tmp_path, OC4)

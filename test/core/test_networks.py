@@ -1,9 +1,10 @@
 """Mooring networks against MoorDyn running the same (shipped) MoorDyn files, MoorPy statics of a
 multi-section line, line failure and the anchor check.
 
-Tensions compared with MoorDyn are the end segments' axial tensions (MoorDyn's FAIRTEN and
-ANCHTEN are those: they exclude the end node's lumped weight, which our ``fairlead_tension``,
-the load on the attachment, includes). The physics is made equal: same discretisation (the
+Tensions compared with MoorDyn are the end segments' axial tensions (MoorDyn's API
+``GetLineFairTen`` / ``GetLineNodeTen``, our ``fairlead_line_tension``: they exclude the end
+node's lumped weight, which our ``fairlead_tension``, the load on the attachment, and MoorDyn's
+output channels FAIRTEN/ANCHTEN include). The physics is made equal: same discretisation (the
 files' NumSegs), MoorDyn's per-area seabed (kBot, cBot), no friction; MoorDyn's seabed has no
 self-weight preload, ours does (resting nodes differ by w / kBot d, millimetres).
 """
@@ -267,8 +268,11 @@ def test_simulate_channels_and_driver_motion_file(tmp_path, capsys):
     cfg = config.load(dat)
     system = MooringSystem(cfg)
     out = system.step(0.0, *TimeSeriesMotion.from_file(drv)(0.0))
-    assert dc[0, 1] == pytest.approx(out.fairlead_line_tension[1], rel=1e-9)
-    assert dc[0, 2] == pytest.approx(out.anchor_line_tension[0], rel=1e-9)
+    net = system.net_forces()            # MoorDyn's channels: |Fnet| of the end nodes
+    top = system.topology
+    assert dc[0, 1] == pytest.approx(np.linalg.norm(net[top.last[1]]), rel=1e-9)
+    assert dc[0, 2] == pytest.approx(np.linalg.norm(net[top.first[0]]), rel=1e-9)
+    assert dc[0, 1] > out.fairlead_line_tension[1]
     assert dc[0, 3] == pytest.approx(out.point_positions[0, 2], abs=1e-7)
     bad = tmp_path / "bad.dat"
     bad.write_text(Path(dat).read_text().replace("Point2pz", "Rod1PX"))

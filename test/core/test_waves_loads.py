@@ -106,7 +106,7 @@ def test_windowed_kinematics_match_evaluation_at_every_step():
 def run_ours_both(cfg, times):
     """Our end-B tensions: the load on the fairlead (``fairlead_tension``, the end node's own
     weight, drag and fluid inertia included) and the last segment's axial tension
-    (``fairlead_line_tension``, MoorDyn's FAIRTEN)."""
+    (``fairlead_line_tension``, MoorDyn's API ``GetLineFairTen``)."""
     system = MooringSystem(cfg)
     motion = HarmonicMotion([])
     outs = [system.step(t, *motion(t)) for t in times]
@@ -122,7 +122,7 @@ def test_fairlead_tension_in_waves_agrees_with_moordyn(waves):
     initial-condition solve converged (threshIC 1e-7, TmaxIC 300 s: its still-water tension then
     varies by 1 N std, where TmaxIC 60 s with the default threshold leaves a 0.2 Hz line
     oscillation of 200 N std, at the waves' second harmonic, on a wave-induced std of 600-900
-    N). The same quantities on both sides: MoorDyn's FAIRTEN is the last segment's tension
+    N). The same quantities on both sides: MoorDyn's GetLineFairTen is the last segment's tension
     (our ``fairlead_line_tension``), and the force of a line on its coupled point is our end
     load (``fairlead_tension``): they differ by the end node's half-segment weight, drag and
     fluid inertia, about 1 % of the wave-induced std. Over 40-80 s (after the ramp): peak and
@@ -136,7 +136,7 @@ def test_fairlead_tension_in_waves_agrees_with_moordyn(waves):
     md, md_force, _ = run_moordyn(cfg, HarmonicMotion([]), times, dt=1e-3, sea=system.sea,
                                   tmax_ic=300, thresh_ic=1e-7, per_line=True)
     md_end = np.linalg.norm(md_force, axis=2)
-    for ours, ours2, ref, what in ((seg, seg2, md, "FAIRTEN"), (end, end2, md_end, "end load")):
+    for ours, ours2, ref, what in ((seg, seg2, md, "GetLineFairTen"), (end, end2, md_end, "end load")):
         std, std_ref = np.std(ours[m], axis=0), np.std(ref[m], axis=0)
         print(f"{what}: std mooring_ros {std}, MoorDyn {std_ref}, "
               f"difference {100 * (std / std_ref - 1)} %; peak difference "

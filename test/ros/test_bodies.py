@@ -227,7 +227,7 @@ def test_shared_line_two_bodies_moving_differently_match_moordyn_and_the_node(tm
 
     def motion(t):
         return {"body1": m1(t), "body2": m2(t)}
-    fa, an, _ = moordyn_ref.run(dat, cfg, motion, times, workdir=tmp_path)
+    fa, an, _ = moordyn_ref.run(dat, cfg, motion, times, workdir=tmp_path, net=True)
     late = times >= 20.0
     for ours, md in ((chans[:, 1:6], fa), (chans[:, 6:11], an)):
         assert np.all(np.isfinite(ours))

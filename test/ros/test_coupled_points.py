@@ -397,7 +397,7 @@ def test_coupled_point_driven_by_a_csv_matches_moordyn_and_the_node(tmp_path):
     def coupled(t):
         k = index[round(t, 6)]
         return xyz[k:k + 1], vel[k:k + 1]
-    fa, an = run_moordyn_file(md_file, coupled, times, 3)
+    fa, an = run_moordyn_file(md_file, coupled, times, 3, net=True)
     late = times >= 20.0
     for ours, md in ((chans[:, 1:4], fa), (chans[:, 4:7], an)):
         assert np.all(np.isfinite(ours))

@@ -58,11 +58,12 @@ def _euler(pose):
     return (math.atan2(R[2, 1], R[2, 2]), -math.asin(R[2, 0]), math.atan2(R[1, 0], R[0, 0]))
 
 
-def run(path, cfg, motion, times, points=None, workdir="/tmp"):
+def run(path, cfg, motion, times, points=None, workdir="/tmp", net: bool = False):
     """MoorDyn on ``path`` driven by ``motion(t) -> {body: (Pose, Twist)}`` at ``times``.
 
-    Returns (FAIRTEN, ANCHTEN) of every line, (n, L) each, and the free point positions at
-    the end of the initial-condition solve."""
+    Returns the end-B and end-A tensions of every line, (n, L) each (the end segments' of its
+    API, or with ``net`` its output file's FAIRTEN and ANCHTEN: :func:`run_moordyn_file`), and
+    the free point positions at the end of the initial-condition solve."""
     tmp = os.path.join(workdir, "md_" + os.path.basename(str(path)))
     with_points(path, tmp, points or {})
     pts = {}
@@ -71,7 +72,7 @@ def run(path, cfg, motion, times, points=None, workdir="/tmp"):
         x, v = coupled_dofs(cfg, motion(t))
         return np.array(x), np.array(v)
 
-    fa, an = run_moordyn_file(tmp, coupled, times, len(cfg.lines), free_points=pts)
+    fa, an = run_moordyn_file(tmp, coupled, times, len(cfg.lines), free_points=pts, net=net)
     return fa, an, pts
 
 

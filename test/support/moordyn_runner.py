@@ -86,13 +86,16 @@ def run_moordyn(cfg: MooringConfig, motion, times, dt: float, scheme: str = "RK4
     return np.array(ten), np.array(force), wall
 
 
-def run_moordyn_file(path, coupled, times, n_lines: int, free_points: dict | None = None):
+def run_moordyn_file(path, coupled, times, n_lines: int, free_points: dict | None = None,
+                     net: bool = False):
     """Run MoorDyn (PyPI ``moordyn``) on the input file ``path`` as it is.
 
     ``coupled(t)`` returns the world positions and velocities ((K, 3) each) of the file's
     coupled degrees of freedom (its Coupled/Vessel points, in ID order). Returns the end-B
-    (FAIRTEN) and end-A (ANCHTEN) tension of every line, ``(n, n_lines)`` each, at ``times``
-    (the first row after MoorDyn's own initial-condition solve). ``free_points``, a dict, gets
+    and end-A tension of every line, ``(n, n_lines)`` each, at ``times`` (the first row after
+    MoorDyn's own initial-condition solve): the end segments' tensions of its API
+    (``GetLineFairTen``, ``|GetLineNodeTen(l, 0)|``), or with ``net`` its output file's FAIRTEN
+    and ANCHTEN (the net force on the end node, ``|GetLineNodeForce(l, N | 0)|``). ``free_points``, a dict, gets
     MoorDyn's free point positions after that solve (``point<ID>``: xyz).
     """
     import moordyn
@@ -111,6 +114,11 @@ def run_moordyn_file(path, coupled, times, n_lines: int, free_points: dict | Non
                     free_points[f"point{i + 1}"] = np.array(moordyn.GetPointPos(pt))
 
         def tensions():
+            if net:
+                return ([float(np.linalg.norm(moordyn.GetLineNodeForce(
+                            ln, moordyn.GetLineN(ln)))) for ln in lines],
+                        [float(np.linalg.norm(moordyn.GetLineNodeForce(ln, 0)))
+                         for ln in lines])
             return ([moordyn.GetLineFairTen(ln) for ln in lines],
                     [float(np.linalg.norm(moordyn.GetLineNodeTen(ln, 0))) for ln in lines])
 
@@ -127,3 +135,36 @@ def run_moordyn_file(path, coupled, times, n_lines: int, free_points: dict | Non
             anch.append(a)
         moordyn.Close(system)
     return np.array(fair), np.array(anch)
+
+
+def run_moordyn_out(path, coupled, times, workdir):
+    """Run MoorDyn (PyPI ``moordyn``) on a copy of the input file ``path`` in ``workdir`` and
+    return its OUTPUT FILE as MoorDyn writes it: ``(names, rows)``, the channel names of the
+    header (``Time`` first) and the (n, channels) values, one row per coupling step from
+    ``times[0]`` (the row MoorDyn writes after its initial-condition solve). ``coupled(t)``
+    returns the positions and velocities of the file's coupled degrees of freedom in MoorDyn's
+    order; each step is fed the values at its start (MoorDyn extrapolates x + v tau in it)."""
+    import shutil
+    from pathlib import Path
+
+    import moordyn
+    import numpy as np
+
+    work = Path(workdir)
+    work.mkdir(parents=True, exist_ok=True)
+    copy = work / Path(path).name
+    shutil.copyfile(path, copy)
+    with quiet_stdout():
+        system = moordyn.Create(str(copy))
+        moordyn.SetVerbosity(system, moordyn.LEVEL_NONE)
+        x, v = coupled(float(times[0]))
+        moordyn.Init(system, np.ravel(x).tolist(), np.ravel(v).tolist())
+        for t0, t1 in zip(times[:-1], times[1:]):
+            x, v = coupled(float(t0))
+            moordyn.Step(system, np.ravel(x).tolist(), np.ravel(v).tolist(), float(t0),
+                         float(t1 - t0))
+        moordyn.Close(system)
+    text = copy.with_suffix(".out").read_text().splitlines()
+    names = text[0].split()
+    rows = np.array([[float(x) for x in ln.split()] for ln in text[2:] if ln.strip()])
+    return names, rows

@@ -129,7 +129,7 @@ def assemble_ends(f_end, arm, end_row, end_body, rest, w_first_z, wrench, f_fair
 @njit(cache=True)
 def line_ends(T, nodes, first, first_seg, last_seg, released, on_seabed, tolerance, anch_lt,
               fair_lt, angle, vertical, uplift):
-    """Per line: the axial tensions of its end segments (MoorDyn's ANCHTEN/FAIRTEN; zero on a
+    """Per line: the axial tensions of its end segments (MoorDyn's API GetLineNodeTen; zero on a
     released end), and the anchor design check at end A: the first segment's angle above the
     horizontal, the line's upward pull on the anchor, and uplift (angle above ``tolerance``) on
     an anchor meant to stay on the seabed."""
