@@ -24,7 +24,9 @@ from ..core.config import load_config
 from ..core.kinematics import DOFS, Twist, fairlead_kinematics
 from ..core.system import MooringSystem
 from ..io.motion import (POINT_AXES, Harmonic, HarmonicMotion, MotionError, MultiBodyMotion,
-                         PointHarmonic, PointSeries, RaoMotion, TimeSeriesMotion)
+                         PointHarmonic, PointSeries, RaoMotion, TimeSeriesMotion,
+                         is_named_csv)
+from ..io.driver_inputs import read_driver_inputs
 from ..io.results import CsvSink, Progress, run
 from .options import (AXES, TearingError, add_environment, environment_args, finite, strain,
                       tearing_options)
@@ -114,11 +116,14 @@ def _body_of(flag: str, text: str, sep: str, names: list[str],
     raise MotionError(f"{flag}: unknown {what} {name!r} in {text!r} ({known})")
 
 
-def body_motions(args: argparse.Namespace, cfg) -> MultiBodyMotion:
-    """The prescribed motion of every body and coupled point from ``--motion [NAME=]FILE`` and
-    ``--harmonic [NAME:]DOF A T`` (the plain forms are the first body's; bodies given neither
-    stay at their initial poses, coupled points at their configured positions, with a
-    warning)."""
+def body_motions(args: argparse.Namespace, cfg):
+    """The config to run and the prescribed motion of every body and coupled point from
+    ``--motion [NAME=]FILE`` and ``--harmonic [NAME:]DOF A T`` (the plain forms are the first
+    body's; bodies given neither stay at their initial poses, coupled points at their
+    configured positions, with a warning). A plain ``--motion`` file that is not a named CSV
+    is a MoorDyn driver inputs file for all the coupled objects
+    (:func:`~mooring_ros.io.driver_inputs.read_driver_inputs`: its Vessel points given one by
+    one make them coupled points of the config returned)."""
     names = [b.name for b in cfg.bodies]
     points = [p.name for p in cfg.points if p.kind == "coupled"]   # lines.coupled_points
     if not (args.ramp >= 0.0):
@@ -127,12 +132,30 @@ def body_motions(args: argparse.Namespace, cfg) -> MultiBodyMotion:
     def what(name):
         return f"coupled point {name!r}" if name in points else f"body {name!r}"
     files: dict[str, str] = {}
+    driver = None
     for text in args.motion:
         name, path = _body_of("--motion", text, "=", names, points)
-        if name in files:
-            raise MotionError(f"--motion: {what(name)} is given twice ({files[name]!r} and "
-                              f"{path!r})")
+        named = "=" in text and text.split("=", 1)[0] in names + points
+        if not named and not is_named_csv(path):
+            if driver is not None or name in files:
+                raise MotionError(f"--motion: the driver inputs file {path!r} moves every "
+                                  "coupled object; give it alone")
+            driver = path
+            continue
+        if name in files or (driver is not None and name == names[0]):
+            raise MotionError(f"--motion: {what(name)} is given twice ({files.get(name, driver)!r}"
+                              f" and {path!r})")
         files[name] = path
+    from_driver: dict = {}
+    moved_driver: dict = {}
+    if driver is not None:
+        cfg, from_driver, moved_driver = read_driver_inputs(driver, cfg)
+        points = [p.name for p in cfg.points if p.kind == "coupled"]
+        for n in list(files) + [_body_of("--harmonic", d, ":", names, points)[0]
+                                for d, _, _ in args.harmonic]:
+            if n in from_driver or n in moved_driver:
+                raise MotionError(f"--motion: {what(n)} is moved by the driver inputs file "
+                                  f"{driver!r} and given again")
     harmonics: dict[str, list] = {}
     for dof, amp, per in args.harmonic:
         name, d = _body_of("--harmonic", dof, ":", names, points)
@@ -145,20 +168,18 @@ def body_motions(args: argparse.Namespace, cfg) -> MultiBodyMotion:
         if name in harmonics:
             raise MotionError("--motion and --harmonic: give one or the other"
                               + (f" for {what(name)}" if len(names) > 1 or points else ""))
-    motions: dict = {}
-    rest = [n for n in names if n == names[0] or n not in files]
+    motions: dict = dict(from_driver)
     for name, path in files.items():
-        if name in points:
-            continue
-        # a driver file of the first body also carries the bodies given no file of their own
-        motions[name] = TimeSeriesMotion.from_file(path, rest if name == names[0] else None)
+        if name not in points:
+            motions[name] = TimeSeriesMotion.from_file(path)
     initial = {b.name: b.initial_pose for b in cfg.bodies}
     for name, hs in harmonics.items():
         if name not in points:
             motions[name] = HarmonicMotion([Harmonic(*h) for h in hs], initial[name],
                                            ramp=args.ramp)
     at = {n: cfg.point(n).position for n in points}
-    moved = {n: PointSeries.from_csv(files[n], n) for n in points if n in files}
+    moved = dict(moved_driver)
+    moved.update({n: PointSeries.from_csv(files[n], n) for n in points if n in files})
     moved.update({n: PointHarmonic(harmonics[n], at[n], ramp=args.ramp)
                   for n in points if n in harmonics})
     for n in points:
@@ -166,8 +187,8 @@ def body_motions(args: argparse.Namespace, cfg) -> MultiBodyMotion:
             _log.warning(f"coupled point {n!r} has no --motion {n}=FILE or --harmonic {n}:AXIS: "
                          "it stays at its configured position "
                          f"({', '.join(f'{c:g}' for c in at[n])}) m")
-    return MultiBodyMotion(names[0], {n: motions[n] for n in names if n in motions}, initial,
-                           moved, at)
+    return cfg, MultiBodyMotion(names[0], {n: motions[n] for n in names if n in motions},
+                                initial, moved, at)
 
 
 def _guard(system: MooringSystem, args: argparse.Namespace):
@@ -243,7 +264,7 @@ def _simulate(args: argparse.Namespace) -> int:
             _log.warning(f"coupled point {n!r}: --rao moves the body only; the point stays at "
                          "its configured position")
     else:
-        motion = body_motions(args, cfg)
+        cfg, motion = body_motions(args, cfg)
     times = motion.times(args.duration, args.output_dt)
     system = MooringSystem(cfg)
     guard = _guard(system, args)

@@ -7,6 +7,7 @@ position and velocity instead.
 """
 from __future__ import annotations
 
+import csv
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -84,10 +85,120 @@ class HarmonicMotion:
 
 
 def read_series(path: str | Path, columns: tuple[str, ...], what: str = "") -> np.ndarray:
-    """The rows of a motion CSV with header ``columns`` (:func:`~mooring_ros.core.table.
-    read_table`: UTF-8, finite numbers, increasing time; here at least two rows); errors name
-    ``--motion``, the file, the line, the column and, if given, ``what`` the file is for."""
-    return read_table(path, columns, "--motion", error=MotionError, min_rows=2, about=what)
+    """The rows of a motion CSV with the columns ``columns`` (:func:`~mooring_ros.core.table.
+    read_table`: UTF-8, finite numbers, increasing time; here at least two rows), read by name:
+    the header may give them in any order and by the aliases of :data:`ALIASES` (``t`` for
+    ``time``, ``surge``/``sway``/``heave`` for ``x``/``y``/``z``); a name that is none of them,
+    a column given twice or missing is refused. Errors name ``--motion``, the file, the line,
+    the column and, if given, ``what`` the file is for."""
+    p = Path(path)
+    header = _header(p)
+    about = f" ({what})" if what else ""
+    if header is None:
+        return read_table(path, columns, "--motion", error=MotionError, min_rows=2,
+                          about=what)
+    names = []
+    for h in header:
+        c = ALIASES.get(h.strip().lower())
+        if c not in columns:
+            raise MotionError(f"--motion: {str(p)!r}{about}: line 1: column {h.strip()!r} is not "
+                              f"one of {','.join(columns)} (aliases: t, surge, sway, heave)")
+        if c in names:
+            raise MotionError(f"--motion: {str(p)!r}{about}: line 1: column {c!r} is given "
+                              "twice")
+        names.append(c)
+    missing = [c for c in columns if c not in names]
+    if missing:
+        raise MotionError(f"--motion: {str(p)!r}{about}: line 1: column {missing[0]!r} is "
+                          f"missing (header must name {','.join(columns)})")
+    a = read_table(path, tuple(h.strip() for h in header), "--motion", error=MotionError,
+                   min_rows=2, about=what)
+    if names[0] != "time":
+        raise MotionError(f"--motion: {str(p)!r}{about}: line 1: the first column must be the "
+                          f"time, got {header[0].strip()!r}")
+    return a[:, [names.index(c) for c in columns]]
+
+
+ALIASES = {"time": "time", "t": "time", "x": "x", "surge": "x", "y": "y", "sway": "y",
+           "z": "z", "heave": "z", "roll": "roll", "pitch": "pitch", "yaw": "yaw"}
+
+
+def _header(p: Path) -> list[str] | None:
+    """The CSV's first row if it is a header of names (not numbers), else None; unreadable
+    files are left to :func:`read_table`'s messages."""
+    try:
+        with p.open(newline="", encoding="utf-8") as f:
+            for row in csv.reader(f):
+                if row and any(x.strip() for x in row):
+                    try:
+                        [float(x) for x in row]
+                        return None
+                    except ValueError:
+                        return row
+    except (OSError, UnicodeDecodeError, csv.Error):
+        return None
+    return None
+
+
+def is_named_csv(path: str | Path) -> bool:
+    """Whether ``path`` is a CSV with a header of names (``time,x,...``): the first line that
+    is not blank or a ``#`` comment has commas and is not a row of numbers."""
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        return True                  # the CSV reader names the problem
+    first = next((ln.strip() for ln in text.splitlines()
+                  if ln.strip() and not ln.lstrip().startswith("#")), "")
+    if not first:
+        return True
+    parts = first.split(",")
+    try:
+        [float(x) for x in parts]
+        return False
+    except ValueError:
+        return "," in first
+
+
+def read_rows(path: str | Path, flag: str = "--motion"):
+    """(header tokens or None, header line, comment header tokens or None, rows, row lines)."""
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except UnicodeDecodeError as exc:
+        raise MotionError(f"{flag}: {str(p)!r} is not a UTF-8 text file (byte "
+                          f"0x{exc.object[exc.start]:02x} at offset {exc.start})") from None
+    except OSError as exc:
+        raise MotionError(f"{flag}: cannot read {str(p)!r}: {exc.strerror}") from None
+    header, head_line, comment, rows, lines = None, 0, None, [], []
+    for n, raw in enumerate(text.splitlines(), start=1):
+        body = raw.split("#", 1)[0].strip()
+        if not body:
+            c = raw.strip().lstrip("#").strip()
+            if not rows and c.lower().startswith("time"):
+                comment = (n, c.replace(",", " ").split())
+            continue
+        parts = body.replace(",", " ").split()
+        try:
+            vals = [float(v) for v in parts]
+        except ValueError:
+            if not rows and header is None:
+                header, head_line = parts, n
+                continue
+            bad = next(v for v in parts if not _is_number(v))
+            raise MotionError(f"{flag}: {p.name} line {n}: not a number: {bad!r}") from None
+        if not all(np.isfinite(vals)):
+            raise MotionError(f"{flag}: {p.name} line {n}: non-finite value in {body!r}")
+        rows.append(vals)
+        lines.append(n)
+    return header, head_line, comment, rows, lines
+
+
+def _is_number(v: str) -> bool:
+    try:
+        float(v)
+        return True
+    except ValueError:
+        return False
 
 
 class TimeSeriesMotion:
@@ -114,36 +225,14 @@ class TimeSeriesMotion:
         ``pose`` of ``MooringSystem.step``, the others its ``bodies``).
         """
         p = Path(path)
-        try:
-            text = p.read_text(encoding="utf-8")
-        except UnicodeDecodeError:
-            return cls.from_csv(p)          # which names the offending byte
-        except OSError as exc:
-            raise MotionError(f"--motion: cannot read {str(p)!r}: {exc.strerror}") from None
-        first = next((ln.strip() for ln in text.splitlines()
-                      if ln.strip() and not ln.lstrip().startswith("#")), "")
-        if first.lower().startswith("time,") or not first:
+        if is_named_csv(p):
             return cls.from_csv(p)
+        _, _, _, data, lines = read_rows(p)
         nb = max(1, len(body_names or []))
-        data = []
-        for n, line in enumerate(text.splitlines(), start=1):
-            line = line.split("#", 1)[0].strip()
-            if not line:
-                continue
-            parts = line.replace(",", " ").split()
-            try:
-                vals = [float(v) for v in parts]
-            except ValueError:
-                if not data:            # a header line of names
-                    continue
-                raise MotionError(f"--motion: {p.name} line {n}: not a number in {line!r}") \
-                    from None
-            if len(vals) < 1 + 6 * nb:
+        for vals, n in zip(data, lines):
+            if len(vals) != 1 + 6 * nb:
                 raise MotionError(f"--motion: {p.name} line {n}: expected time and 6 DOFs for "
                                   f"each of {nb} bodies ({1 + 6 * nb} values), got {len(vals)}")
-            if not all(math.isfinite(v) for v in vals):
-                raise MotionError(f"--motion: {p.name} line {n}: non-finite value")
-            data.append(vals[:1 + 6 * nb])
         if len(data) < 2:
             raise MotionError(f"--motion: {p.name} needs at least two samples")
         a = np.array(data)

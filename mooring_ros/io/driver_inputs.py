@@ -1,0 +1,188 @@
+"""MoorDyn driver inputs files: the coupled objects' motion, read as MoorDyn's drivers read it.
+
+A driver inputs file (MoorDyn's ``InputsFile``, InputsMode 1) has rows of numbers separated by
+whitespace (or commas): the time (s), then every coupled object's coordinates in MoorDyn's
+order (docs/moordyn_internals.md section 5): the coupled bodies by number, 6 columns each
+(x, y, z in m, roll, pitch, yaw in rad), then the coupled points by number, 3 each (x, y, z in
+m). Lines starting with ``#`` (and anything after a ``#``) are comments. A header row of
+names, or a comment line starting with ``Time`` just before the data, is checked against the
+model: names of the forms ``P<k>x``/``Point<k>x``/``Con<k>x`` (point k's x), ``Body<k>x`` ..
+``Body<k>yaw`` (also ``Body<k>roll``, ``Body<k>surge``...) and ``PtfmSurge`` .. ``PtfmYaw``
+(the first body), units in brackets ignored; a comment header with names that are not such
+names is free text and not checked.
+
+The model's coupled objects are its bodies (6 columns) and its coupled points (3). The Vessel
+points of a MoorDyn file are read here as points of a body ``platform`` (``vessel<n>``) moved
+rigidly, as MoorDyn-F's driver and OpenFAST move them (6 columns for the platform), but
+MoorDyn-C and MoorDyn v2's driver take each Vessel point as a coupled point of its own (3
+columns each, in point order with the Coupled ones): a file with that column count drives the
+points one by one (:func:`read_driver_inputs` returns the config with those points coupled).
+A column count that fits neither layout is refused with both expected layouts named; one that
+fits both is refused unless a header names the columns.
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+from ..core.network import world_position
+from .motion import MotionError, PointSeries, TimeSeriesMotion, read_rows
+
+VESSEL_BODY = re.compile(r"platform|vessel\d*")
+BODY_AXES = ("x", "y", "z", "roll", "pitch", "yaw")
+_BODY_ALIASES = {"x": 0, "surge": 0, "px": 0, "y": 1, "sway": 1, "py": 1, "z": 2, "heave": 2,
+                 "pz": 2, "roll": 3, "rx": 3, "pitch": 4, "ry": 4, "yaw": 5, "rz": 5}
+
+
+@dataclass(frozen=True)
+class Layout:
+    """Coupled objects in column order: (kind 'body'|'point', name, number of columns)."""
+
+    objects: tuple
+
+    @property
+    def columns(self) -> int:
+        return 1 + sum(n for _, _, n in self.objects)
+
+    def labels(self) -> list[str]:
+        out = ["Time"]
+        for kind, name, n in self.objects:
+            axes = BODY_AXES if kind == "body" else ("x", "y", "z")
+            out += [f"{name}.{a}" for a in axes[:n]]
+        return out
+
+    def describe(self) -> str:
+        parts = [f"{name} ({n})" for _, name, n in self.objects]
+        return f"{self.columns} columns: time, " + ", ".join(parts)
+
+
+def layouts(cfg) -> tuple[Layout, Layout | None, tuple[str, ...]]:
+    """The model's coupled layout (bodies 6, coupled points 3) and, when it has bodies made of
+    a MoorDyn file's Vessel points, MoorDyn-C's layout (those points 3 each, in point order with
+    the coupled ones) with the names of those bodies."""
+    bodies = [b.name for b in cfg.bodies]
+    coupled = [p.name for p in cfg.points if p.kind == "coupled"]
+    a = Layout(tuple(("body", b, 6) for b in bodies) + tuple(("point", p, 3) for p in coupled))
+    vessels = tuple(b for b in bodies if VESSEL_BODY.fullmatch(b)
+                    and any(p.kind == "body" and p.body == b for p in cfg.points))
+    if not vessels:
+        return a, None, ()
+    pts = [p.name for p in cfg.points
+           if p.kind == "coupled" or (p.kind == "body" and p.body in vessels)]
+    b = Layout(tuple(("body", n, 6) for n in bodies if n not in vessels)
+               + tuple(("point", p, 3) for p in pts))
+    return a, b, vessels
+
+
+def with_coupled_points(cfg, vessels: tuple[str, ...]):
+    """``cfg`` with the points of the bodies ``vessels`` made coupled points at their world
+    positions (the bodies stay, carrying nothing)."""
+    bodies = {b.name: b for b in cfg.bodies}
+    points = tuple(replace(p, kind="coupled", body="", position=tuple(
+        float(c) for c in world_position(p, bodies))) if p.kind == "body" and p.body in vessels
+        else p for p in cfg.points)
+    return replace(cfg, points=points)
+
+
+def _token(text: str, cfg) -> tuple[str, str, int] | None:
+    """(kind, object name, component) a header name stands for, 'time', or None."""
+    t = re.sub(r"\(.*?\)|\[.*?\]", "", text).strip().lower().replace("_", "")
+    if t in ("time", "t"):
+        return ("time", "", 0)
+    m = re.fullmatch(r"(?:p|point|con|c)(\d+)p?([xyz])", t)
+    if m:
+        return ("point", f"point{int(m.group(1))}", "xyz".index(m.group(2)))
+    m = re.fullmatch(r"(?:b|body)(\d+)([a-z]+)", t)
+    if m and m.group(2) in _BODY_ALIASES:
+        return ("body", f"body{int(m.group(1))}", _BODY_ALIASES[m.group(2)])
+    m = re.fullmatch(r"ptfm([a-z]+)", t)
+    if m and m.group(1) in _BODY_ALIASES and cfg.bodies:
+        return ("body", cfg.bodies[0].name, _BODY_ALIASES[m.group(1)])
+    return None
+
+
+def _expected(layout: Layout) -> list[tuple[str, str, int]]:
+    out = [("time", "", 0)]
+    for kind, name, n in layout.objects:
+        out += [(kind, name, i) for i in range(n)]
+    return out
+
+
+def _check_header(p: Path, n: int, names: list[str], layout: Layout, cfg, strict: bool,
+                  flag: str) -> bool:
+    """Whether the header names match ``layout``; a mismatch is refused when ``strict`` (a
+    header row) or when every name is a coupled-object name (a comment header)."""
+    toks = [_token(x, cfg) for x in names]
+    if not strict and any(t is None for t in toks):
+        return False                                    # free text
+    exp = _expected(layout)
+    labels = layout.labels()
+    if len(names) != len(exp):
+        raise MotionError(f"{flag}: {p.name} line {n}: the header names {len(names)} columns, "
+                          f"the model's coupled objects take {layout.describe()}")
+    for i, (name, tok, e) in enumerate(zip(names, toks, exp)):
+        if tok != e:
+            raise MotionError(f"{flag}: {p.name} line {n}: column {i + 1} {name!r}: expected "
+                              f"{labels[i]} ({layout.describe()})")
+    return True
+
+
+def read_driver_inputs(path: str | Path, cfg, flag: str = "--motion"):
+    """Read a driver inputs file for the model ``cfg``: ``(cfg', bodies, points)``, ``cfg'``
+    the config to run (its Vessel points made coupled when the file gives them one by one),
+    ``bodies`` a :class:`TimeSeriesMotion` per body the file moves, ``points`` a
+    :class:`PointSeries` per coupled point it moves. Errors name the file and the line."""
+    p = Path(path)
+    header, head_line, comment, rows, lines = read_rows(p, flag)
+    if len(rows) < 2:
+        raise MotionError(f"{flag}: {p.name} needs at least two rows of samples, got "
+                          f"{len(rows)}")
+    a, b, vessels = layouts(cfg)
+    chosen = None
+    named = header if header is not None else (comment[1] if comment else None)
+    at = head_line if header is not None else (comment[0] if comment else 0)
+    fits = [x for x in (a, b) if x is not None and x.columns == len(rows[0])]
+    if named is not None and fits:
+        for x in fits:
+            try:
+                if _check_header(p, at, named, x, cfg, header is not None, flag):
+                    chosen = x
+                    break
+            except MotionError:
+                if x is fits[-1]:
+                    raise
+    if chosen is None:
+        if not fits:
+            want = a.describe() + (f"; or, with the Vessel points one by one as MoorDyn-C "
+                                   f"takes them, {b.describe()}" if b else "")
+            raise MotionError(f"{flag}: {p.name} line {lines[0]}: {len(rows[0])} values, "
+                              f"expected {want}")
+        if len(fits) > 1:
+            raise MotionError(f"{flag}: {p.name}: {len(rows[0])} columns fit both "
+                              f"{a.describe()} and {b.describe()}; give a header row naming "
+                              "them (e.g. Time P1x P1y P1z ... or Time PtfmSurge ... PtfmYaw)")
+        chosen = fits[0]
+    for vals, n in zip(rows, lines):
+        if len(vals) != chosen.columns:
+            raise MotionError(f"{flag}: {p.name} line {n}: {len(vals)} values, expected "
+                              f"{chosen.describe()}")
+    data = np.array(rows)
+    for k in range(1, len(data)):
+        if not data[k, 0] > data[k - 1, 0]:
+            raise MotionError(f"{flag}: {p.name} line {lines[k]}: time {float(data[k, 0])!r} does "
+                              f"not increase (after {float(data[k - 1, 0])!r} on line {lines[k - 1]})")
+    if chosen is b:
+        cfg = with_coupled_points(cfg, vessels)
+    t, col = data[:, 0], 1
+    bodies, points = {}, {}
+    for kind, name, n in chosen.objects:
+        q = data[:, col:col + n]
+        col += n
+        if kind == "body":
+            bodies[name] = TimeSeriesMotion(t, q)
+        else:
+            points[name] = PointSeries(t, q)
+    return cfg, bodies, points
