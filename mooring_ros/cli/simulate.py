@@ -70,6 +70,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--channels", metavar="CHANNELS.csv",
                         help="also write the config's MoorDyn OUTPUTS channels under MoorDyn's "
                              "names")
+    parser.add_argument("--channel-names", metavar="A,B,...",
+                        help="with --channels: these channels instead of the config's OUTPUTS "
+                             "(+A,B,...: in addition to them)")
     parser.add_argument("--platform", help="floating platform YAML (or a shipped platform's name): "
                                            "the platform moves under the moorings instead of "
                                            "prescribed motion")
@@ -271,9 +274,12 @@ def _simulate(args: argparse.Namespace) -> int:
     if not args.quiet:
         system.set_progress(lambda line: print(f"mooring_ros: {line}", file=sys.stderr))
     sinks = [CsvSink(args.output, system.names)]
+    if args.channel_names and not args.channels:
+        raise MotionError("--channel-names: give --channels CHANNELS.csv to write them")
     if args.channels:
-        from ..io.channels import ChannelSink
-        sinks.append(ChannelSink(args.channels, system, list(cfg.outputs)))
+        from ..io.channels import ChannelSink, channel_names
+        sinks.append(ChannelSink(args.channels, system,
+                                 channel_names(cfg.outputs, args.channel_names)))
     sinks.append(_FirstRow())
     progress = Progress(f"simulate {cfg.name}", float(times[-1]), enabled=not args.quiet,
                         start=float(times[0]))

@@ -395,6 +395,16 @@ class MooringSystem:
             out = self.out.check_failures(st, out, arm)
         return out
 
+    def node_velocities(self) -> np.ndarray:
+        """The velocity of every line node at the current state (N, 3), a copy (zero in
+        quasi-static mode)."""
+        st = self.stepper
+        if st.t is None:
+            raise RuntimeError("node_velocities: the system has not been stepped yet")
+        if self.mode == "quasi-static" or st.v is None:
+            return np.zeros_like(st.r)
+        return st.v.copy()
+
     def net_forces(self) -> np.ndarray:
         """The net force on every line node at the current state, inertia excluded (N, 3):
         MoorDyn's ``Fnet``, whose magnitude at an end node its output file writes as

@@ -109,3 +109,57 @@ def test_three_fairleads_tensions_match_moordyn_output_file(tmp_path):
     head, ours = _ours(tmp_path, dat, 2.0)
     assert head == names
     np.testing.assert_allclose(ours[-1, 1:], md[-1, 1:], rtol=0.01)
+
+
+V2 = ["P2FX", "POINT2FZ", "POINT2VX", "POINT2T", "LINE1NAPX", "LINE1NBPZ", "L1N5PX",
+      "LINE1N10PZ", "LINE1N10VX", "LINE1N10VZ", "LINE1N10FX", "LINE1N10FZ", "LINE1N10T",
+      "LINE1N20FX", "LINE1N20FZ"]
+
+
+def test_moordyn_v2_channel_set_matches_moordyn_output_file(tmp_path, caplog):
+    """The 52 m chain's Vessel point surging 0.5 m (4 s period, a 1 s ramp; MoorDyn fed the
+    same motion every 0.01 s, the chord to the next sample, so that its path is continuous):
+    MoorDyn v2's point forces and velocity (``P<n>F*``, ``POINT<n>V*``), end nodes by letter
+    (``LINE<n>NAP*``, ``NBP*``), node positions, velocities and net forces and the interior node
+    tension against MoorDyn-C's .out over 2-4 s. Measured (largest difference / largest
+    magnitude): P2FX 115 / 20,080 N, POINT2FZ 383 / 56,260 N, LINE1N10T 287 / 36,340 N, node
+    positions 1.8 mm, node 10 velocity 0.016 / 0.59 m/s, node 10 net force (m a: a small
+    difference of its adjacent tensions) 34 / 654 N; asserted 1 cm, 1 %, 3 % and 6 % of the
+    largest magnitude. ``CON<n>F*`` (MoorDyn-F's name) is the same channel; a name MoorDyn's
+    parser takes that is not supported here (``ROD1PZ``, ``LINE1N3AX``) is warned about by name
+    and skipped."""
+    from mooring_ros.io.motion import Harmonic, HarmonicMotion
+    dat = tmp_path / "chain52.dat"
+    outputs = CHAIN.split("------------------------- OUTPUTS")[0]
+    dat.write_text(outputs + "------------------------- OUTPUTS -------------------------\n"
+                   + "\n".join(V2) + "\n------------------------- need this line -------\n")
+    motion = HarmonicMotion([Harmonic("surge", 0.5, 4.0)], ramp=1.0)
+
+    dt = 0.01
+
+    def coupled(t):           # the chord to the next sample: MoorDyn's path is continuous
+        x0, x1 = motion.coordinates(t)[0][0], motion.coordinates(t + dt)[0][0]
+        return np.array([[30.0 + x0, 0.0, -10.0]]), np.array([[(x1 - x0) / dt, 0.0, 0.0]])
+    times = np.round(np.arange(401) * dt, 10)
+    names, md = run_moordyn_out(dat, coupled, times, tmp_path / "md")
+    out, ch = tmp_path / "sim.csv", tmp_path / "ch.csv"
+    assert cli_main("simulate", dat, "--duration", "4", "--output-dt", dt, "--harmonic",
+                    "surge", "0.5", "4", "--ramp", "1", "--output", out, "--channels", ch,
+                    "--channel-names", "+CON2FX,ROD1PZ,LINE1N3AX", "--quiet") == 0
+    head, ours = read_csv(ch)
+    assert head == names + ["CON2FX"]
+    assert "'ROD1PZ' is not supported" in caplog.text and "'LINE1N3AX'" in caplog.text
+    late = times >= 2.0
+    for i, n in enumerate(names[1:], start=1):
+        a, b = ours[late, i], md[late, i]
+        scale = np.abs(b).max()
+        if n[-2] == "P":
+            tol = 0.01                                   # m
+        elif n[-2] == "V":
+            tol = 0.03 * scale
+        elif n.startswith("LINE1N10F"):
+            tol = 0.06 * scale       # m a of an interior node: a small difference of tensions
+        else:
+            tol = 0.01 * scale
+        assert np.abs(a - b).max() <= tol, (n, np.abs(a - b).max(), scale)
+    np.testing.assert_array_equal(ours[:, -1], ours[:, 1])          # CON2FX = P2FX

@@ -239,7 +239,8 @@ def test_shipped_network_configs_are_their_moordyn_files(name):
 def test_simulate_channels_and_driver_motion_file(tmp_path, capsys):
     """``--channels`` writes the file's OUTPUTS under MoorDyn's names, equal to the outputs;
     ``--motion`` reads a MoorDyn driver motion file (whitespace, # comments, six DOFs) to the
-    same result as the CSV form of the same motion; an unknown channel exits 2 naming it."""
+    same result as the CSV form of the same motion; a channel not supported is warned about and
+    skipped, one naming a line the model does not have exits 2 naming it."""
     from mooring_ros import cli
     from mooring_ros.io.results import read_csv
     t = np.arange(0.0, 1.0001, 0.05)
@@ -277,8 +278,11 @@ def test_simulate_channels_and_driver_motion_file(tmp_path, capsys):
     bad = tmp_path / "bad.dat"
     bad.write_text(Path(dat).read_text().replace("Point2pz", "Rod1PX"))
     assert cli.main(["simulate", str(bad), "--duration", "0.1", "--output", str(a),
-                     "--channels", str(ch), "--quiet"]) == 2
-    assert "unsupported channel 'ROD1PX'" in capsys.readouterr().err
+                     "--channels", str(ch), "--quiet"]) == 0          # warned and skipped
+    assert read_csv(ch)[0] == ["Time", "FAIRTEN2", "ANCHTEN1"]
+    assert cli.main(["simulate", str(bad), "--duration", "0.1", "--output", str(a),
+                     "--channels", str(ch), "--channel-names", "+LINE9N1T", "--quiet"]) == 2
+    assert "LINE9N1T: there is no line 9 (1..2)" in capsys.readouterr().err
 
 
 def test_buoyant_line_floats_up():
