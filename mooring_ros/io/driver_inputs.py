@@ -172,8 +172,9 @@ def read_driver_inputs(path: str | Path, cfg, flag: str = "--motion"):
     data = np.array(rows)
     for k in range(1, len(data)):
         if not data[k, 0] > data[k - 1, 0]:
-            raise MotionError(f"{flag}: {p.name} line {lines[k]}: time {float(data[k, 0])!r} does "
-                              f"not increase (after {float(data[k - 1, 0])!r} on line {lines[k - 1]})")
+            raise MotionError(f"{flag}: {p.name} line {lines[k]}: time {float(data[k, 0])!r} "
+                              f"does not increase (after {float(data[k - 1, 0])!r} on line "
+                              f"{lines[k - 1]})")
     if chosen is b:
         cfg = with_coupled_points(cfg, vessels)
     t, col = data[:, 0], 1

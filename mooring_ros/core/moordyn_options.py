@@ -1,0 +1,141 @@
+"""The OPTIONS section of a MoorDyn input file (:func:`options`): every option is used,
+warned about by name, or refused by name and line (docs/moordyn.md)."""
+from __future__ import annotations
+
+from pathlib import Path
+
+from . import moordyn_waves
+from . import schema
+from .moordyn_text import COMMENT, MoorDynFileError, _num, _Reader
+
+SCHEMES = {"RK4": "rk4"}
+IGNORED_OPTIONS = {  # read, with nothing to map to
+    "DTIC", "TMAXIC", "CDSCALEIC", "THRESHIC", "ICDFAC", "ICTHRESH", "ICTMAX", "ICGENDYNAMIC",
+    "WRITELOG", "WRITEUNITS", "DTOUT", "DISABLEOUTPUT", "DISABLEOUTTIME", "ECHO", "OUTSWITCH",
+    "UNIFYCURRENTGRID"}
+WATER_KINEMATICS = {"WAVEKIN", "CURRENTS", "WATERKIN", "SEAFLOORFILE"}
+ENV_FLAGS = {"g": "--gravity", "rho_w": "--water-density", "depth": "--water-depth"}
+
+
+def options(r: _Reader, sec, env: dict, seabed: dict, solver: dict,
+            folder: Path | None = None) -> None:
+    _, _, body = sec
+    wave_kin, dt_wave = None, None
+    for n, raw in body:
+        text = COMMENT.split(raw, 1)[0].strip()
+        if not text:
+            continue
+        parts = text.split()
+        if len(parts) < 2:
+            raise r.err(n, f"OPTIONS: expected 'value key', got {text!r}")
+        value, key = parts[0], parts[1]
+        k = key.upper()
+        if k == "DTM":
+            solver["dt"] = _num(r, n, value, "dtM", positive=True)
+        elif k == "TSCHEME":
+            scheme = SCHEMES.get(value.upper())
+            if scheme is None:
+                r.warn(n, f"tScheme {value!r} has no equivalent here; using rk4 (others: "
+                          "solver.integrator central_difference, rkn, abm)")
+            else:
+                solver["integrator"] = scheme
+        elif k in ("G", "GRAVITY"):
+            env["g"] = _num(r, n, value, key, positive=True)
+        elif k in ("RHO", "RHOW", "RHO_W"):
+            env["rho_w"] = _num(r, n, value, key, positive=True)
+        elif k in ("WTRDPTH", "WTRDPT", "DEPTH"):
+            try:
+                float(value)
+            except ValueError:
+                raise r.err(n, f"WtrDpth {value!r}: bathymetry files are not supported") \
+                    from None
+            env["depth"] = _num(r, n, value, key, positive=True)
+        elif k in ("KBOT", "KB"):
+            seabed["stiffness_per_area"] = _num(r, n, value, key, nonneg=True)
+        elif k in ("CBOT", "CB"):
+            seabed["damping_per_area"] = _num(r, n, value, key, nonneg=True)
+        elif k == "FRICTIONCOEFFICIENT":
+            mu = _num(r, n, value, key, nonneg=True)
+            seabed.setdefault("friction_normal", mu)
+            seabed.setdefault("friction_tangential", mu)
+        elif k == "MU_KT":
+            seabed["friction_normal"] = _num(r, n, value, key, nonneg=True)
+        elif k == "MU_KA":
+            seabed["friction_tangential"] = _num(r, n, value, key, nonneg=True)
+        elif k == "DTWAVE":
+            dt_wave = _num(r, n, value, key, positive=True)
+        elif k in WATER_KINEMATICS:
+            if value in ("0", "", '""', "''") or value.upper() in ("NONE", "NULL"):
+                continue
+            if k == "WAVEKIN" and value == "1":
+                # MoorDyn-C's externally driven waves: the kinematics come from the caller,
+                # here from the config's own sea (environment.waves)
+                r.warn(n, "option WaveKin = 1 (wave kinematics set by the caller): mooring_ros "
+                          "computes them from environment.waves, which a MoorDyn file cannot "
+                          "give; add it in a YAML overlay (moordyn_file: ...), else the water "
+                          "is still")
+            elif k == "WAVEKIN" and value in ("2", "3", "7"):
+                wave_kin = (int(value), n)
+            elif k == "CURRENTS" and value == "1":
+                env["current"] = {"profile": _current_profile(r, n, folder)}
+            elif k == "WAVEKIN":
+                why = ("is not implemented in MoorDyn either" if value in ("4", "5", "6") else
+                       "is not a MoorDyn wave option (0 to 7)")
+                raise r.err(n, f"option WaveKin = {value}: {why}; supported: 0, 1 (the sea "
+                               "given as environment.waves in a YAML overlay), 2 and 7 "
+                               "(wave_frequencies.txt), 3 (wave_elevation.txt)")
+            elif k == "CURRENTS":
+                raise r.err(n, f"option Currents = {value}: only 0 and 1 (the steady profile "
+                               "of current_profile.txt) are supported; a dynamic current is "
+                               "not")
+            else:
+                raise r.err(n, f"option {key} = {value}: water kinematics and seafloor files "
+                               "are not supported (give environment.waves/current in a YAML "
+                               "overlay)")
+        elif k in IGNORED_OPTIONS:
+            continue
+        else:
+            r.warn(n, f"option {key} = {value} is not used by mooring_ros; ignored")
+    if wave_kin is not None:
+        kind, n = wave_kin
+        if folder is None:
+            raise r.err(n, f"option WaveKin = {kind}: its files are read from the input file's "
+                           "folder, which is not known here")
+        try:
+            env["waves"] = moordyn_waves.waves_of(kind, folder, dt_wave,
+                                                  lambda msg: r.warn(n, msg))
+        except moordyn_waves.WaveFileError as exc:
+            raise r.err(n, f"option WaveKin = {kind}: {exc}") from None
+        if "current" in env:
+            r.warn(n, f"option WaveKin = {kind} with Currents 1: MoorDyn evaluates the current "
+                      "at the node's z, mooring_ros at its Wheeler-stretched z (they differ "
+                      "most near the surface)")
+
+
+CURRENT_PROFILE = "current_profile.txt"
+
+
+def _current_profile(r: _Reader, n: int, folder: Path | None) -> list[list[float]]:
+    """MoorDyn-C's ``Currents 1``: the steady profile of ``current_profile.txt`` in the input
+    file's folder (three header lines, then rows ``z ux uy uz``; linear in z, held beyond the
+    end rows, as environment.current's profile)."""
+    if folder is None:
+        raise r.err(n, f"option Currents = 1: {CURRENT_PROFILE} is read from the input file's "
+                       "folder, which is not known here")
+    path = Path(folder) / CURRENT_PROFILE
+    try:
+        lines = path.read_text().splitlines()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise r.err(n, f"option Currents = 1: cannot read {str(path)!r}: "
+                       f"{getattr(exc, 'strerror', None) or exc}") from None
+    rows = []
+    for i, raw in enumerate(lines[3:], start=4):
+        text = COMMENT.split(raw, 1)[0].strip()
+        if not text:
+            continue
+        rows.append(schema.row(text, f"{CURRENT_PROFILE}:{i}", n=4, error=MoorDynFileError,
+                               reason="expected four numbers z ux uy uz"))
+    if not rows:
+        raise MoorDynFileError(f"{CURRENT_PROFILE}: no rows z ux uy uz after its three header "
+                               "lines")
+    return rows
