@@ -59,8 +59,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="override solver.integrator")
     parser.add_argument("--dt", type=finite,
                         help="internal solver time step, s (override solver.dt)")
-    parser.add_argument("--output-dt", type=finite, default=0.01,
-                        help="output interval for harmonic motion, s (default 0.01)")
+    parser.add_argument("--output-dt", type=finite, default=None,
+                        help="output interval for harmonic motion, s (default: the config's "
+                             "output_dt, a MoorDyn file's dtOut, else 0.01)")
     parser.add_argument("--wrench-axes", choices=AXES, default="world",
                         help="axes of the force and moment columns (default world; mooring_node "
                              "publishes platform axes by default)")
@@ -253,6 +254,8 @@ def _simulate(args: argparse.Namespace) -> int:
         return simulate_coupled(args, cfg)
     if args.duration is not None and not (args.duration > 0.0):
         raise MotionError(f"--duration: must be > 0, got {args.duration!r}")
+    if args.output_dt is None:
+        args.output_dt = cfg.output_dt or 0.01
     if not (args.output_dt > 0.0):
         raise MotionError(f"--output-dt: must be > 0, got {args.output_dt!r}")
     if args.rao:

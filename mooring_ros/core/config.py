@@ -216,7 +216,8 @@ def from_dict(data: dict, source: str = "<dict>", base_dir: Path | None = None
                               "description": defaults(MooringConfig)["description"],
                               "environment": {}, "seabed": _ABSENT, "line_types": REQUIRED,
                               "lines": REQUIRED, "solver": {}, "initial_pose": None,
-                              "bodies": None, "points": [], "failures": [], "outputs": []})
+                              "bodies": None, "points": [], "failures": [], "outputs": [],
+                              "output_dt": 0.0})
     e = take(top["environment"], "environment",
              defaults(Environment, ("g", "rho_w", "depth", "current", "waves"), waves=None))
     depth = number(e["depth"], "environment.depth", positive=True)
@@ -310,7 +311,8 @@ def from_dict(data: dict, source: str = "<dict>", base_dir: Path | None = None
                          environment=env, seabed=seabed, line_types=types, lines=tuple(lines),
                          solver=solver, initial_pose=bodies[0].initial_pose,
                          bodies=bodies, points=tuple(points.values()), failures=failures,
-                         outputs=tuple(o.upper() for o in outputs))
+                         outputs=tuple(o.upper() for o in outputs),
+                         output_dt=number(top["output_dt"], "output_dt", nonneg=True))
 
 
 def _check_spans(lines: list[Line], points: dict, bodies: tuple) -> None:

@@ -211,6 +211,7 @@ class MooringConfig:
     points: tuple[Point, ...] = ()
     failures: tuple[Failure, ...] = ()
     outputs: tuple[str, ...] = ()    # MoorDyn OUTPUTS channels (simulate --channels)
+    output_dt: float = 0.0   # s, MoorDyn's dtOut: simulate's output interval (0: its default)
 
     @cached_property
     def is_network(self) -> bool:

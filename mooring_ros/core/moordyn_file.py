@@ -26,12 +26,13 @@ next header. What is read and how it maps (MoorDyn's units and conventions):
   -> ``environment``; kBot/kb, cBot/cb (Pa/m, Pa s/m on Diam l) -> ``seabed.stiffness_per_area``
   and ``damping_per_area`` (left out: MoorDyn's defaults 3.0e6 and 3.0e5, as MoorDyn, which
   always has a seabed; kBot 0: none); FrictionCoefficient -> both friction coefficients, MU_KT ->
-  ``friction_normal``, MU_KA -> ``friction_tangential``; dtIC, TmaxIC, CdScaleIC, threshIC are
-  read but have no use (statics is a Newton solve here, not a dynamic relaxation); others are
-  accepted with a warning that names them. Water kinematics: ``Currents 1`` (MoorDyn-C's
-  steady profile, ``current_profile.txt`` in the file's folder) -> ``environment.current``'s
-  profile; ``WaveKin 1`` (kinematics set by the caller) is accepted with a warning: here the
-  caller's sea is ``environment.waves``, given in a YAML overlay; ``WaveKin`` 2 and 7
+  ``friction_normal``, MU_KA -> ``friction_tangential``; dtOut -> ``output_dt``; the
+  initial-condition options (dtIC, TmaxIC, CdScaleIC, threshIC, ICgenDynamic...) are checked
+  and warned about by name (statics is a Newton solve here, not a dynamic relaxation), as are
+  the output and logging options (writeLog...) and any other (:mod:`.moordyn_options`).
+  Water kinematics: ``Currents 1`` (MoorDyn-C's steady profile, ``current_profile.txt`` in the
+  file's folder) -> ``environment.current``'s profile; ``WaveKin 1`` (kinematics set by the
+  caller) is accepted with a warning: here the caller's sea is ``environment.waves``, given in a YAML overlay; ``WaveKin`` 2 and 7
   (``wave_frequencies.txt``) and 3 (``wave_elevation.txt``, ``dtWave``) become a ``components``
   sea (:mod:`mooring_ros.core.moordyn_waves`).
 
@@ -40,9 +41,10 @@ the AttachA end and ``fairlead_tension`` the AttachB end (ANCHTEN / FAIRTEN). Se
 model has no counterpart for (RODS, ROD TYPES with rows, bodies with their own dynamics,
 EXTERNAL LOADS, CONTROL, WaveKin 4 to 6, dynamic and 4D currents, bathymetry files,
 nonlinear or viscoelastic EA) stop
-with an error that names the section (or option) and the line number. g, the water density and
-the depth are required: a file written for OpenFAST has none (the glue code supplies them) and
-they must come from the command line or an overlay, never from a guess.
+with an error that names the section (or option) and the line number. A file written for
+OpenFAST has no g, water density or depth (the glue code supplies them): g and the density take
+MoorDyn's defaults (9.80665, 1025) with a note; the depth must come from the command line, the
+driver or an overlay (MoorDyn-C's default 0 is no sea).
 """
 from __future__ import annotations
 
@@ -56,7 +58,7 @@ import yaml
 
 from .model import MOORDYN_SEABED
 from .schema import ConfigError
-from .moordyn_options import ENV_FLAGS, options as _options
+from .moordyn_options import ENV_FLAGS, MOORDYN_DEFAULTS, options as _options
 from .moordyn_text import COMMENT, MoorDynFileError, _int, _num, _Reader, _rows
 
 __all__ = ["MoorDynFileError", "Parsed", "parse", "looks_like_moordyn", "overlay", "to_yaml"]
@@ -120,18 +122,11 @@ def parse(text: str, source: str = "<moordyn>", environment: dict | None = None,
     seabed: dict = {}
     solver: dict = {"integrator": "rk4"}
     if "options" in got:
-        _options(r, got["options"], env, seabed, solver, folder)
+        cfg.update(_options(r, got["options"], env, seabed, solver, folder))
     for k, v in (environment or {}).items():
         if v is not None:
             env[k] = float(v)
-    for k in ("g", "rho_w", "depth"):
-        if k not in env:
-            what = {"g": "gravity (g)", "rho_w": "water density (rho/rhoW)",
-                    "depth": "water depth (WtrDpth)"}[k]
-            raise MoorDynFileError(
-                f"{source}: no {what} in OPTIONS (files written for OpenFAST leave it to the "
-                f"glue code); give it with {ENV_FLAGS[k]} or as environment.{k} in a YAML "
-                "overlay (moordyn_file: ...)")
+    _environment(r, env, source)
     cfg["environment"] = env
     types = _line_types(r, got["line_types"])
     cfg["line_types"] = types
@@ -152,6 +147,28 @@ def parse(text: str, source: str = "<moordyn>", environment: dict | None = None,
 
 LINE_TYPE_V2 = ("Diam", "Mass/m", "EA", "BA/-zeta", "EI", "Cd", "Ca", "CdAx", "CaAx")
 LINE_TYPE_V1 = ("Diam", "MassDen", "EA", "BA/-zeta", "Can", "Cat", "Cdn", "Cdt")
+
+
+def _environment(r: _Reader, env: dict, source: str) -> None:
+    """MoorDyn's defaults for g and the water density where neither the file nor the caller
+    gives them (with a note naming each); the depth has none here (MoorDyn-C's is 0, no sea):
+    the values still missing are named in one message."""
+    for k, v in MOORDYN_DEFAULTS.items():
+        if k not in env:
+            env[k] = v
+            what = {"g": "gravity (g)", "rho_w": "water density (rho)"}[k]
+            r.warnings.append(f"{source}: no {what} in OPTIONS: MoorDyn's default {v:g} "
+                              f"(give it with {ENV_FLAGS[k]} or environment.{k})")
+    missing = [k for k in ("g", "rho_w", "depth") if k not in env]
+    if missing:
+        what = {"g": "gravity (g)", "rho_w": "water density (rho)",
+                "depth": "water depth (WtrDpth)"}
+        raise MoorDynFileError(
+            f"{source}: no {' and '.join(what[k] for k in missing)} in OPTIONS (files written "
+            "for OpenFAST leave it to the glue code; MoorDyn-C's default depth 0 is no sea): "
+            f"give {' and '.join(ENV_FLAGS[k] for k in missing)}, the MoorDyn driver file's "
+            f"values, or {' and '.join('environment.' + k for k in missing)} in a YAML overlay "
+            "(moordyn_file: ...)")
 
 
 def _line_types(r: _Reader, sec) -> dict:

@@ -9,17 +9,28 @@ from . import schema
 from .moordyn_text import COMMENT, MoorDynFileError, _num, _Reader
 
 SCHEMES = {"RK4": "rk4"}
-IGNORED_OPTIONS = {  # read, with nothing to map to
-    "DTIC", "TMAXIC", "CDSCALEIC", "THRESHIC", "ICDFAC", "ICTHRESH", "ICTMAX", "ICGENDYNAMIC",
-    "WRITELOG", "WRITEUNITS", "DTOUT", "DISABLEOUTPUT", "DISABLEOUTTIME", "ECHO", "OUTSWITCH",
-    "UNIFYCURRENTGRID"}
+# MoorDyn's initial-condition options: read and checked (a number, its range), warned about
+# by name: the start here is the static equilibrium of the lines (a Newton solve), not
+# MoorDyn's dynamic relaxation or stationary solver. (name: (nonneg, positive, integer))
+START_UP = {"TMAXIC": "nonneg", "ICTMAX": "nonneg", "THRESHIC": "positive",
+            "ICTHRESH": "positive", "DTIC": "positive", "CDSCALEIC": "positive",
+            "ICDFAC": "positive", "ICGENDYNAMIC": "switch"}
+# output and logging options: no effect on the physics, warned about by name
+OUTPUT_OPTIONS = {"WRITELOG": "MoorDyn's log file", "WRITEUNITS": "the units line of its "
+                  "output file", "DISABLEOUTPUT": "its output files", "DISABLEOUTTIME":
+                  "its console time display", "ECHO": "its input echo", "OUTSWITCH": "its "
+                  "output switch", "UNIFYCURRENTGRID": "its current grid (no current grid here)"}
+MOORDYN_DEFAULTS = {"g": 9.80665, "rho_w": 1025.0}   # MoorDyn's, where a file gives none
 WATER_KINEMATICS = {"WAVEKIN", "CURRENTS", "WATERKIN", "SEAFLOORFILE"}
 ENV_FLAGS = {"g": "--gravity", "rho_w": "--water-density", "depth": "--water-depth"}
 
 
 def options(r: _Reader, sec, env: dict, seabed: dict, solver: dict,
-            folder: Path | None = None) -> None:
+            folder: Path | None = None) -> dict:
+    """Read the OPTIONS section into ``env``, ``seabed`` and ``solver``; return the top-level
+    config entries it sets (``output_dt`` from dtOut)."""
     _, _, body = sec
+    top: dict = {}
     wave_kin, dt_wave = None, None
     for n, raw in body:
         text = COMMENT.split(raw, 1)[0].strip()
@@ -92,8 +103,24 @@ def options(r: _Reader, sec, env: dict, seabed: dict, solver: dict,
                 raise r.err(n, f"option {key} = {value}: water kinematics and seafloor files "
                                "are not supported (give environment.waves/current in a YAML "
                                "overlay)")
-        elif k in IGNORED_OPTIONS:
-            continue
+        elif k in START_UP:
+            kind = START_UP[k]
+            if kind == "switch":
+                v = schema.integer(value, f"{r.source}:{n}: {key}", text=True,
+                                   error=MoorDynFileError)
+                if v not in (0, 1):
+                    raise r.err(n, f"{key} {value!r}: must be 0 or 1")
+            else:
+                _num(r, n, value, key, nonneg=kind == "nonneg", positive=kind == "positive")
+            r.warn(n, f"option {key} = {value} has no effect: mooring_ros starts from the lines' "
+                      "static equilibrium (a Newton solve), not MoorDyn's initial-condition "
+                      "relaxation")
+        elif k == "DTOUT":
+            dt_out = _num(r, n, value, key, nonneg=True)
+            if dt_out > 0.0:
+                top["output_dt"] = dt_out       # simulate's output interval
+        elif k in OUTPUT_OPTIONS:
+            r.warn(n, f"option {key} = {value} has no effect here ({OUTPUT_OPTIONS[k]})")
         else:
             r.warn(n, f"option {key} = {value} is not used by mooring_ros; ignored")
     if wave_kin is not None:
@@ -110,6 +137,7 @@ def options(r: _Reader, sec, env: dict, seabed: dict, solver: dict,
             r.warn(n, f"option WaveKin = {kind} with Currents 1: MoorDyn evaluates the current "
                       "at the node's z, mooring_ros at its Wheeler-stretched z (they differ "
                       "most near the surface)")
+    return top
 
 
 CURRENT_PROFILE = "current_profile.txt"

@@ -45,7 +45,7 @@ def test_vessel_points_are_driven_one_by_one(tmp_path):
     ("0" + " 1" * 9 + "\n0" + " 1" * 9 + "\n", "line 2: time 0.0 does not increase"),
 ])
 def test_driver_inputs_mismatch_is_refused_naming_file_and_line(tmp_path, capsys, text,
-                                                                 message):
+                                                                message):
     f = tmp_path / "inputs.dat"
     f.write_text(text)
     assert cli_main("simulate", DAT, "--motion", f, "--output", tmp_path / "o.csv",

@@ -5,7 +5,6 @@ API's ``GetLineFairTen``)."""
 from pathlib import Path
 
 import numpy as np
-import pytest
 
 from mooring_ros.io.results import read_csv
 from support import cli_main
@@ -67,7 +66,7 @@ def _held(points):
 def _ours(tmp_path, dat, duration):
     out, ch = tmp_path / "sim.csv", tmp_path / "ch.csv"
     assert cli_main("simulate", str(dat), "--duration", str(duration), "--output-dt", "0.05",
-                     "--output", str(out), "--channels", str(ch), "--quiet") == 0
+                    "--output", str(out), "--channels", str(ch), "--quiet") == 0
     return read_csv(ch)
 
 

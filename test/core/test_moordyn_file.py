@@ -97,7 +97,9 @@ def _write(tmp_path, text, name="sys.dat"):
 
 def test_v2_file_maps_with_moordyn_conventions():
     parsed = moordyn_file.parse(OC4, "oc4.dat")
-    assert parsed.warnings == []
+    # every option is used or named: writeLog (logging) and the initial-condition options
+    assert [w.split(":")[1] + w.split("=")[0].split("option")[1] for w in parsed.warnings] == \
+        ["23 writeLog ", "31 dtIC ", "32 TmaxIC ", "33 CdScaleIC ", "34 threshIC "]
     cfg = config.from_dict(parsed.config)
     assert [ln.name for ln in cfg.lines] == ["line1", "line2", "line3"]
     ln = cfg.lines[1]
@@ -289,13 +291,50 @@ OPENFAST = "\n".join(ln for ln in OC4.splitlines()
                      if not ln.split()[1:2] in (["g"], ["rho"], ["WtrDpth"]))
 
 
-@pytest.mark.parametrize("given,missing", [
-    ({}, "gravity (g)"), ({"g": 9.80665}, "water density (rho/rhoW)"),
-    ({"g": 9.80665, "rho_w": 1025.0}, "water depth (WtrDpth)")])
-def test_openfast_file_without_environment_is_refused(given, missing):
+@pytest.mark.parametrize("given", [{}, {"g": 9.80665}, {"g": 9.81, "rho_w": 1000.0}])
+def test_openfast_file_takes_moordyns_defaults_and_requires_the_depth(given):
+    """A file without g, rho and WtrDpth (written for OpenFAST): g and rho take MoorDyn's
+    defaults (9.80665, 1025) with a note naming each, unless given; the depth has no default
+    (MoorDyn-C's 0 is no sea) and is refused, naming it."""
     with pytest.raises(moordyn_file.MoorDynFileError) as exc:
         moordyn_file.parse(OPENFAST, "of.dat", environment=given)
-    assert f"of.dat: no {missing} in OPTIONS" in str(exc.value)
+    assert "of.dat: no water depth (WtrDpth) in OPTIONS" in str(exc.value)
+    assert "--water-depth" in str(exc.value)
+    parsed = moordyn_file.parse(OPENFAST, "of.dat", environment=dict(given, depth=200.0))
+    env = parsed.config["environment"]
+    assert env["g"] == given.get("g", 9.80665) and env["rho_w"] == given.get("rho_w", 1025.0)
+    notes = [w for w in parsed.warnings if "MoorDyn's default" in w]
+    assert len(notes) == 2 - len(given)
+    if not given:
+        assert notes == ["of.dat: no gravity (g) in OPTIONS: MoorDyn's default 9.80665 (give "
+                         "it with --gravity or environment.g)",
+                         "of.dat: no water density (rho) in OPTIONS: MoorDyn's default 1025 "
+                         "(give it with --water-density or environment.rho_w)"]
+
+
+@pytest.mark.parametrize("option, message", [
+    ("abc       threshIC", "oc4.dat:34: threshIC: "),
+    ("-1        TmaxIC", "oc4.dat:34: TmaxIC: "),
+    ("2         ICgenDynamic", "oc4.dat:34: ICgenDynamic '2': must be 0 or 1"),
+    ("x         dtOut", "oc4.dat:34: dtOut: ")])
+def test_start_up_and_output_options_are_checked_with_file_and_line(option, message):
+    with pytest.raises(moordyn_file.MoorDynFileError, match=message):
+        moordyn_file.parse(OC4.replace("0.0005    threshIC", option), "oc4.dat")
+
+
+def test_dt_out_sets_the_output_interval(tmp_path):
+    """dtOut 0.05 makes simulate write every 0.05 s (the harmonic motion's output interval);
+    --output-dt overrides it; dtOut 0 (every coupling step) leaves simulate's default."""
+    dat = _write(tmp_path, OC4.replace("2         writeLog", "0.05      dtOut"))
+    assert config.load(dat).output_dt == 0.05
+    out = tmp_path / "o.csv"
+    assert cli.main(["simulate", str(dat), "--duration", "0.2", "--harmonic", "surge", "1",
+                     "10", "--output", str(out), "--quiet"]) == 0
+    t = [float(ln.split(",")[0]) for ln in out.read_text().splitlines()[1:]]
+    assert t == pytest.approx([0.0, 0.05, 0.1, 0.15, 0.2])
+    assert cli.main(["simulate", str(dat), "--duration", "0.2", "--harmonic", "surge", "1",
+                     "10", "--output-dt", "0.1", "--output", str(out), "--quiet"]) == 0
+    assert len(out.read_text().splitlines()) == 4
 
 
 def test_environment_from_command_line_and_overlay(tmp_path, capsys):
@@ -303,7 +342,7 @@ def test_environment_from_command_line_and_overlay(tmp_path, capsys):
     out = tmp_path / "out.csv"
     assert cli.main(["simulate", str(dat), "--duration", "0.02", "--output", str(out),
                      "--quiet"]) == 2
-    assert "no gravity (g) in OPTIONS" in capsys.readouterr().err
+    assert "no water depth (WtrDpth) in OPTIONS" in capsys.readouterr().err
     assert cli.main(["simulate", str(dat), "--duration", "0.02", "--output", str(out),
                      "--quiet", "--gravity", "9.80665", "--water-density", "1025",
                      "--water-depth", "200"]) == 0
