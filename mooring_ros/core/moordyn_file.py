@@ -32,9 +32,9 @@ next header. What is read and how it maps (MoorDyn's units and conventions):
   the output and logging options (writeLog...) and any other (:mod:`.moordyn_options`).
   Water kinematics: ``Currents 1`` (MoorDyn-C's steady profile, ``current_profile.txt`` in the
   file's folder) -> ``environment.current``'s profile; ``WaveKin 1`` (kinematics set by the
-  caller) is accepted with a warning: here the caller's sea is ``environment.waves``, given in a YAML overlay; ``WaveKin`` 2 and 7
-  (``wave_frequencies.txt``) and 3 (``wave_elevation.txt``, ``dtWave``) become a ``components``
-  sea (:mod:`mooring_ros.core.moordyn_waves`).
+  caller) is accepted with a warning: here the caller's sea is ``environment.waves``, given in
+  a YAML overlay; ``WaveKin`` 2 and 7 (``wave_frequencies.txt``) and 3 (``wave_elevation.txt``,
+  ``dtWave``) become a ``components`` sea (:mod:`mooring_ros.core.moordyn_waves`).
 
 Points are named ``point<ID>``, lines ``line<ID>`` with MoorDyn's IDs, so ``anchor_tension`` is
 the AttachA end and ``fairlead_tension`` the AttachB end (ANCHTEN / FAIRTEN). Sections this
