@@ -120,7 +120,8 @@ def options(r: _Reader, sec, env: dict, seabed: dict, solver: dict,
             if dt_out > 0.0:
                 top["output_dt"] = dt_out       # simulate's output interval
         elif k in OUTPUT_OPTIONS:
-            r.warn(n, f"option {key} = {value} has no effect here ({OUTPUT_OPTIONS[k]})")
+            if value not in ("0", "0.0"):        # 0: off, as here
+                r.warn(n, f"option {key} = {value} has no effect here ({OUTPUT_OPTIONS[k]})")
         else:
             r.warn(n, f"option {key} = {value} is not used by mooring_ros; ignored")
     if wave_kin is not None:
