@@ -120,8 +120,8 @@ def test_simulate_moves_a_coupled_point_by_its_file_and_harmonics(tmp_path, capl
     (["--motion", "point4=m.csv", "--harmonic", "point4:y", "1", "10"],
      "--motion and --harmonic: give one or the other for coupled point 'point4'"),
     (["--motion", "point4=body.csv"],
-     "--motion: 'body.csv' (coupled point 'point4'): line 1: header must be time,x,y,z, got "
-     "time,x,y,z,roll,pitch,yaw (column 'roll' is not one of them)"),
+     "--motion: 'body.csv' (coupled point 'point4'): line 1: column 'roll' is not one of "
+     "time,x,y,z (aliases: t, surge, sway, heave)"),
     (["--motion", "point4=short.csv"],
      "--motion: 'short.csv' (coupled point 'point4'): line 3: expected 4 values (time,x,y,z), "
      "got 3"),
