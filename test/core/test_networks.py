@@ -1,9 +1,10 @@
 """Mooring networks against MoorDyn running the same (shipped) MoorDyn files, MoorPy statics of a
 multi-section line, line failure and the anchor check.
 
-Tensions compared with MoorDyn are the end segments' axial tensions (MoorDyn's FAIRTEN and
-ANCHTEN are those: they exclude the end node's lumped weight, which our ``fairlead_tension``,
-the load on the attachment, includes). The physics is made equal: same discretisation (the
+Tensions compared with MoorDyn are the end segments' axial tensions (MoorDyn's API
+``GetLineFairTen`` / ``GetLineNodeTen``, our ``fairlead_line_tension``: they exclude the end
+node's lumped weight, which our ``fairlead_tension``, the load on the attachment, and MoorDyn's
+output channels FAIRTEN/ANCHTEN include). The physics is made equal: same discretisation (the
 files' NumSegs), MoorDyn's per-area seabed (kBot, cBot), no friction; MoorDyn's seabed has no
 self-weight preload, ours does (resting nodes differ by w / kBot d, millimetres).
 """
@@ -238,7 +239,8 @@ def test_shipped_network_configs_are_their_moordyn_files(name):
 def test_simulate_channels_and_driver_motion_file(tmp_path, capsys):
     """``--channels`` writes the file's OUTPUTS under MoorDyn's names, equal to the outputs;
     ``--motion`` reads a MoorDyn driver motion file (whitespace, # comments, six DOFs) to the
-    same result as the CSV form of the same motion; an unknown channel exits 2 naming it."""
+    same result as the CSV form of the same motion; a channel not supported is warned about and
+    skipped, one naming a line the model does not have exits 2 naming it."""
     from mooring_ros import cli
     from mooring_ros.io.results import read_csv
     t = np.arange(0.0, 1.0001, 0.05)
@@ -267,14 +269,20 @@ def test_simulate_channels_and_driver_motion_file(tmp_path, capsys):
     cfg = config.load(dat)
     system = MooringSystem(cfg)
     out = system.step(0.0, *TimeSeriesMotion.from_file(drv)(0.0))
-    assert dc[0, 1] == pytest.approx(out.fairlead_line_tension[1], rel=1e-9)
-    assert dc[0, 2] == pytest.approx(out.anchor_line_tension[0], rel=1e-9)
+    net = system.net_forces()            # MoorDyn's channels: |Fnet| of the end nodes
+    top = system.topology
+    assert dc[0, 1] == pytest.approx(np.linalg.norm(net[top.last[1]]), rel=1e-9)
+    assert dc[0, 2] == pytest.approx(np.linalg.norm(net[top.first[0]]), rel=1e-9)
+    assert dc[0, 1] > out.fairlead_line_tension[1]
     assert dc[0, 3] == pytest.approx(out.point_positions[0, 2], abs=1e-7)
     bad = tmp_path / "bad.dat"
     bad.write_text(Path(dat).read_text().replace("Point2pz", "Rod1PX"))
     assert cli.main(["simulate", str(bad), "--duration", "0.1", "--output", str(a),
-                     "--channels", str(ch), "--quiet"]) == 2
-    assert "unsupported channel 'ROD1PX'" in capsys.readouterr().err
+                     "--channels", str(ch), "--quiet"]) == 0          # warned and skipped
+    assert read_csv(ch)[0] == ["Time", "FAIRTEN2", "ANCHTEN1"]
+    assert cli.main(["simulate", str(bad), "--duration", "0.1", "--output", str(a),
+                     "--channels", str(ch), "--channel-names", "+LINE9N1T", "--quiet"]) == 2
+    assert "LINE9N1T: there is no line 9 (1..2)" in capsys.readouterr().err
 
 
 def test_buoyant_line_floats_up():
