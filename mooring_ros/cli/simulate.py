@@ -19,6 +19,7 @@ from pathlib import Path
 
 from . import startup
 from ..core import config as cfgmod
+from ..core import model
 from ..core import plausibility
 from ..core.config import load_config
 from ..core.kinematics import DOFS, Twist, fairlead_kinematics
@@ -244,8 +245,19 @@ def _simulate(args: argparse.Namespace) -> int:
                          "its configured position")
     else:
         motion = body_motions(args, cfg)
+    parts = list(getattr(motion, "motions", {}).values()) + list(getattr(motion, "points",
+                                                                         {}).values())
+    if args.duration is not None and not any(isinstance(m, TimeSeriesMotion) for m in parts):
+        model.check_rows(args.duration / args.output_dt + 1, f"--duration {args.duration!r} s "
+                         f"at --output-dt {args.output_dt!r} s", error=MotionError)
     times = motion.times(args.duration, args.output_dt)
     system = MooringSystem(cfg)
+    which = ("--dt" if args.dt else "solver.dt" if cfg.solver.dt > 0.0
+             else "the automatic step (0.8 of the stable limit)")
+    if cfg.solver.mode == "dynamic":
+        model.check_steps(float(times[-1] - times[0]), system.dt,
+                          f"{which}: the run from t = {float(times[0]):.6g} s to "
+                          f"{float(times[-1]):.6g} s", error=MotionError)
     guard = _guard(system, args)
     if not args.quiet:
         system.set_progress(lambda line: print(f"mooring_ros: {line}", file=sys.stderr))

@@ -14,7 +14,9 @@ import numpy as np
 
 from ..core.config import load_config
 from ..core.kinematics import DOFS
-from ..core.schema import UsageError
+from ..core.model import RANGES, pose_vector
+from ..core.schema import UsageError, number
+from .options import finite
 from .report import write_json
 
 HELP = "static tensions, angles, stiffness matrix, offsets"
@@ -22,10 +24,10 @@ HELP = "static tensions, angles, stiffness matrix, offsets"
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("config", help="mooring YAML, or the name of a shipped config")
-    parser.add_argument("--pose", type=float, nargs=6,
+    parser.add_argument("--pose", type=finite, nargs=6,
                         metavar=("X", "Y", "Z", "ROLL", "PITCH", "YAW"),
                         help="platform pose (m, rad; default: the config's initial_pose)")
-    parser.add_argument("--offsets", type=float, nargs="+",
+    parser.add_argument("--offsets", type=finite, nargs="+",
                         help="offsets about the pose for offset-tension curves (m; rad for angles)")
     parser.add_argument("--dofs", nargs="+", default=["surge", "sway", "heave"], choices=DOFS,
                         help="degrees of freedom swept by --offsets (default surge sway heave)")
@@ -37,10 +39,9 @@ def main(args: argparse.Namespace) -> int:
     from ..core.stiffness import Statics
     cfg = load_config(args.config)
     s = Statics(cfg)
-    q = np.array(args.pose if args.pose is not None else cfg.initial_pose, dtype=float)
-    if not np.all(np.isfinite(q)):
-        raise UsageError(f"--pose: needs six finite numbers x y z roll pitch yaw, got "
-                         f"{list(q)}")
+    q = np.array(pose_vector(args.pose, "--pose", error=UsageError) if args.pose is not None
+                 else cfg.initial_pose, dtype=float)
+    offsets(args.offsets or (), args.dofs)
     lines = s.lines(q)
     K = s.stiffness(q)
     w = s.wrench(q)
@@ -81,6 +82,17 @@ def main(args: argparse.Namespace) -> int:
     elif sweeps:
         print("--offsets: give --output DIR for the CSV and PNG", file=sys.stderr)
     return 0
+
+
+def offsets(values, dofs) -> None:
+    """Each offset within the range of a position (m) or, swept in an angle, of an angle
+    (rad): the config's ranges."""
+    for dof in dofs:
+        kind, unit = ("angle", "rad") if DOFS.index(dof) >= 3 else ("position", "m")
+        lo, hi, _ = RANGES[kind]
+        for v in values:
+            number(v, f"--offsets (in {dof})", minimum=lo, maximum=hi, unit=unit,
+                   error=UsageError)
 
 
 def _write_sweeps(out: Path, names, offs, sweeps) -> None:

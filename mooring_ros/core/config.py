@@ -16,12 +16,11 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
-import yaml
-
-from . import moordyn_file
+from . import moordyn_file, yaml_lines
 from .model import (INTEGRATORS, MODES, MOORDYN_SEABED, POWER_LAW_EXPONENT,  # noqa: F401
-                    TEARING_STRAIN, WAVE_TYPES, Environment, Line, LineType, MooringConfig,
-                    Seabed, Solver, Waves, check_solver, defaults, time_step)
+                    RANGES, TEARING_STRAIN, WAVE_TYPES, Environment, Line, LineType, MooringConfig,
+                    Seabed, Solver, Waves, check_size, check_solver, count, defaults,
+                    point_vector, pose_vector, quantity, time_step)
 from .network import DEFAULT_BODY, POINT_KINDS, Body, Failure, Point
 from .schema import (REQUIRED, ConfigError, MooringInputError, boolean, choice,  # noqa: F401
                      integer, number, take, vector)
@@ -44,7 +43,8 @@ def _seabed(value: Any) -> Seabed:
                           "give stiffness (Ksc per length, N/m^2) or stiffness_per_area "
                           "(MoorDyn's kBot, N/m^3), 0 or `seabed: none` for no seabed, or leave "
                           "the section out for MoorDyn's default seabed (kBot 3e6, cBot 3e5)")
-    seabed = Seabed(**{k: number(v, f"seabed.{k}", nonneg=True) for k, v in s.items()})
+    seabed = Seabed(**{k: quantity(v, f"seabed.{k}", "seabed.friction" if k.startswith(
+        "friction_") and k != "friction_stiffness" else f"seabed.{k}") for k, v in s.items()})
     if seabed.stiffness > 0.0 and seabed.stiffness_per_area > 0.0:
         raise ConfigError("seabed: give stiffness (per length) or stiffness_per_area, not both")
     if seabed.has_friction and not seabed.has_contact:
@@ -63,16 +63,18 @@ def _line_type(name: str, d: dict, path: str) -> LineType:
         raise ConfigError(f"{path}: give damping_ratio or beta, not both")
     lt = LineType(
         name=name,
-        mass_per_length=number(f["mass_per_length"], f"{path}.mass_per_length", positive=True),
-        EA=number(f["EA"], f"{path}.EA", positive=True),
-        diameter=number(f["diameter"], f"{path}.diameter", positive=True),
-        density=number(f["density"], f"{path}.density", nonneg=True),
-        Cdn=number(f["Cdn"], f"{path}.Cdn", nonneg=True),
-        Cdt=number(f["Cdt"], f"{path}.Cdt", nonneg=True),
-        Cmn=number(f["Cmn"], f"{path}.Cmn", nonneg=True),
+        mass_per_length=quantity(f["mass_per_length"], f"{path}.mass_per_length",
+                                 "mass_per_length"),
+        EA=quantity(f["EA"], f"{path}.EA", "EA"),
+        diameter=quantity(f["diameter"], f"{path}.diameter", "diameter"),
+        density=quantity(f["density"], f"{path}.density", "density"),
+        Cdn=quantity(f["Cdn"], f"{path}.Cdn", "coefficient"),
+        Cdt=quantity(f["Cdt"], f"{path}.Cdt", "coefficient"),
+        Cmn=quantity(f["Cmn"], f"{path}.Cmn", "coefficient"),
         damping_ratio=(None if f["damping_ratio"] is None
-                       else number(f["damping_ratio"], f"{path}.damping_ratio", nonneg=True)),
-        beta=None if f["beta"] is None else number(f["beta"], f"{path}.beta", nonneg=True),
+                       else quantity(f["damping_ratio"], f"{path}.damping_ratio",
+                                     "damping_ratio")),
+        beta=None if f["beta"] is None else quantity(f["beta"], f"{path}.beta", "beta"),
         compression=boolean(f["compression"], f"{path}.compression"),
     )
     if lt.damping_ratio is None and lt.beta is None:
@@ -108,32 +110,32 @@ def waves_from_dict(d: Any, depth: float, base_dir: Path | None) -> Waves:
     w: dict[str, Any] = {"type": kind,
                          "stretching": choice(f["stretching"], f"{p}.stretching",
                                               wv.STRETCHING),
-                         "kinematics_dt": number(f["kinematics_dt"], f"{p}.kinematics_dt",
-                                                 positive=True),
-                         "ramp": number(f["ramp"], f"{p}.ramp", nonneg=True)}
+                         "kinematics_dt": quantity(f["kinematics_dt"], f"{p}.kinematics_dt",
+                                                   "kinematics_dt"),
+                         "ramp": quantity(f["ramp"], f"{p}.ramp", "ramp")}
     if f.get("direction") is not None:
-        w["direction"] = number(f["direction"], f"{p}.direction")
+        w["direction"] = quantity(f["direction"], f"{p}.direction", "wave_angle")
     if kind == "regular":
-        w["height"] = number(_need(f, "height", p), f"{p}.height", nonneg=True)
+        w["height"] = quantity(_need(f, "height", p), f"{p}.height", "wave_height")
         if (f["period"] is None) == (f["frequency"] is None):
             raise ConfigError(f"{p}: give period or frequency (one of them), got "
                               f"period={f['period']!r}, frequency={f['frequency']!r}")
-        w["period"] = (number(f["period"], f"{p}.period", positive=True) if f["period"] is not None
-                       else 1.0 / number(f["frequency"], f"{p}.frequency", positive=True))
+        w["period"] = (quantity(f["period"], f"{p}.period", "wave_period", positive=True)
+                       if f["period"] is not None else
+                       1.0 / quantity(f["frequency"], f"{p}.frequency", "wave_frequency"))
         if f["phase"] is not None:
-            w["phase"] = number(f["phase"], f"{p}.phase")
+            w["phase"] = quantity(f["phase"], f"{p}.phase", "wave_angle")
     elif kind in wv.SPECTRA:
-        w["hs"] = number(_need(f, "hs", p), f"{p}.hs", positive=True)
-        w["tp"] = number(_need(f, "tp", p), f"{p}.tp", positive=True)
+        w["hs"] = quantity(_need(f, "hs", p), f"{p}.hs", "wave_height", positive=True)
+        w["tp"] = quantity(_need(f, "tp", p), f"{p}.tp", "wave_period")
         if f.get("gamma") is not None:
-            w["gamma"] = number(f["gamma"], f"{p}.gamma")
-            if w["gamma"] < 1.0:
-                raise ConfigError(f"{p}.gamma: must be >= 1, got {f['gamma']!r}")
-        for key, lo in (("seed", 0), ("components", 1)):
+            w["gamma"] = quantity(f["gamma"], f"{p}.gamma", "gamma")
+        for key in ("seed", "components"):
             if f[key] is not None:
-                w[key] = integer(f[key], f"{p}.{key}", minimum=lo)
+                w[key] = count(f[key], f"{p}.{key}", key)
         if f["frequency_range"] is not None:
-            lo_, hi_ = vector(f["frequency_range"], f"{p}.frequency_range", 2)
+            lo_, hi_ = vector(f["frequency_range"], f"{p}.frequency_range", 2,
+                              bound=RANGES["wave_frequency"][1], unit="Hz")
             if not 0.0 < lo_ < hi_:
                 raise ConfigError(f"{p}.frequency_range: need 0 < low < high (Hz), got "
                                   f"{f['frequency_range']!r}")
@@ -142,7 +144,7 @@ def waves_from_dict(d: Any, depth: float, base_dir: Path | None) -> Waves:
             w["discretisation"] = choice(f["discretisation"], f"{p}.discretisation",
                                          wv.DISCRETISATIONS)
         if f["spreading"] is not None:
-            w["spreading"] = number(f["spreading"], f"{p}.spreading", nonneg=True)
+            w["spreading"] = quantity(f["spreading"], f"{p}.spreading", "spreading")
     elif kind == "record":
         name = _need(f, "file", p)
         if not isinstance(name, str) or not name:
@@ -156,9 +158,11 @@ def waves_from_dict(d: Any, depth: float, base_dir: Path | None) -> Waves:
             raise ConfigError(f"{p}.{str(exc).removeprefix('waves.')}") from None
         w["file"], w["record"] = name, (tuple(map(float, t)), tuple(map(float, eta)))
         if f["position"] is not None:
-            w["position"] = vector(f["position"], f"{p}.position", 2)
+            w["position"] = vector(f["position"], f"{p}.position", 2,
+                                   bound=RANGES["position"][1], unit="m")
         if f["max_frequency"] is not None:
-            w["max_frequency"] = number(f["max_frequency"], f"{p}.max_frequency", positive=True)
+            w["max_frequency"] = quantity(f["max_frequency"], f"{p}.max_frequency",
+                                          "wave_frequency")
     elif kind == "components":
         rows = _need(f, "table", p)
         if not isinstance(rows, (list, tuple)) or not rows:
@@ -169,6 +173,9 @@ def waves_from_dict(d: Any, depth: float, base_dir: Path | None) -> Waves:
             if not (row[0] > 0.0 and row[1] >= 0.0):
                 raise ConfigError(f"{p}.table[{i}]: frequency (Hz) must be > 0 and amplitude "
                                   f"(m) >= 0, got {list(row)!r}")
+            for j, kind_ in enumerate(("wave_frequency", "wave_height", "wave_angle",
+                                       "wave_angle")):
+                quantity(row[j], f"{p}.table[{i}][{j}]", kind_)
         w["table"] = table
     return Waves(**w)
 
@@ -183,8 +190,9 @@ def _current(value: Any, depth: float) -> dict[str, Any]:
     """``environment.current``: [vx, vy, vz], {profile: [[z, vx, vy, vz], ...]} or
     {surface: [vx, vy, vz], exponent: p}."""
     p = "environment.current"
+    bound = RANGES["current"][1]
     if isinstance(value, (list, tuple)):
-        return {"current": vector(value, p)}
+        return {"current": vector(value, p, bound=bound, unit="m/s")}
     if not isinstance(value, dict):
         raise ConfigError(f"{p}: expected [vx, vy, vz] or a mapping, got {value!r}")
     if "profile" in value:
@@ -192,7 +200,8 @@ def _current(value: Any, depth: float) -> dict[str, Any]:
         rows = value["profile"]
         if not isinstance(rows, list) or not rows:
             raise ConfigError(f"{p}.profile: expected a list of [z, vx, vy, vz], got {rows!r}")
-        table = tuple(vector(r, f"{p}.profile[{i}]", 4) for i, r in enumerate(rows))
+        table = tuple(vector(r, f"{p}.profile[{i}]", 4, bound=(None, bound, bound, bound),
+                             unit=("m", "m/s", "m/s", "m/s")) for i, r in enumerate(rows))
         for i, r in enumerate(table):
             if not -depth - 1e-9 <= r[0] <= 0.0:
                 raise ConfigError(f"{p}.profile[{i}][0]: z = {r[0]} is outside the water "
@@ -202,7 +211,7 @@ def _current(value: Any, depth: float) -> dict[str, Any]:
             raise ConfigError(f"{p}.profile: repeated z in {zs!r}")
         return {"current_profile": table}
     f = take(value, p, {"surface": REQUIRED, "exponent": POWER_LAW_EXPONENT})
-    return {"current": vector(f["surface"], f"{p}.surface"),
+    return {"current": vector(f["surface"], f"{p}.surface", bound=bound, unit="m/s"),
             "current_exponent": number(f["exponent"], f"{p}.exponent", positive=True)}
 
 
@@ -219,9 +228,9 @@ def from_dict(data: dict, source: str = "<dict>", base_dir: Path | None = None
                               "bodies": None, "points": [], "failures": [], "outputs": []})
     e = take(top["environment"], "environment",
              defaults(Environment, ("g", "rho_w", "depth", "current", "waves"), waves=None))
-    depth = number(e["depth"], "environment.depth", positive=True)
-    env = Environment(g=number(e["g"], "environment.g", positive=True),
-                      rho_w=number(e["rho_w"], "environment.rho_w", nonneg=True),
+    depth = quantity(e["depth"], "environment.depth", "depth")
+    env = Environment(g=quantity(e["g"], "environment.g", "g"),
+                      rho_w=quantity(e["rho_w"], "environment.rho_w", "rho_w"),
                       depth=depth, waves=waves_from_dict(e["waves"], depth, base_dir),
                       **_current(e["current"], depth))
     seabed = _seabed(top["seabed"])
@@ -257,9 +266,7 @@ def from_dict(data: dict, source: str = "<dict>", base_dir: Path | None = None
         if f["type"] not in types:
             raise ConfigError(f"{p}.type: unknown line type {f['type']!r} "
                               f"(defined: {', '.join(types)})")
-        seg = f["segments"]
-        if isinstance(seg, bool) or not isinstance(seg, int) or seg < 1:
-            raise ConfigError(f"{p}.segments: expected an integer >= 1, got {seg!r}")
+        seg = integer(f["segments"], f"{p}.segments", minimum=1)
         ends = []
         for coord, ref, kind in (("anchor", "end_a", "fixed"), ("fairlead", "end_b", "body")):
             if (f[coord] is None) == (f[ref] is None):
@@ -267,7 +274,7 @@ def from_dict(data: dict, source: str = "<dict>", base_dir: Path | None = None
                                   "exactly one")
             if f[coord] is not None:
                 pname = f"{name}.{coord}"
-                pt = Point(pname, kind, vector(f[coord], f"{p}.{coord}"),
+                pt = Point(pname, kind, point_vector(f[coord], f"{p}.{coord}"),
                            body=first_body if kind == "body" else "")
                 if kind == "fixed":
                     _check_above_seabed(pt.position, f"{p}.anchor", env)
@@ -285,10 +292,11 @@ def from_dict(data: dict, source: str = "<dict>", base_dir: Path | None = None
             raise ConfigError(f"{p}: end_a and end_b are the same point {a.name!r}")
         classic = a.kind == "fixed" and b.kind == "body" and b.body == first_body
         lines.append(Line(name=name, type=types[f["type"]],
-                          length=number(f["length"], f"{p}.length", positive=True),
+                          length=quantity(f["length"], f"{p}.length", "length"),
                           segments=seg, anchor=a.position if classic else None,
                           fairlead=b.position if classic else None, end_a=a.name,
                           end_b=b.name))
+    check_size([ln.segments for ln in lines])
     used = {ln.end_a for ln in lines} | {ln.end_b for ln in lines}
     for pname in points:
         if pname not in used:
@@ -303,7 +311,7 @@ def from_dict(data: dict, source: str = "<dict>", base_dir: Path | None = None
                     dt=time_step(sv["dt"], "solver.dt"),
                     tolerance=number(sv["tolerance"], "solver.tolerance", nonneg=True),
                     static_friction=boolean(sv["static_friction"], "solver.static_friction"),
-                    threads=integer(sv["threads"], "solver.threads", minimum=0))
+                    threads=count(sv["threads"], "solver.threads", "threads"))
     check_solver(solver, "solver")
     _check_spans(lines, points, bodies)
     return MooringConfig(name=str(top["name"]), description=str(top["description"]),
@@ -352,7 +360,7 @@ def _bodies(top: dict) -> tuple[Body, ...]:
     if top["bodies"] is None:
         pose = (top["initial_pose"] if top["initial_pose"] is not None
                 else defaults(Body)["initial_pose"])
-        return (Body(DEFAULT_BODY, vector(pose, "initial_pose", 6)),)
+        return (Body(DEFAULT_BODY, pose_vector(pose, "initial_pose")),)
     if top["initial_pose"] is not None:
         raise ConfigError("initial_pose: with bodies, give each body's initial_pose instead")
     if not isinstance(top["bodies"], list) or not top["bodies"]:
@@ -363,7 +371,7 @@ def _bodies(top: dict) -> tuple[Body, ...]:
         name = str(f["name"])
         if name in {b.name for b in out}:
             raise ConfigError(f"bodies[{i}].name: duplicate body name {name!r}")
-        out.append(Body(name, vector(f["initial_pose"], f"bodies[{i}].initial_pose", 6)))
+        out.append(Body(name, pose_vector(f["initial_pose"], f"bodies[{i}].initial_pose")))
     return tuple(out)
 
 
@@ -382,13 +390,14 @@ def _point(d: dict, p: str, body_names: set, env: Environment) -> Point:
         body = str(f["body"])
     elif f["body"] is not None:
         raise ConfigError(f"{p}.body: only body points have a body, got {f['body']!r}")
-    props = {k: number(f[k], f"{p}.{k}", nonneg=True) for k in ("mass", "volume", "CdA", "Ca")}
+    props = {k: quantity(f[k], f"{p}.{k}", "coefficient" if k == "Ca" else k)
+             for k in ("mass", "volume", "CdA", "Ca")}
     if kind != "free":
         for k, v in props.items():
             if v != 0.0:
                 raise ConfigError(f"{p}.{k}: only free points have {k}, got {v!r} on a "
                                   f"{kind} point")
-    pos = vector(f["position"], f"{p}.position")
+    pos = point_vector(f["position"], f"{p}.position")
     if kind == "fixed":
         _check_above_seabed(pos, f"{p}.position", env)
     return Point(str(f["name"]), kind, pos, body, **props)
@@ -414,8 +423,8 @@ def _failures(raw, points: dict, lines: list) -> tuple[Failure, ...]:
             if f["point"] not in (by_name[ln].end_a, by_name[ln].end_b):
                 raise ConfigError(f"{p}.lines: line {ln!r} is not attached to point "
                                   f"{f['point']!r}")
-        t = None if f["time"] is None else number(f["time"], f"{p}.time", nonneg=True)
-        ten = None if f["tension"] is None else number(f["tension"], f"{p}.tension", positive=True)
+        t = None if f["time"] is None else quantity(f["time"], f"{p}.time", "time")
+        ten = None if f["tension"] is None else quantity(f["tension"], f"{p}.tension", "tension")
         if t is None and ten is None:
             raise ConfigError(f"{p}: give time and/or tension (it would never fail)")
         out.append(Failure(str(f["name"]), str(f["point"]), tuple(f["lines"]), t, ten))
@@ -445,16 +454,40 @@ def load(path: str | Path, environment: dict | None = None) -> MooringConfig:
             _log.warning(w)
         return from_dict(parsed.config, source=p.name)
     try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"config: {str(p)!r} is not valid YAML: {exc}") from exc
-    if isinstance(data, dict) and "moordyn_file" in data:
-        return from_dict(moordyn_file.overlay(data, p, environment), source=p.name,
-                         base_dir=p.parent)
-    if environment:
-        data = dict(data)
-        data["environment"] = dict(data.get("environment") or {}, **environment)
-    return from_dict(data, source=p.name, base_dir=p.parent)
+        data = yaml_lines.load(text)
+    except yaml_lines.YamlError as exc:
+        where = p.name if exc.line is None else f"{p.name}:{exc.line}"
+        if str(exc).startswith("duplicate key"):
+            raise ConfigError(f"{where}: {exc}") from None
+        raise ConfigError(f"{where}: {str(p)!r} is not valid YAML: {exc}") from None
+    try:
+        if isinstance(data, dict) and "moordyn_file" in data:
+            return from_dict(moordyn_file.overlay(data, p, environment), source=p.name,
+                             base_dir=p.parent)
+        if environment and isinstance(data, dict):
+            lines, data = getattr(data, "lines", {}), yaml_lines.Mapping(data)
+            data.lines = lines
+            env = data.get("environment")
+            env = take({} if env is None else env, "environment", {k: None for k in (
+                env if isinstance(env, dict) else ())})
+            data["environment"] = dict(env, **environment)
+        return from_dict(data, source=p.name, base_dir=p.parent)
+    except ConfigError as exc:
+        raise _at_line(exc, data, p.name) from None
+
+
+def _at_line(exc: ConfigError, data: Any, name: str) -> ConfigError:
+    """``exc`` with ``NAME:LINE: `` before its message when its field is found in ``data``."""
+    text = str(exc)
+    field_ = getattr(exc, "field", None) or text.split(": ", 1)[0]
+    line = yaml_lines.line_of(data, field_)
+    if line is None:
+        return exc
+    out = type(exc)(f"{name}:{line}: {text}")
+    for k in ("field", "value", "reason"):
+        if hasattr(exc, k):
+            setattr(out, k, getattr(exc, k))
+    return out
 
 
 def config_path(spec: str | Path) -> Path:

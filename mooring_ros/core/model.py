@@ -31,6 +31,122 @@ POWER_LAW_EXPONENT = 1.0 / 7.0   # environment.current {surface: ...} without an
 WAVE_TYPES = ("none", "regular", "jonswap", "pierson_moskowitz", "record", "components")
 
 
+#: The range [low, high] (and unit) of each physical quantity of a config: what a real mooring
+#: can have, from the ECN tank (5 m of water, a 3.4 mm chain of 0.069 kg/m on Ksc 20 N/m^2) to
+#: the deepest ocean and systems of 10^7 nodes. A value outside is refused with the field and
+#: the value (docs/configuration.md's "allowed" column), so that the arithmetic on what is left
+#: stays finite. Keys are the config's own (``lines[i].length`` is ``length``).
+RANGES: dict[str, tuple[float, float, str]] = {
+    "g": (0.01, 100.0, "m/s^2"),
+    "rho_w": (0.0, 1.0e4, "kg/m^3"),
+    "depth": (0.01, 1.2e4, "m"),
+    "current": (-20.0, 20.0, "m/s"),              # each component
+    "seabed.stiffness": (0.0, 1.0e10, "N/m^2"),
+    "seabed.damping": (0.0, 1.0e10, "N s/m^2"),
+    "seabed.friction": (0.0, 10.0, ""),           # friction_tangential, friction_normal
+    "seabed.friction_stiffness": (0.0, 1.0e12, "N/m^2"),
+    "seabed.stiffness_per_area": (0.0, 1.0e11, "N/m^3"),
+    "seabed.damping_per_area": (0.0, 1.0e11, "N s/m^3"),
+    "mass_per_length": (1.0e-6, 1.0e5, "kg/m"),
+    "EA": (1.0, 1.0e13, "N"),
+    "diameter": (1.0e-4, 10.0, "m"),
+    "density": (0.0, 1.0e5, "kg/m^3"),
+    "coefficient": (0.0, 100.0, ""),              # Cdn, Cdt, Cmn, a point's Ca
+    "damping_ratio": (0.0, 100.0, ""),
+    "beta": (0.0, 1.0e3, "s"),
+    "length": (1.0e-3, 1.0e5, "m"),
+    "position": (-1.0e6, 1.0e6, "m"),             # each coordinate of a point or a pose
+    "angle": (-2.0 * math.pi, 2.0 * math.pi, "rad"),   # roll, pitch, yaw of a pose
+    "mass": (0.0, 1.0e8, "kg"),
+    "volume": (0.0, 1.0e6, "m^3"),
+    "CdA": (0.0, 1.0e6, "m^2"),
+    "time": (0.0, 1.0e9, "s"),                    # a failure's time
+    "tension": (1.0e-6, 1.0e12, "N"),             # a failure's tension
+    "wave_height": (0.0, 100.0, "m"),             # height, hs, a component's amplitude
+    "wave_period": (0.01, 1.0e3, "s"),            # period, tp
+    "wave_frequency": (1.0e-3, 100.0, "Hz"),
+    "wave_angle": (-360.0, 360.0, "deg"),         # direction, phase
+    "gamma": (1.0, 100.0, ""),
+    "spreading": (0.0, 1.0e3, ""),
+    "kinematics_dt": (1.0e-4, 100.0, "s"),
+    "ramp": (0.0, 1.0e6, "s"),
+    "dt": (0.0, 10.0, "s"),                       # solver.dt (0: automatic)
+}
+#: integer ranges: a spectrum's components and seed, solver.threads
+INTEGER_RANGES = {"components": (1, 100_000),
+                  "seed": (0, 2 ** 32 - 1), "threads": (0, 1024)}
+#: the most nodes a system may have, and the memory each takes (the state, the integrator's
+#: history, the kernel's arrays and the statics' Jacobian, about): the size check's numbers
+MAX_NODES = 10_000_000
+BYTES_PER_NODE = 2_000
+
+
+def quantity(value: Any, field_: str, kind: str, *, positive: bool = False,
+             error: type[Exception] = ConfigError) -> float:
+    """``value`` as a number within ``RANGES[kind]`` (``positive``: also > 0)."""
+    lo, hi, unit = RANGES[kind]
+    return schema.number(value, field_, positive=positive or lo > 0.0, nonneg=lo == 0.0,
+                         minimum=lo, maximum=hi, unit=unit, error=error)
+
+
+def count(value: Any, field_: str, kind: str, *, text: bool = False,
+          error: type[Exception] = ConfigError) -> int:
+    """``value`` as an integer within ``INTEGER_RANGES[kind]``."""
+    lo, hi = INTEGER_RANGES[kind]
+    return schema.integer(value, field_, minimum=lo, maximum=hi, text=text, error=error)
+
+
+def point_vector(value: Any, field_: str, error: type[Exception] = ConfigError) -> tuple:
+    """A position [x, y, z] within ``RANGES["position"]``."""
+    return schema.vector(value, field_, 3, bound=RANGES["position"][1], unit="m", error=error)
+
+
+def pose_vector(value: Any, field_: str, error: type[Exception] = ConfigError) -> tuple:
+    """A pose [x, y, z, roll, pitch, yaw]: positions and angles within their ``RANGES``."""
+    p, a = RANGES["position"][1], RANGES["angle"][1]
+    return schema.vector(value, field_, 6, bound=(p, p, p, a, a, a),
+                         unit=("m",) * 3 + ("rad",) * 3, error=error)
+
+
+#: a run is refused beyond these: output rows (their times alone take 8 bytes each, the CSV
+#: about 20 bytes a column) and internal steps (about 1e6 a second on a 30-node line)
+MAX_ROWS = 100_000_000
+MAX_STEPS = 10_000_000_000
+
+
+def check_rows(rows: float, field_: str, error: type[Exception] = ConfigError) -> None:
+    """Refuse a run of more than :data:`MAX_ROWS` output rows before they are allocated."""
+    if not rows <= MAX_ROWS:
+        raise error(f"{field_} make {rows:.4g} output rows, whose times alone would need "
+                    f"{8 * rows / 1e9:.3g} GB of memory; at most {MAX_ROWS:.0e} rows are "
+                    "written (a longer interval or a shorter run)")
+
+
+def check_steps(span: float, dt: float, field_: str,
+                error: type[Exception] = ConfigError) -> None:
+    """Refuse a run of more than :data:`MAX_STEPS` internal steps of ``dt`` over ``span`` s
+    (it would not end), before its first step."""
+    steps = span / dt if dt > 0.0 else math.inf
+    if not steps <= MAX_STEPS:
+        raise error(f"{field_}: {span:.6g} s in steps of {dt:.6g} s is {steps:.4g} steps; at "
+                    f"most {MAX_STEPS:.0e} are run (at about 1e6 steps a second that is "
+                    f"{steps / 1e6 / 86400 / 365.25:.3g} years): a longer step or a shorter run")
+
+
+def check_size(segments: list[int], field_: str = "lines[{i}].segments",
+               error: type[Exception] = ConfigError) -> None:
+    """Refuse a system of more than :data:`MAX_NODES` nodes (``segments``: each line's) before
+    anything is allocated, with its size and the memory it would need; the message names the
+    line with the most segments (``field_`` formatted with its index ``i``)."""
+    nodes = sum(n + 1 for n in segments)
+    if nodes > MAX_NODES:
+        i = max(range(len(segments)), key=segments.__getitem__)
+        raise error(f"{field_.format(i=i)}: {segments[i]} segments; the system's "
+                    f"{len(segments)} line(s) would have {nodes:,} nodes, which need about "
+                    f"{nodes * BYTES_PER_NODE / 1e9:.3g} GB of memory; at most {MAX_NODES:,} "
+                    f"nodes ({MAX_NODES * BYTES_PER_NODE / 1e9:.3g} GB) are run")
+
+
 @dataclass(frozen=True)
 class Waves:
     """Sea state (``environment.waves``); see :mod:`mooring_ros.core.waves`. Angles in
@@ -263,7 +379,7 @@ def check_solver(s: Solver, path: str) -> None:
     schema.choice(s.integrator, f"{path}.integrator", INTEGRATORS)
     time_step(s.dt, f"{path}.dt")
     tol = schema.number(s.tolerance, f"{path}.tolerance", nonneg=True)
-    schema.integer(s.threads, f"{path}.threads", minimum=0)
+    count(s.threads, f"{path}.threads", "threads")
     if tol >= 0.5:
         raise ConfigError(f"{path}.tolerance: a relative accuracy below 0.5 (e.g. 1e-3), got "
                           f"{tol!r}")
@@ -274,7 +390,9 @@ def time_step(value: Any, field_: str, *, text: bool = True,
     """A time step (s) a user may give: finite and >= 0, where 0 means automatic (the solver
     picks its step). The one rule of solver.dt, ``--dt``, a batch case's ``dt``, mooring_node's
     ``dt`` and a platform's ``simulation.dt``."""
-    return schema.number(value, field_, nonneg=True, text=text, error=error)
+    lo, hi, unit = RANGES["dt"]
+    return schema.number(value, field_, nonneg=True, maximum=hi, unit=unit, text=text,
+                         error=error)
 
 
 def defaults(cls: type, keys: tuple[str, ...] | None = None, **given: Any) -> dict[str, Any]:

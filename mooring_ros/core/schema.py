@@ -44,11 +44,12 @@ def fail(error: type[Exception], field: str, reason: str, value: Any = ...) -> E
 
 
 def number(value: Any, field: str, *, positive: bool = False, nonneg: bool = False,
-           minimum: float | None = None, text: bool = True,
-           error: type[Exception] = ConfigError) -> float:
+           minimum: float | None = None, maximum: float | None = None, text: bool = True,
+           unit: str = "", error: type[Exception] = ConfigError) -> float:
     """``value`` as a finite float. ``text``: a string that reads as a number is accepted
     (PyYAML reads 3.4e5, without a dot, as a string; MoorDyn files and the command line are
-    text); a bool never is. ``positive``: > 0; ``nonneg``: >= 0; ``minimum``: >= it."""
+    text); a bool never is. ``positive``: > 0; ``nonneg``: >= 0; ``minimum``, ``maximum``:
+    the closed range (both given: ``must be between LO and HI UNIT``)."""
     v = value
     if isinstance(v, str) and text:
         try:
@@ -64,15 +65,20 @@ def number(value: Any, field: str, *, positive: bool = False, nonneg: bool = Fal
         raise fail(error, field, "must be > 0", value)
     if nonneg and v < 0.0:
         raise fail(error, field, "must be >= 0", value)
+    if minimum is not None and maximum is not None and not minimum <= v <= maximum:
+        raise fail(error, field, f"must be between {minimum:g} and {maximum:g}"
+                   + (f" {unit}" if unit else ""), value)
     if minimum is not None and v < minimum:
-        raise fail(error, field, f"must be >= {minimum:g}", value)
+        raise fail(error, field, f"must be >= {minimum:g}" + (f" {unit}" if unit else ""), value)
+    if maximum is not None and v > maximum:
+        raise fail(error, field, f"must be <= {maximum:g}" + (f" {unit}" if unit else ""), value)
     return v
 
 
-def integer(value: Any, field: str, *, minimum: int | None = None, text: bool = False,
-            error: type[Exception] = ConfigError) -> int:
+def integer(value: Any, field: str, *, minimum: int | None = None, maximum: int | None = None,
+            text: bool = False, error: type[Exception] = ConfigError) -> int:
     """``value`` as an int (never a bool, never 2.5 or 2.0); ``text``: a string of digits is
-    accepted; ``minimum``: >= it (named in the message)."""
+    accepted; ``minimum``, ``maximum``: the closed range (named in the message)."""
     reason = "expected an integer" + ("" if minimum is None else f" >= {minimum}")
     v = value
     if isinstance(v, str) and text:
@@ -82,6 +88,8 @@ def integer(value: Any, field: str, *, minimum: int | None = None, text: bool = 
             raise fail(error, field, reason, value) from None
     if isinstance(v, bool) or not isinstance(v, int) or (minimum is not None and v < minimum):
         raise fail(error, field, reason, value)
+    if maximum is not None and v > maximum:
+        raise fail(error, field, f"expected an integer <= {maximum}", value)
     return int(v)
 
 
@@ -105,12 +113,17 @@ def boolean(value: Any, field: str, *, error: type[Exception] = ConfigError) -> 
     return value
 
 
-def vector(value: Any, field: str, n: int = 3, *,
-           error: type[Exception] = ConfigError) -> tuple[float, ...]:
-    """A list of ``n`` numbers (each checked by :func:`number` as ``FIELD[i]``)."""
+def vector(value: Any, field: str, n: int = 3, *, bound: float | tuple | None = None,
+           unit: str | tuple = "", error: type[Exception] = ConfigError) -> tuple[float, ...]:
+    """A list of ``n`` numbers (each checked by :func:`number` as ``FIELD[i]``); ``bound``:
+    each within [-bound, bound] (a tuple: one bound, and ``unit``, per element)."""
     if not isinstance(value, (list, tuple)) or len(value) != n:
         raise fail(error, field, f"expected a list of {n} numbers", value)
-    return tuple(number(v, f"{field}[{i}]", error=error) for i, v in enumerate(value))
+    bounds = bound if isinstance(bound, tuple) else (bound,) * n
+    units = unit if isinstance(unit, tuple) else (unit,) * n
+    return tuple(number(v, f"{field}[{i}]", error=error, unit=u,
+                        minimum=None if b is None else -b, maximum=b)
+                 for i, (v, b, u) in enumerate(zip(value, bounds, units)))
 
 
 def choice(value: Any, field: str, choices: tuple, *,
