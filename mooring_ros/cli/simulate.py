@@ -268,6 +268,8 @@ def _simulate(args: argparse.Namespace) -> int:
     sinks.append(_FirstRow())
     progress = Progress(f"simulate {cfg.name}", float(times[-1]), enabled=not args.quiet,
                         start=float(times[0]))
+    if not args.quiet:   # also within a long output interval, at most once a second
+        system.set_step_progress(lambda t: progress.update(t, "(within an output interval)"))
     run(system, motion, times, sinks, progress, axes=args.wrench_axes, guard=guard)
     if not args.quiet:
         print(f"wrote {len(times)} rows to {args.output} (wrench in {args.wrench_axes} axes)",

@@ -85,6 +85,8 @@ class Stepper:
                      np.append(L.first_seg, len(L.l0)).astype(np.int64))
         self.threads = threads
         self.parallel = L.n_lines > 1 and threads > 1
+        #: progress(t) after each window of a tick (MooringSystem.set_step_progress), or None
+        self.progress = None
 
     @property
     def compiled(self) -> bool:
@@ -227,6 +229,8 @@ class Stepper:
                 steps += res[0]
                 self.last_tension = tension
                 state, ta = res[1:5], tb
+                if self.progress is not None:
+                    self.progress(base + tb)
         except _NonFinite:
             L.seabed.p0[:] = p0
             (self.level, self.error_estimate, self.accuracy_checks, self.accuracy_exceeded,
@@ -294,6 +298,8 @@ class Stepper:
             self.steps += coarse[4]
             self.last_tension = tension
             state, ta = coarse, tb
+            if self.progress is not None:
+                self.progress(self.t_init + tb)
         return state
 
     def _kin_state(self):

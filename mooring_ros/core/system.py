@@ -253,6 +253,13 @@ class MooringSystem:
         """``callback(line)`` gets a status line during a static solve longer than a second."""
         self.lines.progress = callback
 
+    def set_step_progress(self, callback) -> None:
+        """``callback(t)`` gets the simulated time (s) reached within a step, after each window
+        of the accuracy control (at most 16 stable steps; a run at a fixed step without the
+        control reports only at the step's end): the progress of a long output interval.
+        None: no reports. The arithmetic is the same either way."""
+        self.stepper.progress = callback
+
     def reset(self) -> None:
         """Back to "not started": the next :meth:`step` is the static equilibrium at its pose.
         The counters (steps, ticks, accuracy checks) start again from zero."""

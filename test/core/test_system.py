@@ -176,3 +176,23 @@ def test_first_step_is_the_static_state_and_reports_shape():
         assert nodes[0] == pytest.approx(np.array(ln.anchor))
         assert nodes[-1] == pytest.approx(np.array(ln.fairlead))
     assert np.all(out.nodes[:, 2] >= -200.0 - 1e-6)
+
+
+@pytest.mark.parametrize("integrator", ["central_difference", "rk4"])
+def test_progress_within_a_long_output_interval(integrator):
+    """Issue 26 item 6: a long tick reports its progress as it goes (the command line prints
+    it at most once a second of wall time), not only between output rows; the results are
+    those of a run without it."""
+    cfg = load("ecn_conf1").overridden(integrator=integrator)
+    seen = []
+    runs = []
+    for report in (True, False):
+        s = MooringSystem(cfg)
+        if report:
+            s.set_step_progress(seen.append)
+        pose = Pose.from_euler(*cfg.initial_pose)
+        s.step(0.0, pose, Twist())
+        runs.append(s.step(0.5, Pose.from_euler(0.01, 0, 0, 0, 0, 0), Twist()))
+    assert len(seen) > 3
+    assert all(0.0 < t <= 0.5 for t in seen) and seen == sorted(seen)
+    assert np.array_equal(runs[0].fairlead_tension, runs[1].fairlead_tension)
