@@ -6,6 +6,7 @@ own schemas, or by the ``decode`` a caller passes (the ROS layer: rclpy's classe
 from __future__ import annotations
 
 import os
+import struct
 from pathlib import Path
 from typing import Callable
 
@@ -125,10 +126,14 @@ def _records(bag, skip_bad_chunks: bool = False, report: ReadReport | None = Non
                 r = next(records)
             except StopIteration:
                 break
-            except (McapError, EOFError, ValueError, OSError, MemoryError) as exc:
+            except (McapError, EOFError, ValueError, OSError, MemoryError,
+                    struct.error) as exc:
+                # struct.error: the mcap reader unpacking a record header or the closing magic
+                # from fewer bytes than it needs (a file cut inside them)
                 what = str(exc) or type(exc).__name__
                 report.truncated = ("it ends inside a record" if "EndOfFile" in
-                                    type(exc).__name__ or isinstance(exc, EOFError)
+                                    type(exc).__name__ or isinstance(exc, (EOFError,
+                                                                           struct.error))
                                     else f"unreadable record after byte {report.read}: {what}")
                 break
             report.read = f.tell()
