@@ -10,7 +10,7 @@ from mcap.reader import make_reader
 from mcap_ros2.decoder import DecoderFactory
 from rosbags.highlevel import AnyReader
 
-from support.bag_files import EPOCH_NS, ODOMETRY, motion_bag
+from support.bag_files import EPOCH_NS, ODOMETRY, cut_bags, motion_bag
 from mooring_ros.bag import (BagError, BagWriter, ReadReport, codec, read_attachment,
                              read_messages, topics_of)
 from mooring_ros.bag.topics import pick_topics
@@ -158,22 +158,12 @@ def test_loads_and_batch_read_a_bag_without_the_ros_layer(tmp_path):
     assert list(rec.series["a.anchor"]) == [1.0] * 3
 
 
-def _cut_bags(tmp_path):
-    motion_bag(tmp_path / "full", n=200, chunk_size=2048)
-    data = next((tmp_path / "full").glob("*.mcap")).read_bytes()
-    for cut in (11, 12, 16, 18, len(data) // 2, len(data) - 1):
-        d = tmp_path / f"cut{cut}"
-        d.mkdir()
-        (d / "x.mcap").write_bytes(data[:cut])
-        yield cut, d, len(data)
-
-
 def test_truncated_bags_are_read_to_the_last_whole_chunk_or_refused(tmp_path):
     """Issue 26 item 4: a bag cut at 11, 12, 16, 18 bytes, in the middle or one byte short of
     the whole is read up to its last whole chunk with the loss reported, or refused with a
     BagError; never a struct.error."""
     full = 200
-    for cut, d, size in _cut_bags(tmp_path):
+    for cut, d, size in cut_bags(tmp_path):
         rep = ReadReport()
         try:
             n = len(list(read_messages(d, report=rep)))
@@ -187,26 +177,3 @@ def test_truncated_bags_are_read_to_the_last_whole_chunk_or_refused(tmp_path):
         topics_of(d)
         read_attachment(d, "config.yaml")
 
-
-def test_replay_of_a_truncated_bag_exits_cleanly(tmp_path, capsys):
-    from mooring_ros import cli
-    for cut, d, size in _cut_bags(tmp_path):
-        for argv in (["replay", str(d), "--config", "ecn_conf1", "--quiet", "--csv",
-                      str(tmp_path / f"r{cut}.csv")], ["view", str(d), "--save",
-                                                      str(tmp_path / f"v{cut}.rrd")]):
-            try:
-                rc = cli.main(argv)
-            except SystemExit as e:
-                rc = e.code
-            err = capsys.readouterr().err
-            assert "Traceback" not in err and "struct" not in err, err
-            assert rc in (0, 2), (cut, argv[0], err)
-            if rc == 0:
-                assert "truncated" in err, (cut, argv[0], err)
-        # loads reads the same way (its report of the loss is the loads issue's)
-        try:
-            rc = cli.main(["loads", str(d)])
-        except SystemExit as e:
-            rc = e.code
-        err = capsys.readouterr().err
-        assert "Traceback" not in err and "struct" not in err and rc in (0, 1, 2), err

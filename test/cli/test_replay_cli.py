@@ -17,7 +17,7 @@ import pytest
 pytest.importorskip("rclpy", reason="ROS 2 wheels: requirements/ros.txt")
 from scipy.spatial.transform import Rotation  # noqa: E402
 
-from support.bag_files import EPOCH_NS, motion_bag  # noqa: E402
+from support.bag_files import EPOCH_NS, cut_bags, motion_bag  # noqa: E402
 from mooring_ros import cli  # noqa: E402
 from mooring_ros.core.config import config_path, load_config  # noqa: E402
 from mooring_ros.io.results import read_csv  # noqa: E402
@@ -334,3 +334,27 @@ def test_a_truncated_bag_replays_its_readable_part_and_says_how_much(tmp_path, c
     _, data = rows(out)
     assert [int(Decimal(r[0]) * 10 ** 9) for r in data] == kept
     assert stamps[0] == EPOCH_NS
+
+
+def test_replay_of_a_truncated_bag_exits_cleanly(tmp_path, capsys):
+    from mooring_ros import cli
+    for cut, d, size in cut_bags(tmp_path):
+        for argv in (["replay", str(d), "--config", "ecn_conf1", "--quiet", "--csv",
+                      str(tmp_path / f"r{cut}.csv")], ["view", str(d), "--save",
+                                                      str(tmp_path / f"v{cut}.rrd")]):
+            try:
+                rc = cli.main(argv)
+            except SystemExit as e:
+                rc = e.code
+            err = capsys.readouterr().err
+            assert "Traceback" not in err and "struct" not in err, err
+            assert rc in (0, 2), (cut, argv[0], err)
+            if rc == 0:
+                assert "truncated" in err, (cut, argv[0], err)
+        # loads reads the same way (its report of the loss is the loads issue's)
+        try:
+            rc = cli.main(["loads", str(d)])
+        except SystemExit as e:
+            rc = e.code
+        err = capsys.readouterr().err
+        assert "Traceback" not in err and "struct" not in err and rc in (0, 1, 2), err

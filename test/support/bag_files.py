@@ -57,3 +57,16 @@ def motion_bag(path: Path, config: str = "ecn_conf1", harmonics=(("surge", 0.1, 
         stamps.append(ns)
     w.close()
     return stamps
+
+
+def cut_bags(tmp_path):
+    """A 200-message bag in 2 kB chunks cut at 11, 12, 16, 18 bytes, in the middle and one byte
+    short: yields (cut, bag folder, full size)."""
+    motion_bag(tmp_path / "full", n=200, chunk_size=2048)
+    data = next((tmp_path / "full").glob("*.mcap")).read_bytes()
+    for cut in (11, 12, 16, 18, len(data) // 2, len(data) - 1):
+        d = tmp_path / f"cut{cut}"
+        d.mkdir()
+        (d / "x.mcap").write_bytes(data[:cut])
+        yield cut, d, len(data)
+
