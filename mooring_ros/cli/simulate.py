@@ -20,15 +20,14 @@ from pathlib import Path
 from . import startup
 from ..core import config as cfgmod
 from ..core import model
-from ..core import plausibility
 from ..core.config import load_config
-from ..core.kinematics import DOFS, Twist, fairlead_kinematics
+from ..core.kinematics import DOFS
 from ..core.system import MooringSystem
 from ..io.motion import (POINT_AXES, Harmonic, HarmonicMotion, MotionError, MultiBodyMotion,
                          PointHarmonic, PointSeries, RaoMotion, TimeSeriesMotion)
 from ..io.results import CsvSink, Progress, run
-from .options import (AXES, TearingError, add_environment, environment_args, finite, strain,
-                      tearing_options)
+from .options import (AXES, TearingError, add_environment, environment_args, finite,
+                      pose_refusal, strain, tearing_options)
 
 HELP = "run a mooring system through prescribed platform motion"
 _log = logging.getLogger("mooring_ros.cli")
@@ -172,7 +171,7 @@ def body_motions(args: argparse.Namespace, cfg) -> MultiBodyMotion:
 
 
 def _guard(system: MooringSystem, args: argparse.Namespace):
-    """The tearing check of mooring_node (core.plausibility.tearing, the Pipeline's rule)
+    """mooring_node's checks of a pose (options.pose_refusal: tearing, water column)
     before every step, or None. On a network every line whose two ends are prescribed (fixed,
     body or coupled points) is checked on the bodies' poses and the coupled points' positions
     of that step."""
@@ -180,21 +179,15 @@ def _guard(system: MooringSystem, args: argparse.Namespace):
         return None
     limit = strain(args)
     cfg = system.cfg
-    first = system.body_names[0]
 
     def guard(t: float, pose, bodies=None, coupled=None) -> None:
-        if cfg.is_network:
-            poses = {first: pose, **{n: p for n, (p, _) in (bodies or {}).items()}}
-            at = {} if coupled is None else dict(zip(system.topology.coupled_points, coupled[0]))
-            reason = plausibility.tearing(cfg, None, limit,
-                                          plausibility.line_ends(cfg, poses, at))
-        else:
-            fl, _, _ = fairlead_kinematics(pose, Twist(), system.body_fairleads)
-            reason = plausibility.tearing(cfg, fl, limit)
+        others = {n: p for n, (p, _) in (bodies or {}).items()}
+        at = {} if coupled is None else dict(zip(system.topology.coupled_points, coupled[0]))
+        reason = pose_refusal(cfg, pose, limit, others, at)
         if reason:
-            raise TearingError(f"simulate: at t = {t:.6g} s the motion tears a line: {reason} "
-                               "(the tearing check of mooring_node; --breaking-strain S to "
-                               "change it, --no-tearing-check to run anyway)")
+            raise TearingError(f"simulate: at t = {t:.6g} s the motion {reason} (mooring_node "
+                               "refuses such a pose; --breaking-strain S to change its tearing "
+                               "check, --no-tearing-check to run anyway)")
     return guard
 
 

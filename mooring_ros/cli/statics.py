@@ -16,7 +16,7 @@ from ..core.config import load_config
 from ..core.kinematics import DOFS
 from ..core.model import RANGES, pose_vector
 from ..core.schema import UsageError, number
-from .options import finite
+from .options import finite, pose_refusal, strain, tearing_options
 from .report import write_json
 
 HELP = "static tensions, angles, stiffness matrix, offsets"
@@ -33,6 +33,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="degrees of freedom swept by --offsets (default surge sway heave)")
     parser.add_argument("--output",
                         help="directory for statics.json, stiffness.csv, offsets.csv/png")
+    tearing_options(parser)
 
 
 def main(args: argparse.Namespace) -> int:
@@ -42,6 +43,13 @@ def main(args: argparse.Namespace) -> int:
     q = np.array(pose_vector(args.pose, "--pose", error=UsageError) if args.pose is not None
                  else cfg.initial_pose, dtype=float)
     offsets(args.offsets or (), args.dofs)
+    if not args.no_tearing_check:
+        from ..core.kinematics import Pose
+        reason = pose_refusal(cfg, Pose.from_euler(*q), strain(args))
+        if reason:
+            raise UsageError(f"--pose: {' '.join(f'{v:g}' for v in q)} {reason} (mooring_node "
+                             "refuses such a pose; --breaking-strain S to change the tearing "
+                             "check, --no-tearing-check to compute it anyway)")
     lines = s.lines(q)
     K = s.stiffness(q)
     w = s.wrench(q)

@@ -202,3 +202,21 @@ def test_a_large_system_is_accepted():
 ])
 def test_statics_pose_and_offsets(tmp_path, capsys, args, expect):
     _refused(capsys, ["statics", "ecn_conf1", *args, "--output", tmp_path / "s"], *expect)
+
+
+def test_statics_refuses_the_poses_the_node_refuses(tmp_path, capsys):
+    """Issue 26 item 10: 200 m of surge on OC4 stretched a chain 21 % (161 MN) with exit 0."""
+    _refused(capsys, ["statics", "oc4_semisubmersible", "--pose", "200", "0", "0", "0", "0",
+                      "0"], "--pose", "tears a line", "mooring_node")
+    _refused(capsys, ["statics", "oc4_semisubmersible", "--pose", "0", "0", "50", "0", "0",
+                      "0"], "--pose", "above the water")
+    assert cli.main(["statics", "oc4_semisubmersible", "--pose", "200", "0", "0", "0", "0",
+                     "0", "--no-tearing-check"]) == 0
+
+
+def test_simulate_refuses_fairleads_lifted_out_of_the_water(tmp_path, capsys):
+    """Issue 26 item 10: --harmonic pitch 1.5 20 (radians typed for degrees) lifted OC4's
+    fairleads 40 m above the water with exit 0."""
+    _refused(capsys, ["simulate", "oc4_semisubmersible", "--mode", "quasi-static",
+                      "--harmonic", "pitch", "1.5", "20", "--duration", "5", "--quiet",
+                      "--output", tmp_path / "o.csv"], "simulate: at t =")
