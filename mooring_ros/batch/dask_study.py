@@ -18,15 +18,18 @@
 """
 from __future__ import annotations
 
+import hashlib
 import json
 import math
 import os
 import sys
 import time
+from dataclasses import asdict
 from pathlib import Path
 
 import numpy as np
 
+from ..core.schema import MooringInputError
 from .cases import Case, LoadOptions, Study, StudyError, load_study
 
 _SYSTEMS: dict = {}        # per worker process: system_key -> MooringSystem
@@ -72,7 +75,8 @@ def run_case(case: Case, outdir: str, loads: LoadOptions, skip: float) -> dict:
     out = Path(outdir)
     paths = case_paths(out, case.name)
     t0, c0 = time.perf_counter(), time.process_time()
-    status = {"name": case.name, "spec": case.spec(), "worker_pid": os.getpid()}
+    status = {"name": case.name, "spec": case.spec(), "worker_pid": os.getpid(),
+              "inputs": inputs_key(case, loads, skip)}   # before the run: what it is made of
     tmp_csv = paths["csv"].with_name(f".{paths['csv'].name}.tmp-{os.getpid()}")
     try:
         system = _system(case)
@@ -101,14 +105,43 @@ def run_case(case: Case, outdir: str, loads: LoadOptions, skip: float) -> dict:
     return status
 
 
-def finished(outdir: Path, case: Case) -> bool:
+def inputs_key(case: Case, loads: LoadOptions, skip: float) -> str:
+    """The SHA-256 of everything a case's results are made from: the content of its config,
+    motion and bag files (not their paths), its options and the study's load settings; a
+    file that cannot be read keys as missing (the run then reports it)."""
+    from ..core.config import config_path
+    h = hashlib.sha256()
+    h.update(json.dumps([case.spec(), asdict(loads), skip], sort_keys=True,
+                        default=str).encode())
+    files = [("config", case.config), ("motion", case.motion), ("bag", case.bag)]
+    for what, name in files:
+        if name is None:
+            continue
+        try:
+            path = config_path(name) if what == "config" else Path(name)
+            if what == "bag":
+                from ..bag import mcap_file
+                path = mcap_file(path)
+            data = path.read_bytes()
+        except (OSError, MooringInputError):
+            data = b"\0missing"
+        h.update(f"\0{what}\0{len(data)}\0".encode())
+        h.update(data)
+    return h.hexdigest()
+
+
+def finished(outdir: Path, case: Case, loads: LoadOptions | None = None,
+             skip: float = 0.0) -> bool:
+    """Whether ``case`` has its files from an ``ok`` run of the same inputs
+    (:func:`inputs_key`: the content of its files, its options, the load settings)."""
     p = case_paths(outdir, case.name)
     try:
         st = json.loads(p["case"].read_text())
     except (OSError, ValueError):
         return False
-    return (st.get("status") == "ok" and st.get("spec") == case.spec() and p["loads"].exists()
-            and p["csv"].exists())
+    return (st.get("status") == "ok" and st.get("spec") == case.spec()
+            and st.get("inputs") == inputs_key(case, loads or LoadOptions(), skip)
+            and p["loads"].exists() and p["csv"].exists())
 
 
 def _clean_temporaries(outdir: Path) -> None:
@@ -138,7 +171,7 @@ def run_study(study: Study, outdir: str | Path, client, progress: bool = True) -
     out = Path(outdir)
     (out / "cases").mkdir(parents=True, exist_ok=True)
     _clean_temporaries(out)
-    todo = [c for c in study.cases if not finished(out, c)]
+    todo = [c for c in study.cases if not finished(out, c, study.loads, study.skip(c))]
     bar = tqdm(total=len(study.cases), initial=len(study.cases) - len(todo), unit="case",
                desc="batch", file=sys.stderr, disable=not progress, dynamic_ncols=True)
     failed = 0

@@ -285,3 +285,33 @@ def test_compare_study_pairs_dynamic_with_quasi_static():
     assert list(c) == ["p l.fairlead"]
     assert c["p l.fairlead"]["max"]["diff_pct"] == pytest.approx(50.0)
     assert c["p l.fairlead"]["del_4"]["diff_pct"] == pytest.approx(-25.0)
+
+
+def test_resume_is_keyed_by_the_content_of_the_inputs(tmp_path):
+    """Issue 26 item 11: a case is finished only for the very config, motion file and options
+    it was made from; an edit of the config (same path) runs it again."""
+    from mooring_ros.batch.cases import Case, LoadOptions
+    from mooring_ros.batch.dask_study import finished, run_case
+    from support import CONFIG_DIR
+    cfg = tmp_path / "c.yaml"
+    text = (CONFIG_DIR / "ecn_conf1.yaml").read_text()
+    cfg.write_text(text)
+    motion = tmp_path / "m.csv"
+    motion.write_text("time,x,y,z,roll,pitch,yaw\n0,0,0,0,0,0,0\n0.1,0.001,0,0,0,0,0\n"
+                      "0.2,0.002,0,0,0,0,0\n")
+    out = tmp_path / "out"
+    (out / "cases").mkdir(parents=True)
+    loads = LoadOptions()
+    for case in (Case(name="h", config=str(cfg), duration=0.2, harmonics=("surge 0.01 2",)),
+                 Case(name="m", config=str(cfg), duration=0.2, motion=str(motion))):
+        assert run_case(case, str(out), loads, 0.0)["status"] == "ok"
+        assert finished(out, case, loads, 0.0)
+        cfg.write_text(text.replace("length: 21.0", "length: 21.5"))
+        assert not finished(out, case, loads, 0.0)
+        cfg.write_text(text)
+        assert finished(out, case, loads, 0.0)
+        assert not finished(out, case, LoadOptions(m=(3.0,)), 0.0)
+        assert not finished(out, case, loads, 1.0)
+    saved = motion.read_text()
+    motion.write_text(saved.replace("0.002", "0.003"))
+    assert not finished(out, case, loads, 0.0)
