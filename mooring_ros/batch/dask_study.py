@@ -29,7 +29,9 @@ from pathlib import Path
 
 import numpy as np
 
+from ..core.model import TEARING_STRAIN
 from ..core.schema import MooringInputError
+from ..session.pose_rules import run_guard
 from .cases import Case, LoadOptions, Study, StudyError, load_study
 
 _SYSTEMS: dict = {}        # per worker process: system_key -> MooringSystem
@@ -84,7 +86,8 @@ def run_case(case: Case, outdir: str, loads: LoadOptions, skip: float) -> dict:
                                system.cfg.initial_pose, case.ramp, where=f"{case.name}: ")
         times = motion.times(case.duration, case.output_dt)
         mem = MemorySink()
-        run(system, motion, times, [CsvSink(tmp_csv, system.names), mem])
+        run(system, motion, times, [CsvSink(tmp_csv, system.names), mem],
+            guard=run_guard(system, TEARING_STRAIN, verb=case.name))   # simulate's rule
         rec = from_table(csv_header(system.names), mem.array(), case.name)
         diam = ({n: loads.diameter for n in system.names} if loads.diameter
                 else diameters_from_config(system.cfg))

@@ -6,8 +6,9 @@ import argparse
 
 from ..core import schema
 from ..core.config import TEARING_STRAIN as BREAKING_STRAIN
-from ..core.schema import MooringInputError, UsageError
+from ..core.schema import UsageError
 from ..io.motion import MotionError
+from ..session.pose_rules import TearingError, pose_refusal  # noqa: F401 (the verbs' names)
 
 AXES = ("platform", "world")
 
@@ -45,41 +46,6 @@ def tearing_options(parser: argparse.ArgumentParser) -> None:
                              f"taut beyond this strain is refused (default {BREAKING_STRAIN:g})")
     parser.add_argument("--no-tearing-check", action="store_true",
                         help="run such poses anyway (the loads then mean nothing)")
-
-
-class TearingError(MooringInputError, ValueError):
-    """simulate: the prescribed motion would tear a line (the node's tearing check)."""
-
-
-def max_fairlead_height() -> float:
-    """mooring_node's default max_fairlead_height (m above the still water level)."""
-    from ..session.settings import PARAMS
-    return float(PARAMS["max_fairlead_height"][0])
-
-
-def pose_refusal(cfg, pose, limit: float, bodies: dict | None = None,
-                 coupled: dict | None = None) -> str:
-    """Why mooring_node would refuse the first body at ``pose`` (a Pose; ``bodies``: the other
-    bodies' poses by name, ``coupled``: the coupled points' positions) with breaking strain
-    ``limit``: a line torn (tearing_pose), a fairlead below the seabed or too far above the
-    water (below_seabed, above_water); '' if it would take it. The one set of rules of the
-    node (core.plausibility), for statics and simulate."""
-    import numpy as np
-
-    from ..core import plausibility
-    from ..core.kinematics import Twist, fairlead_kinematics
-    if cfg.is_network:
-        poses = {cfg.bodies[0].name: pose, **(bodies or {})}
-        reason = plausibility.tearing(cfg, None, limit,
-                                      plausibility.line_ends(cfg, poses, coupled or {}))
-        return f"tears a line: {reason}" if reason else ""
-    fl, _, _ = fairlead_kinematics(pose, Twist(), np.array([ln.fairlead for ln in cfg.lines],
-                                                           dtype=float))
-    reason = plausibility.tearing(cfg, fl, limit)
-    if reason:
-        return f"tears a line: {reason}"
-    kind, reason = plausibility.water_column(cfg, fl, max_fairlead_height())
-    return f"puts a fairlead out of the water column: {reason}" if kind else ""
 
 
 def strain(args: argparse.Namespace) -> float:

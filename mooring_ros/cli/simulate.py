@@ -26,8 +26,9 @@ from ..core.system import MooringSystem
 from ..io.motion import (POINT_AXES, Harmonic, HarmonicMotion, MotionError, MultiBodyMotion,
                          PointHarmonic, PointSeries, RaoMotion, TimeSeriesMotion)
 from ..io.results import CsvSink, Progress, run
-from .options import (AXES, TearingError, add_environment, environment_args, finite,
-                      pose_refusal, strain, tearing_options)
+from ..session.pose_rules import run_guard
+from .options import (AXES, add_environment, environment_args, finite, strain,
+                      tearing_options)
 
 HELP = "run a mooring system through prescribed platform motion"
 _log = logging.getLogger("mooring_ros.cli")
@@ -171,24 +172,13 @@ def body_motions(args: argparse.Namespace, cfg) -> MultiBodyMotion:
 
 
 def _guard(system: MooringSystem, args: argparse.Namespace):
-    """mooring_node's checks of a pose (options.pose_refusal: tearing, water column)
+    """mooring_node's checks of a pose (session.pose_rules: tearing, water column)
     before every step, or None. On a network every line whose two ends are prescribed (fixed,
     body or coupled points) is checked on the bodies' poses and the coupled points' positions
     of that step."""
     if args.no_tearing_check:
         return None
-    limit = strain(args)
-    cfg = system.cfg
-
-    def guard(t: float, pose, bodies=None, coupled=None) -> None:
-        others = {n: p for n, (p, _) in (bodies or {}).items()}
-        at = {} if coupled is None else dict(zip(system.topology.coupled_points, coupled[0]))
-        reason = pose_refusal(cfg, pose, limit, others, at)
-        if reason:
-            raise TearingError(f"simulate: at t = {t:.6g} s the motion {reason} (mooring_node "
-                               "refuses such a pose; --breaking-strain S to change its tearing "
-                               "check, --no-tearing-check to run anyway)")
-    return guard
+    return run_guard(system, strain(args))
 
 
 class _FirstRow:

@@ -315,3 +315,18 @@ def test_resume_is_keyed_by_the_content_of_the_inputs(tmp_path):
     saved = motion.read_text()
     motion.write_text(saved.replace("0.002", "0.003"))
     assert not finished(out, case, loads, 0.0)
+
+
+def test_a_case_that_tears_a_line_fails_as_in_simulate(tmp_path):
+    """Issue 26 item 10: a batch case stretching a chain far beyond the tearing check was ok
+    and became the study's extreme; it fails, named, with simulate's message."""
+    from mooring_ros.batch.cases import Case, LoadOptions
+    from mooring_ros.batch.dask_study import run_case
+    from support import CONFIG_DIR
+    out = tmp_path / "out"
+    (out / "cases").mkdir(parents=True)
+    st = run_case(Case(name="torn", config=str(CONFIG_DIR / "ecn_conf1.yaml"), duration=1.0,
+                       harmonics=("surge 3 2",)), str(out), LoadOptions(), 0.0)
+    assert st["status"] == "failed"
+    assert "the motion tears a line: line 'chain'" in st["error"]
+    assert not (out / "cases" / "torn.csv").exists()
