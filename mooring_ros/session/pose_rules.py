@@ -51,7 +51,7 @@ def run_guard(system, limit: float, verb: str = "simulate"):
         at = {} if coupled is None else dict(zip(names, coupled[0]))
         reason = pose_refusal(cfg, pose, limit, others, at)
         if reason:
-            raise TearingError(f"{verb}: at t = {t:.6g} s the motion {reason} (mooring_node "
-                               "refuses such a pose; --breaking-strain S to change its tearing "
-                               "check, --no-tearing-check to run anyway)")
+            raise TearingError(f"{verb}: at t = {t:.6g} s the motion {reason} (the tearing "
+                               "check of mooring_node; --breaking-strain S to change it, "
+                               "--no-tearing-check to run anyway)")
     return guard
