@@ -6,8 +6,9 @@ import argparse
 
 from ..core import schema
 from ..core.config import TEARING_STRAIN as BREAKING_STRAIN
-from ..core.schema import MooringInputError, UsageError
+from ..core.schema import UsageError
 from ..io.motion import MotionError
+from ..session.pose_rules import TearingError, pose_refusal  # noqa: F401 (the verbs' names)
 
 AXES = ("platform", "world")
 
@@ -45,10 +46,6 @@ def tearing_options(parser: argparse.ArgumentParser) -> None:
                              f"taut beyond this strain is refused (default {BREAKING_STRAIN:g})")
     parser.add_argument("--no-tearing-check", action="store_true",
                         help="run such poses anyway (the loads then mean nothing)")
-
-
-class TearingError(MooringInputError, ValueError):
-    """simulate: the prescribed motion would tear a line (the node's tearing check)."""
 
 
 def strain(args: argparse.Namespace) -> float:

@@ -19,9 +19,9 @@ from pathlib import Path
 
 from . import startup
 from ..core import config as cfgmod
-from ..core import plausibility
+from ..core import model
 from ..core.config import load_config
-from ..core.kinematics import DOFS, Twist, fairlead_kinematics
+from ..core.kinematics import DOFS
 from ..core.system import MooringSystem
 from ..io.motion import (POINT_AXES, Harmonic, HarmonicMotion, MotionError, MultiBodyMotion,
                          PointHarmonic, PointSeries, RaoMotion, TimeSeriesMotion,
@@ -29,7 +29,8 @@ from ..io.motion import (POINT_AXES, Harmonic, HarmonicMotion, MotionError, Mult
 from ..io.driver_inputs import read_driver_inputs
 from ..io.parquet import is_parquet
 from ..io.results import CsvSink, Progress, close_sinks, run
-from .options import (AXES, TearingError, add_environment, environment_args, finite, strain,
+from ..session.pose_rules import run_guard
+from .options import (AXES, add_environment, environment_args, finite, strain,
                       tearing_options)
 
 HELP = "run a mooring system through prescribed platform motion"
@@ -199,30 +200,13 @@ def body_motions(args: argparse.Namespace, cfg):
 
 
 def _guard(system: MooringSystem, args: argparse.Namespace):
-    """The tearing check of mooring_node (core.plausibility.tearing, the Pipeline's rule)
+    """mooring_node's checks of a pose (session.pose_rules: tearing, water column)
     before every step, or None. On a network every line whose two ends are prescribed (fixed,
     body or coupled points) is checked on the bodies' poses and the coupled points' positions
     of that step."""
     if args.no_tearing_check:
         return None
-    limit = strain(args)
-    cfg = system.cfg
-    first = system.body_names[0]
-
-    def guard(t: float, pose, bodies=None, coupled=None) -> None:
-        if cfg.is_network:
-            poses = {first: pose, **{n: p for n, (p, _) in (bodies or {}).items()}}
-            at = {} if coupled is None else dict(zip(system.topology.coupled_points, coupled[0]))
-            reason = plausibility.tearing(cfg, None, limit,
-                                          plausibility.line_ends(cfg, poses, at))
-        else:
-            fl, _, _ = fairlead_kinematics(pose, Twist(), system.body_fairleads)
-            reason = plausibility.tearing(cfg, fl, limit)
-        if reason:
-            raise TearingError(f"simulate: at t = {t:.6g} s the motion tears a line: {reason} "
-                               "(the tearing check of mooring_node; --breaking-strain S to "
-                               "change it, --no-tearing-check to run anyway)")
-    return guard
+    return run_guard(system, strain(args))
 
 
 class _FirstRow:
@@ -274,8 +258,19 @@ def _simulate(args: argparse.Namespace) -> int:
                          "its configured position")
     else:
         cfg, motion = body_motions(args, cfg)
+    parts = list(getattr(motion, "motions", {}).values()) + list(getattr(motion, "points",
+                                                                         {}).values())
+    if args.duration is not None and not any(isinstance(m, TimeSeriesMotion) for m in parts):
+        model.check_rows(args.duration / args.output_dt + 1, f"--duration {args.duration!r} s "
+                         f"at --output-dt {args.output_dt!r} s", error=MotionError)
     times = motion.times(args.duration, args.output_dt)
     system = MooringSystem(cfg)
+    which = ("--dt" if args.dt else "solver.dt" if cfg.solver.dt > 0.0
+             else "the automatic step (0.8 of the stable limit)")
+    if cfg.solver.mode == "dynamic":
+        model.check_steps(float(times[-1] - times[0]), system.dt,
+                          f"{which}: the run from t = {float(times[0]):.6g} s to "
+                          f"{float(times[-1]):.6g} s", error=MotionError)
     guard = _guard(system, args)
     if not args.quiet:
         system.set_progress(lambda line: print(f"mooring_ros: {line}", file=sys.stderr))
@@ -297,6 +292,8 @@ def _simulate(args: argparse.Namespace) -> int:
     sinks.append(_FirstRow())
     progress = Progress(f"simulate {cfg.name}", float(times[-1]), enabled=not args.quiet,
                         start=float(times[0]))
+    if not args.quiet:   # also within a long output interval, at most once a second
+        system.set_step_progress(lambda t: progress.update(t, "(within an output interval)"))
     run(system, motion, times, sinks, progress, axes=args.wrench_axes, guard=guard, stops=True)
     if not args.quiet:
         print(f"wrote {len(times)} rows to {args.output} (wrench in {args.wrench_axes} axes)",

@@ -10,7 +10,7 @@ from mcap.reader import make_reader
 from mcap_ros2.decoder import DecoderFactory
 from rosbags.highlevel import AnyReader
 
-from support.bag_files import EPOCH_NS, ODOMETRY, motion_bag
+from support.bag_files import EPOCH_NS, ODOMETRY, cut_bags, motion_bag
 from mooring_ros.bag import (BagError, BagWriter, ReadReport, codec, read_attachment,
                              read_messages, topics_of)
 from mooring_ros.bag.topics import pick_topics
@@ -156,3 +156,23 @@ def test_loads_and_batch_read_a_bag_without_the_ros_layer(tmp_path):
     rec = read_bag(t)
     assert list(rec.series["a.fairlead"]) == [10.0, 11.0, 12.0]
     assert list(rec.series["a.anchor"]) == [1.0] * 3
+
+
+def test_truncated_bags_are_read_to_the_last_whole_chunk_or_refused(tmp_path):
+    """Issue 26 item 4: a bag cut at 11, 12, 16, 18 bytes, in the middle or one byte short of
+    the whole is read up to its last whole chunk with the loss reported, or refused with a
+    BagError; never a struct.error."""
+    full = 200
+    for cut, d, size in cut_bags(tmp_path):
+        rep = ReadReport()
+        try:
+            n = len(list(read_messages(d, report=rep)))
+        except BagError:
+            continue
+        assert rep.truncated, cut
+        assert any("truncated" in w for w in rep.warnings())
+        assert n <= full
+        if cut == size - 1:          # only the closing magic is cut: every message is there
+            assert n == full
+        topics_of(d)
+        read_attachment(d, "config.yaml")

@@ -95,3 +95,15 @@ def results_bag(path: Path, t, names, tensions, wrench=None, poses=None,
             qq.x, qq.y, qq.z, qq.w = map(float, pose.orientation)
             w.write("/platform/odom", om, ns)
     w.close()
+
+
+def cut_bags(tmp_path):
+    """A 200-message bag in 2 kB chunks cut at 11, 12, 16, 18 bytes, in the middle and one byte
+    short: yields (cut, bag folder, full size)."""
+    motion_bag(tmp_path / "full", n=200, chunk_size=2048)
+    data = next((tmp_path / "full").glob("*.mcap")).read_bytes()
+    for cut in (11, 12, 16, 18, len(data) // 2, len(data) - 1):
+        d = tmp_path / f"cut{cut}"
+        d.mkdir()
+        (d / "x.mcap").write_bytes(data[:cut])
+        yield cut, d, len(data)
