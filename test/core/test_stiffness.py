@@ -131,6 +131,12 @@ def test_statics_cli(tmp_path):
     p = subprocess.run([sys.executable, "-m", "mooring_ros.cli", "statics", "umaine_tlp",
                         "--pose", "0", "0", "0", "0", "0"], capture_output=True, text=True)
     assert p.returncode == 2
+    # a fairlead pulled below the seabed: refused by the node's pose rule, naming the line and
+    # the depth; past that rule (--no-tearing-check) the catenary refuses it as below its anchor
     p = subprocess.run([sys.executable, "-m", "mooring_ros.cli", "statics", "umaine_tlp",
                         "--pose", "0", "0", "-175", "0", "0", "0"], capture_output=True, text=True)
+    assert p.returncode == 2 and "3.5 m below the seabed" in p.stderr, p.stderr
+    p = subprocess.run([sys.executable, "-m", "mooring_ros.cli", "statics", "umaine_tlp",
+                        "--pose", "0", "0", "-175", "0", "0", "0", "--no-tearing-check"],
+                       capture_output=True, text=True)
     assert p.returncode == 2 and "above the anchor" in p.stderr, p.stderr
