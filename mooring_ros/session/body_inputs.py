@@ -40,11 +40,6 @@ class BodyInputs:
         self.inputs: dict[str, list[BodyInput]] = {n: [] for n in self.names}
         self.received = {n: 0 for n in self.names}
 
-    def clear(self) -> None:
-        """Forget every kept input (the first body's clock went back: a restart)."""
-        for buf in self.inputs.values():
-            buf.clear()
-
     def last(self, name: str) -> BodyInput | None:
         buf = self.inputs[name]
         return buf[-1] if buf else None

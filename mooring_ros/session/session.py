@@ -98,7 +98,6 @@ class Session(Checks):
         self.points = list(self.system.topology.coupled_points)
         self._check_point_names()
         self.others = BodyInputs(self.system.body_names[1:] + self.points, p["max_stamp_gap"])
-        self.stamp_ahead = None       # a first-body stamp refused as too far ahead (item 8)
         self.body_points = {}         # per body: its points (body frame) and their labels
         for b in self.system.body_names:
             pts = [pt for pt in cfg.points if pt.kind == "body" and pt.body == b]
@@ -308,10 +307,11 @@ class Session(Checks):
         prev = self.last_pose[0] if self.last_pose is not None else None
         st = self.system.time if self.p["tick"] == "input" else None
         ref = max((x for x in (prev, st) if x is not None), default=None)
-        jump = self._stamp_jump(t, ref)
-        if jump is None:
+        if ref is not None and t <= ref:
+            self._reject("stamp_backwards", f"stamp {t:.9f} s is not after the previous "
+                                            f"input's {ref:.9f} s")
             return
-        gap = jump != 0
+        gap = ref is not None and t - ref > self.p["max_stamp_gap"]
         points = None
         if self.cfg.is_network:         # the lines' end B need not be on the first body
             points = fairlead_kinematics(pose, twist, self.body_points[self.first_body][0])[:2]
@@ -321,11 +321,8 @@ class Session(Checks):
         self.last_pose = (t, pose, stamp)
         self.last_fairleads = (t, *points) if points is not None else (t, fl, vel)
         if gap:
-            self._reject("stamp_gap", f"stamp jumped {'back ' if jump < 0 else ''}"
-                                      f"{abs(t - ref):.3g} s (> max_stamp_gap); "
+            self._reject("stamp_gap", f"stamp jumped {t - ref:.3g} s (> max_stamp_gap); "
                                       "restarting from static equilibrium")
-            if jump < 0:
-                self.others.clear()
         if self.others.names and self.p["tick"] == "input":
             self.pending.append((t, stamp, pose, twist, gap))
             while len(self.pending) > self.p["qos_depth"]:
@@ -346,30 +343,6 @@ class Session(Checks):
             self.advance(t, stamp, pose, twist)
         else:
             self.target = (t, stamp, pose, twist)
-
-    def _stamp_jump(self, t: float, ref: float | None) -> int | None:
-        """The first body's stamp ``t`` against ``ref`` (the last accepted input's, or the
-        solver's): 0 next in line; -1 a jump back by more than max_stamp_gap (a clock reset:
-        restart); +1 a jump ahead by more than it that a second input confirms (restart); None
-        refused: not after ``ref`` by less (stamp_backwards), or ahead by more for the first
-        time (stamp_ahead, so that one implausible stamp cannot become the reference)."""
-        gap_max = self.p["max_stamp_gap"]
-        ahead, self.stamp_ahead = self.stamp_ahead, None
-        if ref is None or 0.0 < t - ref <= gap_max:
-            return 0
-        if ref - t > gap_max:
-            return -1
-        if t <= ref:
-            self._reject("stamp_backwards", f"stamp {t:.9f} s is not after the previous "
-                                            f"input's {ref:.9f} s")
-            return None
-        if ahead is not None and 0.0 < t - ahead <= gap_max:
-            return 1
-        self.stamp_ahead = t
-        self._reject("stamp_ahead", f"stamp {t:.9f} s is {t - ref:.6g} s after the previous "
-                                    f"input's {ref:.9f} s (> max_stamp_gap): not taken unless "
-                                    "the next input goes on from it")
-        return None
 
     def advance(self, t: float, stamp, pose: Pose, twist: Twist, restart: bool = False,
                 bodies: dict | None = None) -> None:

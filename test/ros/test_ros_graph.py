@@ -329,18 +329,16 @@ def test_bad_inputs_are_rejected_counted_and_reported(graph):
     g.pub_odom.publish(odom(10.01, pose__pose__position__x=float("nan")))
     g.pub_odom.publish(odom(10.02, twist__twist__linear__y=float("inf")))
     g.pub_odom.publish(odom(10.03, pose__pose__orientation__w=1.5))
-    g.pub_odom.publish(odom(9.8))               # backwards (by < max_stamp_gap; more: a reset)
+    g.pub_odom.publish(odom(9.0))                                    # backwards
     g.pub_odom.publish(odom(10.04, pose__pose__position__x=3.0))    # pulls the chain apart
     w = g.send_and_wait(odom(10.05), 10.05)                          # still alive
     # answered in order: the one answer since the bad inputs is this input's; all rejected
     assert len(g.msgs["wrench"]) == n + 1
     assert cv.stamp_to_sec(w.header.stamp) == pytest.approx(10.05, abs=1e-9)
     assert math.isfinite(w.wrench.force.x)
-    g.pub_odom.publish(odom(20.0))              # 10 s ahead: refused (stamp_ahead) ...
-    w = g.send_and_wait(odom(20.02), 20.02)     # ... until the next goes on from it: restart
-    assert cv.stamp_to_sec(w.header.stamp) == pytest.approx(20.02)
-    st, values = g.diag_at(20.02)
-    assert values["rejected.stamp_ahead"] == "1"
+    w = g.send_and_wait(odom(20.0), 20.0)                            # a gap: restart
+    assert cv.stamp_to_sec(w.header.stamp) == pytest.approx(20.0)
+    st, values = g.diag_at(20.0)
     assert values["rejected.non_finite"] == "2"
     assert values["rejected.bad_quaternion"] == "1"
     assert values["rejected.stamp_backwards"] == "1"

@@ -54,8 +54,7 @@ def test_bad_nanosec_is_rejected_not_read_as_seconds():
 
 
 def test_inputs_in_other_frames_are_rejected_and_counted():
-    # (stamps a second or more apart: within max_stamp_gap, not a jump)
-    pipe, sent, warnings = make_pipe("ecn_conf1", input="pose_twist", max_stamp_gap=10.0)
+    pipe, sent, warnings = make_pipe("ecn_conf1", input="pose_twist")
     still = HarmonicMotion([])
     feed(pipe, odometry(still, 0.0, Stamp(1, 0), "world", "platform"))
     feed(pipe, odometry(still, 0.0, Stamp(2, 0), "map", "platform"))
@@ -93,9 +92,8 @@ def test_timer_mode_accepts_inputs_older_than_the_solver_time(age):
     assert pipe.counters.counts["stamp_backwards"] == 0
     assert pipe.ticks == 49
     assert pipe.target[1] == sec_to_stamp(now - age)
-    feed(pipe, odometry(motion, 0.0, sec_to_stamp(100.0), "world", "platform"))
+    feed(pipe, odometry(motion, 0.0, sec_to_stamp(99.0), "world", "platform"))
     assert pipe.counters.counts["stamp_backwards"] == 1      # really backwards: still refused
-    # (by more than max_stamp_gap: a clock reset, a restart; test_a_clock_reset_back...)
 
 
 def wrenches(sent):
@@ -163,12 +161,10 @@ def test_implausible_poses_are_rejected_with_their_own_counters():
     feed(pipe, still_odom(1.25, dx=2.0))               # 0.2 s after 1.05: 300 m/s^2
     assert c["implausible_acceleration"] == 1
     feed(pipe, still_odom(1.30, dx=0.001))             # plausible
-    feed(pipe, still_odom(9.0, dx=30.0))               # 7.7 s ahead: not taken at once
-    assert c["stamp_ahead"] == 1
-    feed(pipe, still_odom(9.05, dx=30.0))              # it goes on from there: a restart
+    feed(pipe, still_odom(9.0, dx=30.0))               # after a stamp gap: a restart
     assert c["stamp_gap"] == 1
     assert [s for s, _ in wrenches(sent)] == [stamp_ns(sec_to_stamp(t))
-                                              for t in (1.05, 1.30, 9.05)]
+                                              for t in (1.05, 1.30, 9.0)]
     assert_sane(pipe, sent)
     assert c["solver_diverged"] == 0
 
@@ -220,8 +216,7 @@ def test_a_teleport_or_stamp_jump_leaves_no_lasting_sway(case):
     assert surge > 1e4
     assert sway < 1e-6 * surge, (sway, surge)
     kind = {"teleport": "implausible_speed", "stamp_jump": "stamp_gap"}.get(case)
-    # after the gap: its first input is rejected as stamp_ahead, the second restarts (item 8)
-    assert sum(pipe.counters.counts.values()) == {None: 0, "stamp_gap": 2}.get(kind, 1)
+    assert sum(pipe.counters.counts.values()) == (kind is not None)
     if kind:
         assert pipe.counters.counts[kind] == 1
 
@@ -298,50 +293,3 @@ def test_diagnostics_report_the_step_and_warn_when_the_tolerance_is_not_met(tmp_
     status = calm.report()
     assert status.level == OK
     assert status.values["accuracy_exceeded"] == 0
-
-
-def _answered(sent):
-    return [s for s, _ in wrenches(sent)]
-
-
-def test_one_far_future_stamp_does_not_lock_the_session():
-    """Issue 26 item 8: an Odometry stamped sec = 2^31 - 1 among inputs at 50 Hz is rejected
-    (counted as stamp_ahead) and every later normal input is answered."""
-    pipe, sent, _ = make_pipe()
-    for k in range(20):
-        feed(pipe, still_odom(100.0 + 0.02 * k))
-    feed(pipe, still_odom(2.0 ** 31 - 1))
-    for k in range(20, 40):
-        feed(pipe, still_odom(100.0 + 0.02 * k))
-    assert pipe.counters.counts["stamp_ahead"] == 1
-    assert pipe.counters.counts["stamp_backwards"] == 0
-    assert max(_answered(sent)) == pytest.approx((100.0 + 0.02 * 39) * 1e9, abs=1e3)
-    assert len(_answered(sent)) == 40
-
-
-def test_a_clock_reset_back_restarts_from_static_equilibrium():
-    """Issue 26 item 8: a simulator that restarts its time (100 s -> 0 s): the session restarts
-    from static equilibrium with a warning and answers the new inputs."""
-    pipe, sent, warnings = make_pipe()
-    for k in range(20):
-        feed(pipe, still_odom(100.0 + 0.02 * k))
-    for k in range(20):
-        feed(pipe, still_odom(0.02 * (k + 1)))
-    assert pipe.counters.counts["stamp_backwards"] == 0
-    assert pipe.counters.counts["stamp_gap"] == 1
-    assert any("back" in w for w in warnings)
-    answered = _answered(sent)
-    assert len(answered) == 40 and answered[-1] == pytest.approx(0.4e9, abs=1e3)
-
-
-def test_a_real_forward_jump_is_taken_at_its_second_input():
-    """A source that pauses (or jumps ahead) and goes on from there: its first input after the
-    jump is rejected as stamp_ahead, the second (continuing from it) restarts."""
-    pipe, sent, _ = make_pipe()
-    for k in range(10):
-        feed(pipe, still_odom(10.0 + 0.02 * k))
-    for k in range(10):
-        feed(pipe, still_odom(50.0 + 0.02 * k))
-    assert pipe.counters.counts["stamp_ahead"] == 1
-    assert pipe.counters.counts["stamp_gap"] == 1
-    assert len(_answered(sent)) == 19
