@@ -6,8 +6,9 @@ first message of the bag. Entities:
 
 - ``world/lines/<line>``: the line as segments coloured by tension (blue 0 to red at twice the
   largest static fairlead tension), from ``/mooring/nodes``;
-- ``world/anchors``, ``world/fairleads``: points; ``world/seabed``: a flat box at z = -depth
-  (depth from the config recorded in the bag, else the lowest node);
+- ``world/anchors`` (labelled with their lines), ``world/fairleads``: points;
+  ``world/seabed``: a flat box at z = -depth (depth from the config recorded in the bag, else
+  the lowest node);
 - ``world/fairlead_forces``: the force of each line on the platform
   (``/mooring/fairlead_force/<line>``, world axes) as an arrow from its fairlead, drawn
   ``FORCE_ARROW`` of the scene's size long for the largest first force (the same scale
@@ -43,6 +44,7 @@ from ..bag.topics import MOTION_TYPES
 from ..io.message_fields import cloud_to_array, tension_rgb
 
 FORCE_ARROW = 0.15     # arrow length of the largest first fairlead force, fraction of the scene
+ARROW_RADIUS = 0.01    # the force arrows' radius, fraction of the scene (the lines': 0.004)
 PROGRESS_EVERY = 1.0   # s of wall time between view's progress lines
 
 
@@ -149,9 +151,11 @@ class RerunLogger:
         if self.f_scale is None:
             self.f_scale = FORCE_ARROW * size / max(float(np.max(np.linalg.norm(vec, axis=1))),
                                                     1e-9)
+        # thicker than the lines they lie along (a line pulls along its own tangent), unlabelled:
+        # the fairleads of a platform are too close together for labels (the anchors carry them)
         self.rr.log("world/fairlead_forces", self.rr.Arrows3D(
             origins=[fairleads[n] for n, _ in now], vectors=vec * self.f_scale,
-            labels=[n for n, _ in now], colors=[[230, 60, 200]]))
+            radii=ARROW_RADIUS * size, colors=[[230, 60, 200]]))
 
     def _nodes(self, pts, ns: int) -> None:
         rr = self.rr
@@ -173,7 +177,8 @@ class RerunLogger:
             lasts.append(xyz[idx[-1]])
             fairleads[label] = xyz[idx[-1]]
         self._arrows(fairleads, ns, size)
-        rr.log("world/anchors", rr.Points3D(firsts, colors=[[120, 90, 60]], radii=0.01 * size))
+        rr.log("world/anchors", rr.Points3D(firsts, colors=[[235, 110, 50]], radii=0.01 * size,
+                                            labels=list(fairleads)))
         rr.log("world/fairleads", rr.Points3D(lasts, colors=[[255, 200, 0]], radii=0.01 * size))
         if not self.seabed_done:
             c = xyz.mean(axis=0)

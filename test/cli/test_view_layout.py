@@ -40,6 +40,20 @@ def rrd(tmp_path_factory):
     return path, code, err.getvalue()
 
 
+def _matches(query, path):
+    """Whether an entity filter of a view (its ``ViewContents:query`` rules, ``+``/``-`` of
+    exact paths and of ``/**`` subtrees with their root, the last that applies decides) takes
+    ``path``."""
+    take = False
+    for rule in query:
+        sign, pattern = rule.split(" ", 1) if rule[:1] in "+-" else ("+", rule)
+        tree = pattern.endswith("/**") and (path == pattern[:-3] or
+                                            path.startswith(pattern[:-2]))
+        if pattern == path or tree:
+            take = sign == "+"
+    return take
+
+
 def test_the_recording_opens_on_the_layout_made_for_the_job(rrd):
     from rerun.chunk import RrdReader
     path, code, _ = rrd
@@ -47,34 +61,66 @@ def test_the_recording_opens_on_the_layout_made_for_the_job(rrd):
     reader = RrdReader(str(path))
     [store] = reader.blueprints()
     bp = _by_entity(reader, store)
-    views = {v["ViewBlueprint:space_origin"][0]: (k[len("/"):], v["ViewBlueprint:class_identifier"][0])
-             for k, v in bp.items() if "ViewBlueprint:space_origin" in v}
-    assert views["/world"][1] == "3D"
-    for origin in ("/tension", "/wrench", "/platform", "/diagnostics"):
-        assert views[origin][1] == "TimeSeries", origin
+    views = {k[len("/"):]: v for k, v in bp.items()
+             if k.startswith("/view/") and "ViewBlueprint:space_origin" in v}
     containers = {k[len("/"):]: v for k, v in bp.items() if k.startswith("/container/")}
+
+    def origin(item):
+        return views[item]["ViewBlueprint:space_origin"][0]
+
+    def kind(item):
+        return views[item]["ViewBlueprint:class_identifier"][0]
+
+    def query(item):
+        return [r.replace("$origin", origin(item))
+                for r in bp[f"/{item}/ViewContents"]["ViewContents:query"]]
+
+    def leaves(item):
+        if item in views:
+            return [item]
+        return [v for c in containers[item]["ContainerBlueprint:contents"] for v in leaves(c)]
     # the root: the 3D scene first, 3/5 of the width, beside the tabs
     [root] = [c for c in containers.values() if c.get("ContainerBlueprint:col_shares")]
     assert root["ContainerBlueprint:col_shares"] == [3.0, 2.0]
-    assert root["ContainerBlueprint:contents"][0] == views["/world"][0]
+    scene = root["ContainerBlueprint:contents"][0]
+    assert (origin(scene), kind(scene)) == ("/world", "3D")
     tabs = containers[root["ContainerBlueprint:contents"][1]]
     assert tabs["ContainerBlueprint:container_kind"] == [1]              # tabs
-    loads, diag = (containers[c] for c in tabs["ContainerBlueprint:contents"])
-    assert tabs["ContainerBlueprint:active_tab"] == tabs["ContainerBlueprint:contents"][:1]
-    assert loads["ContainerBlueprint:display_name"] == ["loads and motion"]
-    assert loads["ContainerBlueprint:contents"] == [
-        views[o][0] for o in ("/tension", "/wrench", "/platform")]
-    assert diag["ContainerBlueprint:display_name"] == ["diagnostics"]
-    assert views["/diagnostics"][0] in diag["ContainerBlueprint:contents"]
-    assert bp["/time_panel"]["TimePanelBlueprint:timeline"] == ["time_from_start"]
-    # the series of the tension panel tell the lines apart
+    loads, diag = tabs["ContainerBlueprint:contents"]
+    assert tabs["ContainerBlueprint:active_tab"] == [loads]
+    assert containers[loads]["ContainerBlueprint:display_name"] == ["loads and motion"]
+    # tensions, the wrench (force and moment side by side: their scales differ 10-fold), DOFs
+    assert [(origin(v), kind(v)) for v in leaves(loads)] == [
+        ("/tension", "TimeSeries"), ("/wrench/force", "TimeSeries"),
+        ("/wrench/moment", "TimeSeries"), ("/platform", "TimeSeries")]
+    assert containers[diag]["ContainerBlueprint:display_name"] == ["diagnostics"]
+    time_panel = bp["/time_panel"]
+    assert time_panel["TimePanelBlueprint:timeline"] == ["time_from_start"]
+    assert time_panel["TimePanelBlueprint:state"] == [2]                 # collapsed
+    assert time_panel["TimePanelBlueprint:play_state"] == [3]            # following
     data = _by_entity(reader, reader.recordings()[0])
+    # the diagnostics tab: every numeric /diagnostics value of the recording in exactly one of
+    # its panels, but the fairlead tensions (the tension panel's), and no panel empty (but the
+    # wave elevation's: this bag's sea is calm)
+    panels = [v for v in leaves(diag) if kind(v) == "TimeSeries"]
+    recorded = [e for e in data if e.startswith("/diagnostics/")]
+    assert len(recorded) > 20
+    for e in recorded:
+        where = [v for v in panels if _matches(query(v), e)]
+        assert len(where) == (0 if "/fairlead_tension." in e else 1), (e, where)
+    assert "/wave_elevation" in [origin(v) for v in panels]
+    for v in panels:
+        assert origin(v) == "/wave_elevation" or any(_matches(query(v), e) for e in data), v
+    # the series of the tension panel tell the lines apart
     assert data["/tension/line2/fairlead"]["SeriesLines:names"] == ["line2 fairlead"]
     assert data["/tension/line1/anchor"]["SeriesLines:names"] == ["line1 anchor"]
     assert data["/wrench/force/y"]["SeriesLines:names"] == ["force y"]
     assert data["/platform/pitch"]["SeriesLines:names"] == ["pitch"]
     for e in ("/world/lines/line1", "/world/fairlead_forces", "/world/seabed"):
         assert e in data, e
+    # the line labels on the anchors, far apart (the fairleads' were on top of each other)
+    assert data["/world/anchors"]["Points3D:labels"] == ["line1", "line2", "line3"]
+    assert "Arrows3D:labels" not in data["/world/fairlead_forces"]
 
 
 def test_view_shows_its_progress(rrd):
