@@ -247,7 +247,7 @@ def main(argv: list[str] | None = None) -> int:
         drain()
 
     def on_diag(m):
-        take_diagnostics(state, m.status)
+        take_diagnostics(state, m.status, args.duration)
 
     subs = [node.create_subscription(Float64MultiArray, "mooring/tensions", on_tensions, 100),
             node.create_subscription(WrenchStamped, "mooring/wrench", on_wrench, 100)]
@@ -334,16 +334,27 @@ def main(argv: list[str] | None = None) -> int:
     return code if state["rows"] > 0 else 2
 
 
-def take_diagnostics(state: dict, statuses) -> None:
+def take_diagnostics(state: dict, statuses, end: float | None = None) -> None:
     """The live line's values from a /diagnostics array: the solver's real-time factor (only a
     status that has one: mooring_node's recorder status comes in its own array, without it)
-    and floating_platform's values."""
+    and floating_platform's values. The node's factor is that of its last report interval
+    (1 s of wall time): a report whose sim time has reached the run's ``end`` had the run
+    stop inside its interval (its last 0.1 s of sim time in 1 s: 0.100; then 0.000), so the
+    factor of the last whole interval is kept (the closing line showed 0.100 after 1.000)."""
     for s in statuses:
         vals = {kv.key: kv.value for kv in s.values}
         if s.name.startswith("mooring_ros") and "real_time_factor" in vals:
-            state["rtf"] = vals["real_time_factor"]
+            if not (state["rtf"] and _at_end(vals.get("sim_time"), end)):
+                state["rtf"] = vals["real_time_factor"]
         elif s.name == "floating_platform":
             state["platform"] = vals
+
+
+def _at_end(sim_time, end) -> bool:
+    try:
+        return end is not None and float(sim_time) >= end - 1e-6
+    except (TypeError, ValueError):
+        return False
 
 
 def status_text(state: dict, duration: float, t: float) -> str:

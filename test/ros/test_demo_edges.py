@@ -1,6 +1,7 @@
 """The demo's and the motion node's edges (issue 28 item 4): platform_motion exits at the end of
 its duration or motion file; the demo's live line keeps the solver's real-time factor when the
-recorder's /diagnostics status comes in between."""
+recorder's /diagnostics status comes in between, and the closing line the real-time factor of
+the run, not that of the node's last report interval, which the run's end cut short."""
 import shutil
 import subprocess
 import time
@@ -29,6 +30,23 @@ def test_the_recorders_status_does_not_blank_the_real_time_factor():
     assert state["rtf"] == "12.5"
     demo.take_diagnostics(state, [_status("floating_platform", **{"q.surge": "1.5"})])
     assert state["rtf"] == "12.5" and state["platform"] == {"q.surge": "1.5"}
+
+
+def test_the_closing_line_keeps_the_real_time_factor_of_the_run():
+    def solver(rtf, t):
+        return [_status("mooring_ros: solver", real_time_factor=rtf, sim_time=t)]
+    state = {"rtf": "", "platform": None, "tensions": None, "names": None}
+    for t in ("4.200000", "5.200000"):
+        demo.take_diagnostics(state, solver("1.000", t), 6.0)
+    # mooring_node's reports over 1 s of wall time each, as a 6-s run at RTF 1 sent them: the
+    # run stopped 0.7 s into the next interval (0.700), the one after it stood still (0.000)
+    demo.take_diagnostics(state, solver("0.700", "6.000000"), 6.0)
+    demo.take_diagnostics(state, solver("0.000", "6.000000"), 6.0)
+    assert "RTF 1.000," in demo.status_text(state, 6.0, 6.0)
+    # a run shorter than one interval: its only factor is shown, none is made up
+    state["rtf"] = ""
+    demo.take_diagnostics(state, solver("0.400", "0.400000"), 0.4)
+    assert state["rtf"] == "0.400"
 
 
 def _run_motion(ros_env, tmp_path, *params):
