@@ -251,6 +251,10 @@ def _simulate(args: argparse.Namespace) -> int:
     rigid = is_rigid_file(args.config)
     if rigid is not None:               # rods and free bodies without lines (issue 23)
         return simulate_rigid(args, rigid)
+    from .rigid_lines_simulate import is_rigid_lines_file, simulate_rigid_lines
+    rigid = is_rigid_lines_file(args.config)
+    if rigid is not None:               # lines with rods or free bodies (issue 23)
+        return simulate_rigid_lines(args, rigid)
     cfg = load_config(args.config, environment_args(args))
     cfg = cfg.overridden(mode=args.mode, integrator=args.integrator, dt=args.dt)
     if args.platform or args.initial_offset or args.external_force:

@@ -65,7 +65,7 @@ from pathlib import Path
 
 import yaml
 
-from . import line_tables
+from . import line_tables, moordyn_attach
 from .model import MOORDYN_SEABED
 from .schema import ConfigError
 from .moordyn_options import ENV_FLAGS, MOORDYN_DEFAULTS, options as _options
@@ -82,6 +82,8 @@ class Parsed:
     config: dict                  # the mooring_ros config mapping (config.from_dict reads it)
     warnings: list[str] = field(default_factory=list)
     rigid: object = None          # rigid_model.RigidModel: the rods and free bodies (or None)
+    #: points carried by rods and free bodies (moordyn_attach.Attachment by point name)
+    attachments: dict = field(default_factory=dict)
 
 
 def looks_like_moordyn(text: str) -> bool:
@@ -158,18 +160,19 @@ def parse(text: str, source: str = "<moordyn>", environment: dict | None = None,
     types = _line_types(r, got["line_types"], folder)
     cfg["line_types"] = types
     bodies = _bodies(r, got["bodies"]) if "bodies" in got else {}
-    points, body_list = _points(r, got.get("points"), bodies)
+    att: dict = {}
+    points, body_list = _points(r, got.get("points"), bodies, rigid_parts[1], att)
     cfg["bodies"] = body_list
+    cfg["lines"] = _lines(r, got["lines"], types, points, body_list, rigid_parts[1], att)
     cfg["points"] = list(points.values())
-    cfg["lines"] = _lines(r, got["lines"], types, points, body_list)
     if "failure" in got:
-        cfg["failures"] = _failure(r, got["failure"], points, cfg["lines"])
+        cfg["failures"] = _failure(r, got["failure"], points, cfg["lines"], rigid_parts[1])
     if "outputs" in got:
         cfg["outputs"] = _outputs(got["outputs"])
     # MoorDyn's defaults for the options the file leaves out, and its contact convention
     cfg["seabed"] = dict(MOORDYN_SEABED, **seabed, contact="surface")
     cfg["solver"] = solver
-    return Parsed(cfg, r.warnings, rigid_parts[1])
+    return Parsed(cfg, r.warnings, rigid_parts[1], att)
 
 
 def _no_rigid(r: _Reader, got: dict) -> None:
@@ -346,7 +349,7 @@ def _bodies(r: _Reader, sec) -> dict:
     return out
 
 
-def _points(r: _Reader, sec, bodies: dict):
+def _points(r: _Reader, sec, bodies: dict, rigid=None, att=None):
     points = {}
     used_bodies = dict()
     if sec is None:
@@ -386,6 +389,10 @@ def _points(r: _Reader, sec, bodies: dict):
         elif m and (m.group(1) != "body" or m.group(2)):
             if m.group(1) == "body":
                 bid = int(m.group(2))
+                if rigid and bid in rigid[1]:      # a free or fixed body (moordyn_attach)
+                    moordyn_attach.body_point(d, rigid[1][bid], att)
+                    points[pid] = d
+                    continue
                 if bid not in bodies:
                     raise r.err(n, f"point {pid}: attachment {att!r} names body {bid}, which "
                                    "is not in a BODIES section")
@@ -408,7 +415,14 @@ def _points(r: _Reader, sec, bodies: dict):
     return points, list(used_bodies.values()) or None
 
 
-def _end(r: _Reader, n: int, text: str, points: dict, lid: int, col: str) -> str:
+def _end(r: _Reader, n: int, text: str, points: dict, lid: int, col: str, rigid=None,
+         att=None) -> str:
+    if rigid and moordyn_attach.ROD_END.fullmatch(text):
+        by_name = {b.name: b for b in rigid[1].values()}
+        name = moordyn_attach.rod_end_point(text, rigid, by_name, points, att)
+        if not name:
+            raise r.err(n, f"line {lid} {col} {text!r}: no rod with that ID in RODS")
+        return name
     if re.fullmatch(r"[Rr]\d+[AaBb]", text):
         raise r.err(n, f"line {lid} {col} {text!r}: lines attached to rods are not supported")
     pid = _int(r, n, text, f"line {lid} {col}")
@@ -427,12 +441,11 @@ def _world(point: dict, bodies) -> list[float]:
                                      point["body"]), b))
 
 
-def _lines(r: _Reader, sec, types: dict, points: dict, bodies) -> list:
+def _lines(r: _Reader, sec, types: dict, points: dict, bodies, rigid=None, att=None) -> list:
     n0, header, body = sec
     names, rows = _rows(r, body, 2)
     v1 = len(names) >= 3 and names[2].lower().startswith("unstr")
     out = []
-    by_name = {p["name"]: p for p in points.values()}
     for n, row in rows:
         if len(row) < 6:
             raise r.err(n, "LINES: expected 7 columns (ID LineType AttachA AttachB UnstrLen "
@@ -445,13 +458,15 @@ def _lines(r: _Reader, sec, types: dict, points: dict, bodies) -> list:
         if tname not in types:
             raise r.err(n, f"line {lid} LineType: unknown line type {tname!r} (defined: "
                            f"{', '.join(types)})")
-        ea, eb = _end(r, n, a, points, lid, "AttachA"), _end(r, n, b, points, lid, "AttachB")
+        ea = _end(r, n, a, points, lid, "AttachA", rigid, att)
+        eb = _end(r, n, b, points, lid, "AttachB", rigid, att)
         if ea == eb:
             raise r.err(n, f"line {lid}: both ends on point {a}")
         L = _num(r, n, length, f"line {lid} UnstrLen")
         if L == 0.0:
             raise r.err(n, f"line {lid} UnstrLen: must not be 0")
         if L < 0.0:
+            by_name = {p["name"]: p for p in points.values()}
             pa, pb = _world(by_name[ea], bodies), _world(by_name[eb], bodies)
             L = -L * math.dist(pa, pb)
         segs = _int(r, n, nseg, f"line {lid} NumSegs")
@@ -466,7 +481,7 @@ def _lines(r: _Reader, sec, types: dict, points: dict, bodies) -> list:
     return out
 
 
-def _failure(r: _Reader, sec, points: dict, lines: list) -> list:
+def _failure(r: _Reader, sec, points: dict, lines: list, rigid=None) -> list:
     n0, header, body = sec
     _, rows = _rows(r, body, 2)
     out = []
@@ -475,19 +490,26 @@ def _failure(r: _Reader, sec, points: dict, lines: list) -> list:
             raise r.err(n, "FAILURE: expected 5 columns (FailureID Point Line(s) FailTime "
                            f"FailTen), got {len(row)}")
         fid = row[0]
-        if re.fullmatch(r"[Rr]\d+[AaBb]", row[1]):
-            raise r.err(n, f"failure {fid}: failures at rod ends are not supported")
-        pid = _int(r, n, row[1], f"failure {fid} Point")
-        if pid not in points:
-            raise r.err(n, f"failure {fid}: no point with ID {pid}")
+        rod = moordyn_attach.rod_end_name(row[1], rigid[0] if rigid else {})
+        if rod is not None:                    # a rod end (moordyn_attach)
+            if rod not in points:
+                raise r.err(n, f"failure {fid} Point {row[1]!r}: no line ends on that rod "
+                               "end" if rod else f"failure {fid} Point {row[1]!r}: no rod "
+                               "with that ID in RODS")
+            pname = rod
+        else:
+            pid = _int(r, n, row[1], f"failure {fid} Point")
+            if pid not in points:
+                raise r.err(n, f"failure {fid}: no point with ID {pid}")
+            pname = points[pid]["name"]
         lids = [_int(r, n, x, f"failure {fid} Line(s)") for x in row[2].split(",") if x]
-        pname = points[pid]["name"]
         for lid in lids:
             ln = next((x for x in lines if x["name"] == f"line{lid}"), None)
             if ln is None:
                 raise r.err(n, f"failure {fid}: no line with ID {lid}")
             if pname not in (ln["end_a"], ln["end_b"]):
-                raise r.err(n, f"failure {fid}: line {lid} is not attached to point {pid}")
+                raise r.err(n, f"failure {fid}: line {lid} is not attached to point "
+                               f"{row[1]}")
         t = _num(r, n, row[3], f"failure {fid} FailTime", nonneg=True)
         ten = _num(r, n, row[4], f"failure {fid} FailTen", nonneg=True)
         if t == 0.0 and ten == 0.0:

@@ -162,8 +162,23 @@ class RigidSystem:
         self.evaluate()
 
     # ------------------------------------------------------------------ outputs
-    def rod_nodes(self, i: int) -> np.ndarray:
-        """World positions of rod ``i``'s nodes (N + 1, 3), end A first."""
+    def free_bodies(self) -> tuple[str, ...]:
+        """The free bodies' MoorDyn names ("Body1", ...)."""
+        return tuple(b.name.capitalize() for b in self.model.bodies if b.kind == "free")
+
+    def free_body_state(self, name: str) -> tuple[Pose, Twist]:
+        """:meth:`body_state` of the body named ``name`` ("Body1" or "body1")."""
+        return self.body_state(_named(self.model.bodies, name, "body"))
+
+    def rods(self) -> tuple[str, ...]:
+        """The rods' MoorDyn names ("Rod1", ...)."""
+        return tuple(r.name.capitalize() for r in self.model.rods)
+
+    def rod_nodes(self, i) -> np.ndarray:
+        """World positions of rod ``i``'s nodes (N + 1, 3), end A first (``i``: its index or
+        name, "Rod1" or "rod1")."""
+        if isinstance(i, str):
+            i = _named(self.model.rods, i, "rod")
         A = self.arrays
         return A['node_r'][A['rod_ptr'][i]:A['rod_ptr'][i + 1]].copy()
 
@@ -249,6 +264,15 @@ class RigidSystem:
             self.advance(dt_out)
             out[k] = [self.channel(c) for c in channels]
         return times, out
+
+
+def _named(objs, name: str, what: str) -> int:
+    """The index of the object named ``name`` (case-insensitive) among ``objs``."""
+    names = [o.name for o in objs]
+    if name.lower() not in names:
+        raise ValueError(f"{what}: unknown {what} {name!r} (defined: "
+                         f"{', '.join(n.capitalize() for n in names) or 'none'})")
+    return names.index(name.lower())
 
 
 def _z_onto(q: np.ndarray) -> np.ndarray:

@@ -1,0 +1,124 @@
+"""``mooring_ros simulate FILE.dat`` for a MoorDyn v2 file with lines and rods or free bodies
+(issue 23): :class:`mooring_ros.core.rigid_lines.RigidLineSystem` for ``--duration`` s from the
+file's start (the objects at rest at their input poses, the lines from the file's start-up
+around them), a row every ``--output-dt`` s (default 0.05 s): ``--output`` the lines' usual CSV
+(tensions, the coupled bodies' wrench), ``--channels`` MoorDyn's channels of the file's OUTPUTS
+(or ``--channel-names``): the lines', points' and coupled bodies' (:mod:`mooring_ros.io.channels`)
+with the rods' ``ROD<n>...`` and the free bodies' ``BODY<n>...`` (:mod:`mooring_ros.core.rigid`)."""
+from __future__ import annotations
+
+import argparse
+import csv
+import re
+import sys
+from pathlib import Path
+
+from ..core.config import config_path
+from ..io.motion import MotionError
+from .rigid_simulate import NOT_HERE
+
+
+def is_rigid_lines_file(spec) -> Path | None:
+    """The path of ``spec`` when it is a MoorDyn file with lines and rods or free bodies."""
+    from ..core.moordyn_file import looks_like_moordyn, parse
+    try:
+        p = config_path(spec)
+        text = p.read_text()
+        if not looks_like_moordyn(text):
+            return None
+        up = text.upper()
+        if "ROD" not in up and "FREE" not in up and "FIX" not in up:
+            return None
+        parsed = parse(text, p.name, folder=p.parent, rigid=True)
+    except Exception:              # (the usual path names what is wrong with it)
+        return None
+    return p if parsed.rigid is not None else None
+
+
+def _rigid_channel(name: str, system) -> bool:
+    m = re.fullmatch(r"(ROD|BODY)(\d+)\D.*", name.strip().upper())
+    if m is None:
+        return False
+    objs = system.rs.model.rods if m.group(1) == "ROD" else system.rs.model.bodies
+    return f"{m.group(1).lower()}{int(m.group(2))}" in [o.name for o in objs]
+
+
+def _channels(names: list[str], system):
+    """(names kept, functions of a Sample) of the MoorDyn channels ``names``."""
+    from ..io.channels import ChannelError, channel
+    import logging
+    kept, fns = [], []
+    for name in names:
+        if _rigid_channel(name, system):
+            try:
+                system.channel(name)
+            except ValueError as exc:
+                raise ChannelError(f"--channels: {exc}") from None
+            fns.append(lambda s, n=name: system.channel(n))
+        else:
+            fn = channel(name, system.system)
+            if fn is None:
+                logging.getLogger("mooring_ros.channels").warning(
+                    f"--channels: channel {name!r} is not supported here: skipped")
+                continue
+            fns.append(fn)
+        kept.append(name.strip().upper())
+    return kept, fns
+
+
+def simulate_rigid_lines(args: argparse.Namespace, path: Path) -> int:
+    from ..core import rigid_lines
+    from ..io.channels import Sample, channel_names
+    from ..io.results import CsvSink, close_sinks
+    from .options import environment_args
+
+    for name in NOT_HERE:
+        if name != "channels" and getattr(args, name, None):
+            raise MotionError(f"--{name.replace('_', '-')}: {path.name} has lines with rods or "
+                              "free bodies, which start at rest from their input poses (no "
+                              "motion input)")
+    if args.duration is None or not (args.duration > 0.0):
+        raise MotionError(f"--duration: required and > 0 for {path.name} (lines with rods or "
+                          f"free bodies), got {args.duration!r}")
+    dt_out = args.output_dt or 0.05
+    if not (dt_out > 0.0):
+        raise MotionError(f"--output-dt: must be > 0, got {dt_out!r}")
+    system = rigid_lines.load(path, environment_args(args), dt=args.dt or None)
+    s = system.system
+    sinks = [CsvSink(args.output, s.names, bodies=s.body_names, time_step=dt_out)]
+    chan = None
+    try:
+        if args.channels:
+            names = channel_names(s.cfg.outputs, args.channel_names)
+            kept, fns = _channels(names, system)
+            if not kept:
+                raise MotionError("--channels: none of the channels "
+                                  f"{', '.join(names) or '(none requested)'} is supported")
+            chan = open(args.channels, "w", newline="")
+            w = csv.writer(chan)
+            w.writerow(["Time"] + kept)
+    except BaseException:
+        close_sinks(sinks, keep=False)
+        raise
+    steps = int(round(args.duration / dt_out))
+    try:
+        out = system.outputs()
+        for k in range(steps + 1):
+            if k:
+                out = system.advance(dt_out)
+            sinks[0].write(out)
+            if chan is not None:
+                smp = Sample(out, s)
+                w.writerow([f"{system.t:.10g}"] + [f"{f(smp):.10g}" for f in fns])
+            for msg in getattr(out, "events", None) or ():
+                if not args.quiet:
+                    print(f"mooring_ros: {msg}", file=sys.stderr)
+    finally:
+        close_sinks(sinks)
+        if chan is not None:
+            chan.close()
+    if not args.quiet:
+        print(f"wrote {steps + 1} rows to {args.output} ({len(system.rods())} rods, "
+              f"{len(system.rs.model.bodies)} bodies with their own dynamics, "
+              f"{s.lines.n_lines} lines)", file=sys.stderr)
+    return 0

@@ -1,0 +1,176 @@
+"""Lines with MoorDyn v2 rods and free bodies (issue 23 items 1-3): one state, one scheme.
+
+:class:`RigidLineSystem` runs a MoorDyn file that has lines and rods or free/fixed bodies
+(``simulate FILE.dat``): the lines of a :class:`~.system.MooringSystem` (the file's lines, with
+each line end on a rod end or on a point of a free or fixed body read as a fixed point there,
+:mod:`.moordyn_attach`) and the objects of a :class:`~.rigid.RigidSystem`, their state rows
+after the line nodes' in one pair of arrays (r, v) that the compiled RK4 scheme
+(:func:`.kernel.advance_rk4`, MoorDyn's default) advances through one force evaluation
+(:func:`.kernel.forces._accel`): the line end nodes on an object move with it
+(:func:`.kernel.rigid.rigid_kinematics`: MoorDyn's kinematic constraint of a line end on a
+rod end or a body point) and their net force (segment tension, the node's own wet weight and
+fluid loads) with its moment and their mass blocks go into the object's (MoorDyn's
+``Line::getEndStuff`` added by ``Rod::getNetForceAndMass`` and ``Body::doRHS``;
+:func:`.kernel.rigid.rigid_accel`).
+
+Start (MoorDyn's, issue 23 item 3): the free rods and bodies at rest at their input pose; the
+lines and free points around them from the file's start-up (:mod:`.start_up`: the static
+equilibrium's Newton solve, MoorDyn's relaxations or its unrelaxed start) with the objects
+held there as the fixed ends. Failures (FAILURE rows, also at rod ends ``R<n>A``) release the
+line end from its object as a point failure does (:meth:`.outputs.OutputAssembler.check_failures`).
+
+Coupled points and bodies of such a file are held at their input positions (no motion input
+here, as :class:`~.rigid.RigidSystem` holds coupled rods); waves and depth-varying currents are
+refused by :func:`.rigid.load_model`.
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+from . import kernel
+from .kinematics import Pose, Twist
+from .rigid import RigidSystem
+from .system import MooringSystem
+
+_NO_KIN = np.zeros((4, 0, 7))
+_NONE = np.zeros((0, 3))
+
+
+def load(path: str | Path, environment: dict | None = None, dt: float | None = None):
+    """A :class:`RigidLineSystem` of the MoorDyn file ``path`` (lines with rods or free
+    bodies); ``environment`` and ``dt`` as the command line gives them."""
+    from .config import from_dict
+    from .moordyn_file import parse
+    from .rigid import load_model
+
+    path = Path(path)
+    model = load_model(path)
+    parsed = parse(path.read_text(), path.name, environment=environment, folder=path.parent,
+                   rigid=True)
+    cfg = from_dict(parsed.config, source=path.name)
+    if dt:
+        cfg = cfg.overridden(dt=dt)
+    return RigidLineSystem(cfg, model, parsed.attachments, dt=cfg.solver.dt or None)
+
+
+class RigidLineSystem:
+    """The lines of ``cfg`` with the rods and bodies of ``model`` (a
+    :class:`~.rigid_model.RigidModel`), their shared points given by ``attachments`` (point
+    name -> :class:`~.moordyn_attach.Attachment`), stepped in time from t = 0."""
+
+    def __init__(self, cfg, model, attachments: dict, dt: float | None = None):
+        self.system = MooringSystem(cfg)
+        self.rs = RigidSystem(model, dt=dt or None)
+        self.attachments = dict(attachments)
+        s = self.system
+        self.dt = min(float(dt or s.dt), s.dt_limit)
+        pose = Pose.from_euler(*cfg.bodies[0].initial_pose) if cfg.bodies else Pose()
+        self._fl, _, self._arm = s._moving(pose, Twist(), None, None)
+        s.initialize(0.0, pose)
+        st = s.stepper
+        self.n = s.lines.n_nodes
+        self.r = np.vstack([st.r, self.rs.r])
+        self.v = np.vstack([st.v, self.rs.v])
+        self.acc = np.zeros_like(self.r)
+        self.t = 0.0
+        self._link()
+
+    # ------------------------------------------------------------------ the shared arrays
+    def _link(self) -> None:
+        """The kernel's data of the lines with the objects (rows after the line nodes'), the
+        line ends on the objects (those not released), the nodes held still; the views of the
+        stepper and the rigid system into the shared state."""
+        s, rs, n = self.system, self.rs, self.n
+        L = s.lines
+        rods = [x.name for x in rs.model.rods]
+        bodies = [x.name for x in rs.model.bodies]
+        node, kind, obj, local = [], [], [], []
+        for e, p in enumerate(L.end_point):
+            a = self.attachments.get(p)
+            nd = int(L.end_nodes[e])
+            if a is None or L.free[nd]:
+                continue
+            node.append(nd)
+            kind.append(a.kind)
+            obj.append(bodies.index(a.obj) if a.kind == 2 else rods.index(a.obj))
+            local.append(a.local)
+        A = dict(rs.arrays)
+        A["rod_row"] = rs.rod_row + n
+        A["body_row"] = rs.body_row + n
+        A["att_node"] = np.array(node, dtype=np.int64)
+        A["att_kind"] = np.array(kind, dtype=np.int64)
+        A["att_obj"] = np.array(obj, dtype=np.int64)
+        A["att_local"] = np.array(local, dtype=float).reshape(-1, 3)
+        A["att_F"] = np.zeros((len(node), 3))
+        self.att_node = A["att_node"]
+        rigid = kernel.new_rigid_arrays(*(A[f] for f in kernel.rigid.RIGID_FIELDS))
+        # the lines' own arrays (shared) with the objects; the LineSet keeps its own (None):
+        # its end loads and net forces are the lines' alone
+        L.rigid, L._kargs = rigid, None
+        try:
+            self.data = L.kernel_args()
+        finally:
+            L.rigid, L._kargs = None, None
+        held = ~np.isin(L.fixed, self.att_node)
+        self.anch = np.concatenate([L.fixed[held], L.moving]).astype(np.int64)
+        self.anch_pos = np.ascontiguousarray(np.vstack([L.fixed_pos[held],
+                                                        np.asarray(self._fl).reshape(-1, 3)]))
+        self._views()
+
+    def _views(self) -> None:
+        st, rs, n = self.system.stepper, self.rs, self.n
+        self.acc[:] = 0.0
+        kernel.forces._accel(self.r, self.v, self.data, self.acc)
+        st.r, st.v, st.t = self.r[:n], self.v[:n], self.t
+        st.acc = np.zeros((len(self.system.lines.moving), 3))
+        rs.r, rs.v, rs.acc, rs.t = self.r[n:], self.v[n:], self.acc[n:], self.t
+
+    # ------------------------------------------------------------------ stepping
+    def advance(self, duration: float):
+        """Advance by ``duration`` s in RK4 steps of at most dt; the outputs of the lines at the
+        end (:class:`~.outputs.Outputs`), after the failures that are due."""
+        m = max(1, int(math.ceil(duration / self.dt - 1e-9)))
+        i0 = np.zeros(0, dtype=np.int64)
+        kernel.advance_rk4(m, duration / m, self.t, self.r, self.v, _NONE, _NONE, _NONE, _NONE,
+                           self.t, 1.0, i0, self.anch, self.anch_pos, self.data, False, _NO_KIN,
+                           0.0, 1.0)
+        self.t += duration
+        self._views()
+        return self.outputs()
+
+    def outputs(self):
+        """The lines' outputs at the state (failures that are due happen first)."""
+        s = self.system
+        st = s.stepper
+        out = s.out.outputs(st, self._arm)
+        if s.out.failures:
+            moving, failed = s.lines.moving.copy(), len(s.out.failed)
+            st.fl, st.flv = self._fl, np.zeros_like(self._fl)
+            out = s.out.check_failures(st, out, self._arm)
+            if len(s.out.failed) > failed:          # released ends: free nodes now
+                self._fl, self._arm = st.fl, self._arm[np.isin(moving, s.lines.moving)]
+                self._link()
+        return out
+
+    # ------------------------------------------------------------------ the read API
+    def free_bodies(self) -> tuple[str, ...]:
+        return self.rs.free_bodies()
+
+    def free_body_state(self, name: str) -> tuple[Pose, Twist]:
+        return self.rs.free_body_state(name)
+
+    def rods(self) -> tuple[str, ...]:
+        return self.rs.rods()
+
+    def rod_nodes(self, name: str) -> np.ndarray:
+        return self.rs.rod_nodes(name)
+
+    def cylinders(self):
+        return self.rs.cylinders()
+
+    def channel(self, name: str) -> float:
+        """A ``ROD<n>...`` or ``BODY<n>...`` channel of the rods and free bodies."""
+        return self.rs.channel(name)
