@@ -349,7 +349,7 @@ def _bodies(r: _Reader, sec) -> dict:
     return out
 
 
-def _points(r: _Reader, sec, bodies: dict, rigid=None, att=None):
+def _points(r: _Reader, sec, bodies: dict, rigid=None, attached=None):
     points = {}
     used_bodies = dict()
     if sec is None:
@@ -390,7 +390,7 @@ def _points(r: _Reader, sec, bodies: dict, rigid=None, att=None):
             if m.group(1) == "body":
                 bid = int(m.group(2))
                 if rigid and bid in rigid[1]:      # a free or fixed body (moordyn_attach)
-                    moordyn_attach.body_point(d, rigid[1][bid], att)
+                    moordyn_attach.body_point(d, rigid[1][bid], attached)
                     points[pid] = d
                     continue
                 if bid not in bodies:
