@@ -254,6 +254,25 @@ class MooringSystem:
             raise ValueError(f"body: unknown body {name!r} (defined: "
                              f"{', '.join(self.body_names)})") from None
 
+    # the read API of rods and free bodies (core/rigid_lines.RigidLineSystem has them): none
+    def free_bodies(self) -> tuple[str, ...]:
+        """The free bodies' names: none here (lines alone)."""
+        return ()
+
+    def free_body_state(self, name: str) -> tuple[Pose, Twist]:
+        raise ValueError(f"free body: unknown free body {name!r} (defined: none)")
+
+    def rods(self) -> tuple[str, ...]:
+        """The rods' names: none here (lines alone)."""
+        return ()
+
+    def rod_nodes(self, name: str) -> np.ndarray:
+        raise ValueError(f"rod: unknown rod {name!r} (defined: none)")
+
+    def cylinders(self) -> tuple:
+        """The rods as cylinders to draw: none here."""
+        return ()
+
     def set_progress(self, callback) -> None:
         """``callback(line)`` gets a status line during a static solve longer than a second."""
         self.lines.progress = callback
