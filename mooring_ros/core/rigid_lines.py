@@ -25,6 +25,7 @@ refused by :func:`.rigid.load_model`.
 """
 from __future__ import annotations
 
+import logging
 import math
 from pathlib import Path
 
@@ -51,6 +52,12 @@ def load(path: str | Path, environment: dict | None = None, dt: float | None = N
     parsed = parse(path.read_text(), path.name, environment=environment, folder=path.parent,
                    rigid=True)
     cfg = from_dict(parsed.config, source=path.name)
+    free = [o.name for o in (*model.rods, *model.bodies) if o.kind in ("free", "pinned")]
+    if free and cfg.start_up.method != "unrelaxed":
+        logging.getLogger("mooring_ros.config").warning(
+            f"{path.name}: the lines' start ({cfg.start_up.method}) holds {', '.join(free)} "
+            "at the input poses, where they start at rest (MoorDyn-C 2.7.2's initial-condition "
+            "stage moves free rods and bodies with the lines; with TmaxIC 0 both start alike)")
     if dt:
         cfg = cfg.overridden(dt=dt)
     return RigidLineSystem(cfg, model, parsed.attachments, dt=cfg.solver.dt or None)
