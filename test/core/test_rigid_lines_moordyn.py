@@ -1,5 +1,6 @@
 """Lines on rods and free bodies against MoorDyn-C 2.7.2 (PyPI ``moordyn``) on the same files
-(test/moordyn_cases/buoy_rod_line.dat, body_three_lines.dat; README there). Issue 23 asks for
+(test/moordyn_cases/buoy_rod_line.dat, a variant of it with a free point, and
+body_three_lines.dat; README there). Issue 23 asks for
 settled forces' peak and mean within 1 % and positions within 1 % of their travel; the runs
 agree far closer (measured: the buoy rod's end A within 5e-5 of its travel over 30 s, the
 floating body's surge, heave and pitch within 4e-4 to 5e-3 of theirs and the fairleads' end
@@ -20,15 +21,19 @@ CASES = Path(__file__).resolve().parents[1] / "moordyn_cases"
 DTC = 0.05
 
 
-def _moordyn(name: str, duration: float, probe):
-    """MoorDyn on the file (a copy: MoorDyn writes its .out files next to its input), stepped by
-    DTC; ``probe(md, system)`` after every step returns the row kept."""
-    import shutil
+def _copy(name: str, text: str | None = None) -> Path:
+    """The case file (or ``text``) in a fresh folder: MoorDyn writes its .out files there."""
     import tempfile
 
-    moordyn = pytest.importorskip("moordyn")
     target = Path(tempfile.mkdtemp(prefix="md23_")) / name
-    shutil.copy(CASES / name, target)
+    target.write_text((CASES / name).read_text() if text is None else text)
+    return target
+
+
+def _moordyn(target: Path, duration: float, probe):
+    """MoorDyn on the file ``target``, stepped by DTC; ``probe(md, system)`` after every step
+    returns the row kept."""
+    moordyn = pytest.importorskip("moordyn")
     with quiet_stdout():
         system = moordyn.Create(str(target))
         moordyn.SetVerbosity(system, moordyn.LEVEL_NONE)
@@ -43,8 +48,8 @@ def _moordyn(name: str, duration: float, probe):
     return np.array(rows)
 
 
-def _ours(name: str, duration: float, probe):
-    s = rigid_lines.load(CASES / name)
+def _ours(target: Path, duration: float, probe):
+    s = rigid_lines.load(target)
     return np.array([probe(s, s.advance(DTC)) for _ in range(int(round(duration / DTC)))])
 
 
@@ -78,10 +83,42 @@ def test_buoy_rod_on_a_line_and_a_chain_hung_from_a_fixed_rod_follow_moordyn():
         return [a[0], a[2], *out.fairlead_line_tension]
 
     T = 30.0
-    ref = _moordyn("buoy_rod_line.dat", T, md_probe)
-    ours = _ours("buoy_rod_line.dat", T, probe)
+    target = _copy("buoy_rod_line.dat")
+    ref = _moordyn(target, T, md_probe)
+    ours = _ours(target, T, probe)
     _check(ours, ref, (0, 1), (2, 3), int(20.0 / DTC))
     assert ref[-1, 0] > 7.0                         # it moved over its anchor (x = 8 m)
+
+
+def test_a_line_through_a_free_point_to_a_rod_end_follows_moordyn():
+    """The buoy rod's line split in two at a free point of 100 kg (a network of lines ending
+    on the rod): the rod's end A and the rope's end segment tension at the rod."""
+    text = (CASES / "buoy_rod_line.dat").read_text()
+    text = text.replace(
+        "2    Fixed      100.0    0.0      -100.0  0       0       0     0\n",
+        "2    Fixed      100.0    0.0      -100.0  0       0       0     0\n"
+        "3    Free       4.0      0.0      -60.0   100     0       0     0\n")
+    text = text.replace(
+        "1    rope       1        R1A      80.3      20       -\n"
+        "2    chain      2        R2B      100.0     20       -\n",
+        "1    rope       1        3        40.3      10       -\n"
+        "2    rope       3        R1A      40.3      10       -\n"
+        "3    chain      2        R2B      100.0     20       -\n").replace(
+        "LINE1N20PX\nLINE1N20PZ\n", "")
+    assert "3    Free" in text and "R1A      40.3" in text
+
+    def md_probe(md, system):
+        a = md.GetRodNodePos(md.GetRod(system, 1), 0)
+        return [a[0], a[2], _end_tension(md, md.GetLine(system, 2), 10)]
+
+    def probe(s, out):
+        a = s.rod_nodes("Rod1")[0]
+        return [a[0], a[2], out.fairlead_line_tension[1]]
+
+    target = _copy("buoy_rod_line.dat", text)
+    ref = _moordyn(target, 30.0, md_probe)
+    ours = _ours(target, 30.0, probe)
+    _check(ours, ref, (0, 1), (2,), int(20.0 / DTC))
 
 
 def test_floating_body_on_three_catenaries_follows_moordyn():
@@ -98,7 +135,8 @@ def test_floating_body_on_three_catenaries_follows_moordyn():
                 *out.fairlead_line_tension]
 
     T = 60.0
-    ref = _moordyn("body_three_lines.dat", T, md_probe)
-    ours = _ours("body_three_lines.dat", T, probe)
+    target = _copy("body_three_lines.dat")
+    ref = _moordyn(target, T, md_probe)
+    ours = _ours(target, T, probe)
     _check(ours, ref, (0, 1, 2), (3, 4, 5), int(40.0 / DTC))
     assert abs(ref[-1, 2]) < 0.1 * 10.0                  # the pitch has decayed
