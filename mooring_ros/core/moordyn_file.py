@@ -47,7 +47,9 @@ next header. What is read and how it maps (MoorDyn's units and conventions):
 Points are named ``point<ID>``, lines ``line<ID>`` with MoorDyn's IDs, so ``anchor_tension`` is
 the AttachA end and ``fairlead_tension`` the AttachB end (ANCHTEN / FAIRTEN). ROD TYPES, RODS
 and the Free/Fixed BODIES are read by :mod:`.moordyn_rods` (``parse(..., rigid=True)``, for
-:mod:`.rigid`, a file without lines); with lines they stop with an error naming the section.
+:mod:`.rigid`, a file without lines, and :mod:`.rigid_lines` with lines: line ends on rod ends
+and on points of those bodies become fixed points that the objects carry, ``Parsed.attachments``,
+:mod:`.moordyn_attach`); without ``rigid`` they stop with an error naming the section.
 Sections this model has no counterpart for (EXTERNAL LOADS, CONTROL, WaveKin 4 to 6, dynamic
 and 4D currents, viscoelastic EA) stop
 with an error that names the section (or option) and the line number. A file written for
@@ -102,8 +104,8 @@ def parse(text: str, source: str = "<moordyn>", environment: dict | None = None,
 
     Rods and bodies with their own dynamics (:mod:`.moordyn_rods`) are read into
     ``Parsed.rigid`` with ``rigid`` (for :mod:`mooring_ros.core.rigid`, which simulates them
-    without lines; a file of them need not have lines); without it they are an error naming
-    them (the line solver does not carry them yet)."""
+    without lines, a file of them need not have lines, and :mod:`.rigid_lines` with lines, the
+    line ends on them in ``Parsed.attachments``); without it they are an error naming them."""
     r = _Reader(text, source)
     got = {}
     front = []
@@ -176,10 +178,11 @@ def parse(text: str, source: str = "<moordyn>", environment: dict | None = None,
 
 
 def _no_rigid(r: _Reader, got: dict) -> None:
-    """Refuse rods and bodies with their own dynamics, naming the section and the line: the
-    line solver does not carry them yet (:mod:`mooring_ros.core.rigid` simulates them alone)."""
-    why = ("{what} are simulated without lines only (mooring_ros.core.rigid); with lines "
-           "they are not supported yet")
+    """Refuse rods and bodies with their own dynamics, naming the section and the line: only
+    ``simulate`` carries them (:mod:`mooring_ros.core.rigid` alone, :mod:`.rigid_lines` with
+    lines)."""
+    why = ("{what} are simulated by `mooring_ros simulate FILE.dat` only (mooring_ros.core."
+           "rigid, with lines mooring_ros.core.rigid_lines); not supported here yet")
     for sid, what in (("rod_types", "rod types"), ("rods", "rods")):
         if sid in got:
             n, header, body = got[sid]
@@ -424,7 +427,8 @@ def _end(r: _Reader, n: int, text: str, points: dict, lid: int, col: str, rigid=
             raise r.err(n, f"line {lid} {col} {text!r}: no rod with that ID in RODS")
         return name
     if re.fullmatch(r"[Rr]\d+[AaBb]", text):
-        raise r.err(n, f"line {lid} {col} {text!r}: lines attached to rods are not supported")
+        raise r.err(n, f"line {lid} {col} {text!r}: no rod with that ID (the file has no "
+                       "RODS)")
     pid = _int(r, n, text, f"line {lid} {col}")
     if pid not in points:
         raise r.err(n, f"line {lid} {col}: no point with ID {pid}")

@@ -249,7 +249,7 @@ def test_static_tensions_match_moordyn_on_the_same_file(tmp_path):
     (("1    chain     1        4", "1    chain     1        9"),
      "oc4.dat:19: line 1 AttachB: no point with ID 9"),
     (("1    chain     1        4", "1    chain     1        R1A"),
-     "oc4.dat:19: line 1 AttachB 'R1A': lines attached to rods are not supported"),
+     "oc4.dat:19: line 1 AttachB 'R1A': no rod with that ID (the file has no RODS)"),
     (("200       WtrDpth", "bathy.txt WtrDpth"),
      "oc4.dat:28: option WtrDpth = bathy.txt: the file is read from the input file's folder, "
      "which is not known here"),
@@ -282,11 +282,12 @@ ID   Attachment  X0  Y0  Z0  r0  p0  y0  Mass  CG*  I*  Volume  CdA*  Ca*
 
 
 @pytest.mark.parametrize("section,message", [
-    (RODS, "oc4.dat:10: section 'RODS' (line 7): rods are simulated without lines only "
-     "(mooring_ros.core.rigid); with lines they are not supported yet"),
+    (RODS, "oc4.dat:10: section 'RODS' (line 7): rods are simulated by `mooring_ros simulate "
+     "FILE.dat` only (mooring_ros.core.rigid, with lines mooring_ros.core.rigid_lines); not "
+     "supported here yet"),
     (BODIES, "oc4.dat:10: section BODIES (line 7): body 1 has attachment 'Free': bodies with "
-     "their own dynamics are simulated without lines only (mooring_ros.core.rigid); with lines "
-     "they are not supported yet"),
+     "their own dynamics are simulated by `mooring_ros simulate FILE.dat` only (mooring_ros."
+     "core.rigid, with lines mooring_ros.core.rigid_lines); not supported here yet"),
 ])
 def test_unsupported_sections_are_refused_with_section_and_line(section, message):
     text = OC4.replace("---------------------- POINTS", section + "---------------------- POINTS")
