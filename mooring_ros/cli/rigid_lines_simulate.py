@@ -15,7 +15,7 @@ from pathlib import Path
 
 from ..core.config import config_path
 from ..io.motion import MotionError
-from .rigid_simulate import NOT_HERE
+from .rigid_simulate import NOT_HERE, check_options
 
 
 def is_rigid_lines_file(spec) -> Path | None:
@@ -72,17 +72,9 @@ def simulate_rigid_lines(args: argparse.Namespace, path: Path) -> int:
     from ..io.results import CsvSink, close_sinks
     from .options import environment_args
 
-    for name in NOT_HERE:
-        if name != "channels" and getattr(args, name, None):
-            raise MotionError(f"--{name.replace('_', '-')}: {path.name} has lines with rods or "
-                              "free bodies, which start at rest from their input poses (no "
-                              "motion input)")
-    if args.duration is None or not (args.duration > 0.0):
-        raise MotionError(f"--duration: required and > 0 for {path.name} (lines with rods or "
-                          f"free bodies), got {args.duration!r}")
-    dt_out = args.output_dt or 0.05
-    if not (dt_out > 0.0):
-        raise MotionError(f"--output-dt: must be > 0, got {dt_out!r}")
+    dt_out = check_options(args, path, [x for x in NOT_HERE if x != "channels"],
+                           "lines with rods or free bodies, which start at rest from their "
+                           "input poses (no motion input)")
     system = rigid_lines.load(path, environment_args(args), dt=args.dt or None)
     s = system.system
     sinks = [CsvSink(args.output, s.names, bodies=s.body_names, time_step=dt_out)]

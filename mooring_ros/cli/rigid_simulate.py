@@ -35,20 +35,26 @@ def is_rigid_file(spec) -> Path | None:
     return p
 
 
-def simulate_rigid(args: argparse.Namespace, path: Path) -> int:
-    from ..core.rigid import RigidSystem, load_model
-
-    for name in NOT_HERE:
+def check_options(args: argparse.Namespace, path: Path, refused, what: str) -> float:
+    """Refuse the options ``refused`` (a file of ``what``) and a missing ``--duration``; the
+    output interval (``--output-dt``, default 0.05 s)."""
+    for name in refused:
         if getattr(args, name, None):
-            raise MotionError(f"--{name.replace('_', '-')}: {path.name} has rods and free "
-                              "bodies only, which start at rest from their input poses (no "
-                              "motion input, no lines)")
+            raise MotionError(f"--{name.replace('_', '-')}: {path.name} has {what}")
     if args.duration is None or not (args.duration > 0.0):
-        raise MotionError(f"--duration: required and > 0 for {path.name} (rods and free "
-                          f"bodies), got {args.duration!r}")
+        raise MotionError(f"--duration: required and > 0 for {path.name} ({what.split(',')[0]})"
+                          f", got {args.duration!r}")
     dt_out = args.output_dt or 0.05
     if not (dt_out > 0.0):
         raise MotionError(f"--output-dt: must be > 0, got {dt_out!r}")
+    return dt_out
+
+
+def simulate_rigid(args: argparse.Namespace, path: Path) -> int:
+    from ..core.rigid import RigidSystem, load_model
+
+    dt_out = check_options(args, path, NOT_HERE, "rods and free bodies only, which start at "
+                           "rest from their input poses (no motion input, no lines)")
     model = load_model(path)
     system = RigidSystem(model, dt=args.dt or None)
     from ..core.moordyn_file import parse

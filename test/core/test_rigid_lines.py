@@ -174,3 +174,29 @@ def test_simulate_writes_the_lines_and_the_rods_channels_together(tmp_path):
     assert len(lines) == 3 and "line1fairlead_tension" in lines.dtype.names
     assert cli_main("simulate", p, "--duration", 1.0, "--harmonic", "surge", 1.0, 10.0,
                     "--output", tmp_path / "x.csv") == 2
+
+
+@pytest.mark.slow
+def test_line_ends_move_with_their_body_and_the_read_api_names_the_objects():
+    """The floating body's three fairlead nodes stay on its points as it surges and pitches
+    (p + R b of its odometry pose), the column rods' nodes with it; the read API's names are
+    MoorDyn's ("Body1", "Rod1")."""
+    from mooring_ros.core import rigid_lines
+    from mooring_ros.core.kinematics import rotation_matrix
+
+    s = rigid_lines.load(CASES / "body_three_lines.dat")
+    s.advance(2.0)
+    assert s.free_bodies() == ("Body1",) and s.rods() == ("Rod1", "Rod2")
+    pose, twist = s.free_body_state("Body1")
+    R = rotation_matrix(pose.orientation)
+    top = s.system.topology
+    for j, b in enumerate(([8.0, 0.0, -15.0], [-4.0, 6.9282, -15.0], [-4.0, -6.9282, -15.0])):
+        node = top.end_nodes[2 * j + 1]
+        np.testing.assert_allclose(s.r[node], pose.position + R @ b, atol=1e-9)
+        np.testing.assert_allclose(s.v[node], twist.linear + np.cross(twist.angular, R @ b),
+                                   atol=1e-9)
+    np.testing.assert_allclose(s.rod_nodes("Rod2")[-1], pose.position + R @ [0, -4.0, 10.0],
+                               atol=1e-9)
+    assert abs(pose.position[0] - 3.0) > 0.01           # it has moved
+    names = [c[0] for c in s.cylinders()]
+    assert names == ["rod1", "rod2"]

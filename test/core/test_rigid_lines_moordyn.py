@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from mooring_ros.core import rigid_lines
-from support.moordyn_runner import quiet_stdout
+from support.moordyn_runner import probe_moordyn
 
 pytestmark = pytest.mark.slow
 CASES = Path(__file__).resolve().parents[1] / "moordyn_cases"
@@ -33,19 +33,8 @@ def _copy(name: str, text: str | None = None) -> Path:
 def _moordyn(target: Path, duration: float, probe):
     """MoorDyn on the file ``target``, stepped by DTC; ``probe(md, system)`` after every step
     returns the row kept."""
-    moordyn = pytest.importorskip("moordyn")
-    with quiet_stdout():
-        system = moordyn.Create(str(target))
-        moordyn.SetVerbosity(system, moordyn.LEVEL_NONE)
-        n = moordyn.NCoupledDOF(system)
-        moordyn.Init(system, [0.0] * n, [0.0] * n)
-        rows, t = [], 0.0
-        for _ in range(int(round(duration / DTC))):
-            moordyn.Step(system, [0.0] * n, [0.0] * n, t, DTC)
-            t += DTC
-            rows.append(probe(moordyn, system))
-        moordyn.Close(system)
-    return np.array(rows)
+    pytest.importorskip("moordyn")
+    return probe_moordyn(target, duration, DTC, probe)
 
 
 def _ours(target: Path, duration: float, probe):

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from mooring_ros.core.rigid import RigidSystem, load_model
-from support.moordyn_runner import quiet_stdout
+from support.moordyn_runner import probe_moordyn, quiet_stdout
 
 pytestmark = pytest.mark.slow
 CASES = Path(__file__).resolve().parents[1] / "moordyn_cases"
@@ -32,19 +32,8 @@ def _copy(name: str) -> str:
 def _moordyn(name: str, duration: float, probe):
     """MoorDyn on the file, stepped by DTC with no coupled input; ``probe(md, system)`` after
     every step returns the row kept."""
-    moordyn = pytest.importorskip("moordyn")
-    with quiet_stdout():
-        system = moordyn.Create(_copy(name))
-        moordyn.SetVerbosity(system, moordyn.LEVEL_NONE)
-        n = moordyn.NCoupledDOF(system)
-        moordyn.Init(system, [0.0] * n, [0.0] * n)
-        rows, t = [], 0.0
-        for _ in range(int(round(duration / DTC))):
-            moordyn.Step(system, [0.0] * n, [0.0] * n, t, DTC)
-            t += DTC
-            rows.append(probe(moordyn, system))
-        moordyn.Close(system)
-    return np.array(rows)
+    pytest.importorskip("moordyn")
+    return probe_moordyn(_copy(name), duration, DTC, probe)
 
 
 def test_sinking_rods_follow_moordyn():

@@ -182,3 +182,24 @@ def run_moordyn_out(path, coupled, times, workdir):
     names = text[0].split()
     rows = np.array([[float(x) for x in ln.split()] for ln in text[2:] if ln.strip()])
     return names, rows
+
+
+def probe_moordyn(path, duration: float, dtc: float, probe):
+    """MoorDyn on the input file ``path`` (MoorDyn writes its .out files next to it: give a
+    copy) with no coupled input, stepped by ``dtc`` for ``duration`` s; ``probe(moordyn,
+    system)`` after every step returns the row kept: the rows as an array."""
+    import moordyn
+    import numpy as np
+
+    with quiet_stdout():
+        system = moordyn.Create(str(path))
+        moordyn.SetVerbosity(system, moordyn.LEVEL_NONE)
+        n = moordyn.NCoupledDOF(system)
+        moordyn.Init(system, [0.0] * n, [0.0] * n)
+        rows, t = [], 0.0
+        for _ in range(int(round(duration / dtc))):
+            moordyn.Step(system, [0.0] * n, [0.0] * n, t, dtc)
+            t += dtc
+            rows.append(probe(moordyn, system))
+        moordyn.Close(system)
+    return np.array(rows)
