@@ -43,6 +43,27 @@ def _rigid_channel(name: str, system) -> bool:
     return f"{m.group(1).lower()}{int(m.group(2))}" in [o.name for o in objs]
 
 
+_POINT = re.compile(r"(?:P|POINT|C|CON)(\d+)(FX|FY|FZ|T|TEN)")
+
+
+def _object_point(name: str, system):
+    """``POINT<n>F*``/``T`` of a point on a rod or body: the net force of its lines' end nodes
+    (MoorDyn's Fnet of a point a body carries), or None for the other channels."""
+    import numpy as np
+    m = _POINT.fullmatch(name.strip().upper())
+    cfg, top = system.system.cfg, system.system.topology
+    i = int(m.group(1)) - 1 if m else -1
+    if not 0 <= i < len(cfg.points) or cfg.points[i].name not in system.attachments:
+        return None
+    nodes = [int(top.end_nodes[e]) for e, p in enumerate(top.end_points)
+             if p == cfg.points[i].name]
+    q = m.group(2)
+    if q in ("T", "TEN"):
+        return lambda s: float(np.linalg.norm(s.net[nodes].sum(axis=0)))
+    c = "XYZ".index(q[1])
+    return lambda s: float(s.net[nodes, c].sum())
+
+
 def _channels(names: list[str], system):
     """(names kept, functions of a Sample) of the MoorDyn channels ``names``."""
     from ..io.channels import ChannelError, channel
@@ -56,7 +77,7 @@ def _channels(names: list[str], system):
                 raise ChannelError(f"--channels: {exc}") from None
             fns.append(lambda s, n=name: system.channel(n))
         else:
-            fn = channel(name, system.system)
+            fn = _object_point(name, system) or channel(name, system.system)
             if fn is None:
                 logging.getLogger("mooring_ros.channels").warning(
                     f"--channels: channel {name!r} is not supported here: skipped")

@@ -393,6 +393,10 @@ def _points(r: _Reader, sec, bodies: dict, rigid=None, attached=None):
             if m.group(1) == "body":
                 bid = int(m.group(2))
                 if rigid and bid in rigid[1]:      # a free or fixed body (moordyn_attach)
+                    if mass or vol or cda or ca:
+                        raise r.err(n, f"point {pid}: Mass, Volume, CdA and Ca of a point on "
+                                       f"body {bid} (MoorDyn adds them to the body) are not "
+                                       "supported: give them to the body")
                     moordyn_attach.body_point(d, rigid[1][bid], attached)
                     points[pid] = d
                     continue

@@ -96,6 +96,14 @@ def test_bad_rod_ends_are_refused_naming_the_line(edit, message):
     assert str(exc.value).startswith(message)
 
 
+def test_a_point_with_mass_on_a_free_body_is_refused():
+    row = "1    Body1      8.0      0.0      -15.0   0 "
+    text = (CASES / "body_three_lines.dat").read_text().replace(row, row[:-2] + "50 ")
+    with pytest.raises(moordyn_file.MoorDynFileError, match="b.dat:26: point 1: Mass, Volume, "
+                       "CdA and Ca of a point on body 1"):
+        moordyn_file.parse(text, "b.dat", rigid=True)
+
+
 def test_a_failure_at_a_rod_end_is_a_failure_at_its_point():
     text = TETHER.replace("-- need this line", FAILURE.format(t=2.5))
     cfg = moordyn_file.parse(text, "t.dat", rigid=True).config

@@ -129,3 +129,27 @@ def test_floating_body_on_three_catenaries_follows_moordyn():
     ours = _ours(target, T, probe)
     _check(ours, ref, (0, 1, 2), (3, 4, 5), int(40.0 / DTC))
     assert abs(ref[-1, 2]) < 0.1 * 10.0                  # the pitch has decayed
+
+
+def test_channels_of_the_body_and_its_points_follow_moordyns_output_file(tmp_path):
+    """``simulate --channels`` on the moored body against MoorDyn-C's own output file: the
+    fairlead tensions, the body's pose and net force and its points' net forces (MoorDyn's Fnet
+    of a point a body carries: its lines' end forces) over 5 s, within 1 % of their range."""
+    from support import cli_main
+    from support.moordyn_runner import run_moordyn_out
+
+    pytest.importorskip("moordyn")
+    text = (CASES / "body_three_lines.dat").read_text().replace(
+        "BODY1RY\n", "BODY1RY\nBODY1FZ\nPOINT1FX\nPOINT1FZ\nPOINT2FZ\n")
+    path = _copy("body_three_lines.dat", text)
+    names, ref = run_moordyn_out(path, lambda t: ([], []), np.arange(0.0, 5.0 + 1e-9, DTC),
+                                 tmp_path / "md")
+    ch = tmp_path / "c.csv"
+    assert cli_main("simulate", path, "--duration", 5.0, "--output", tmp_path / "o.csv",
+                    "--channels", ch, "--quiet") == 0
+    ours = np.genfromtxt(ch, delimiter=",", names=True)
+    assert list(ours.dtype.names) == names
+    assert len(ours) == len(ref)
+    for k, name in enumerate(names[1:], start=1):     # (MoorDyn's row at 0 has no forces)
+        scale = np.ptp(ref[1:, k])
+        assert np.max(np.abs(ours[name][1:] - ref[1:, k])) < 0.01 * scale, name
