@@ -58,6 +58,12 @@ def load(path: str | Path, environment: dict | None = None, dt: float | None = N
             f"{path.name}: the lines' start ({cfg.start_up.method}) holds {', '.join(free)} "
             "at the input poses, where they start at rest (MoorDyn-C 2.7.2's initial-condition "
             "stage moves free rods and bodies with the lines; with TmaxIC 0 both start alike)")
+    held = [p.name for p in cfg.points if p.kind in ("coupled", "body")] + [
+        o.name for o in model.rods if o.kind.startswith("coupled")]
+    if held:
+        logging.getLogger("mooring_ros.config").warning(
+            f"{path.name}: {', '.join(held)}: coupled, held at the input poses (this path takes "
+            "no motion input)")
     if dt:
         cfg = cfg.overridden(dt=dt)
     return RigidLineSystem(cfg, model, parsed.attachments, dt=cfg.solver.dt or None)
