@@ -26,8 +26,8 @@ def is_rigid_lines_file(spec) -> Path | None:
         text = p.read_text()
         if not looks_like_moordyn(text):
             return None
-        up = text.upper()
-        if "ROD" not in up and "FREE" not in up and "FIX" not in up:
+        heads = [ln for ln in text.upper().splitlines() if ln.strip().startswith("---")]
+        if not any(k in ln for ln in heads for k in ("ROD TYPE", "RODS", "BODIES")):
             return None
         parsed = parse(text, p.name, folder=p.parent, rigid=True)
     except Exception:              # (the usual path names what is wrong with it)

@@ -165,6 +165,7 @@ def parse(text: str, source: str = "<moordyn>", environment: dict | None = None,
     att: dict = {}
     points, body_list = _points(r, got.get("points"), bodies, rigid_parts[1], att)
     cfg["bodies"] = body_list
+    cfg["points"] = []                          # (in this place: the rod ends' come with lines)
     cfg["lines"] = _lines(r, got["lines"], types, points, body_list, rigid_parts[1], att)
     cfg["points"] = list(points.values())
     if "failure" in got:
