@@ -162,8 +162,11 @@ class RigidSystem:
         self.evaluate()
 
     # ------------------------------------------------------------------ outputs
-    def rod_nodes(self, i: int) -> np.ndarray:
-        """World positions of rod ``i``'s nodes (N + 1, 3), end A first."""
+    def rod_nodes(self, i: int | str) -> np.ndarray:
+        """World positions of rod ``i``'s nodes (N + 1, 3), end A first (``i``: its row, or its
+        name as :meth:`rods`)."""
+        if isinstance(i, str):
+            i = _index(self.rods(), i, "rod", self.rods())
         A = self.arrays
         return A['node_r'][A['rod_ptr'][i]:A['rod_ptr'][i + 1]].copy()
 
@@ -193,6 +196,21 @@ class RigidSystem:
             L = float(self.arrays["rod_p"][i, 6])
             out.append((rod.name, self.r[k] + 0.5 * L * q, _z_onto(q), L, rod.type.diameter))
         return out
+
+    # the read API by name of MooringSystem (core/system.py): "Body1", "Rod1" as MoorDyn names
+    # them (the model's "body1", "rod1" capitalised)
+    def free_bodies(self) -> tuple[str, ...]:
+        """The names of the free bodies ("Body1", ...)."""
+        return tuple(b.name.capitalize() for b in self.model.bodies if b.kind == "free")
+
+    def free_body_state(self, name: str) -> tuple[Pose, Twist]:
+        """Free body ``name``'s :meth:`body_state`."""
+        return self.body_state(_index(self.free_bodies(), name, "free body",
+                                      [b.name.capitalize() for b in self.model.bodies]))
+
+    def rods(self) -> tuple[str, ...]:
+        """The names of the rods ("Rod1", ...)."""
+        return tuple(r.name.capitalize() for r in self.model.rods)
 
     def channel(self, name: str) -> float:
         """The value of MoorDyn channel ``name`` (see the module docstring)."""
@@ -249,6 +267,14 @@ class RigidSystem:
             self.advance(dt_out)
             out[k] = [self.channel(c) for c in channels]
         return times, out
+
+
+def _index(names, name: str, what: str, all_names) -> int:
+    """The row of ``name`` among ``all_names`` (``names``: those ``what`` may be)."""
+    if name not in names:
+        raise KeyError(f"{what} {name!r}: not in this system (defined: "
+                       f"{', '.join(names) or 'none'})")
+    return list(all_names).index(name)
 
 
 def _z_onto(q: np.ndarray) -> np.ndarray:
