@@ -45,6 +45,14 @@ def twist_from_values(linear, angular, pose: Pose | None = None) -> Twist:
     return Twist(lin, ang)
 
 
+def twist_in_body(pose: Pose, twist: Twist) -> tuple[np.ndarray, np.ndarray]:
+    """The inverse of :func:`twist_from_values` with a pose: a world-axes twist's linear and
+    angular velocities in the axes of the body at ``pose`` (R^T v, R^T w, R the pose's
+    body-to-world rotation), as nav_msgs/Odometry carries its twist (in the child frame)."""
+    Rt = pose.rotation().T
+    return Rt @ np.asarray(twist.linear, dtype=float), Rt @ np.asarray(twist.angular, dtype=float)
+
+
 class Stamp(NamedTuple):
     """The ``sec`` and ``nanosec`` of a builtin_interfaces/Time read from a serialized
     message (what :func:`copy_stamp` and :func:`stamp_to_sec` take)."""

@@ -10,15 +10,20 @@ import numpy as np
 from builtin_interfaces.msg import Time as TimeMsg
 from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
 from geometry_msgs.msg import Point, PointStamped, Vector3Stamped, WrenchStamped
+from nav_msgs.msg import Odometry
 from sensor_msgs.msg import PointCloud2, PointField
 from std_msgs.msg import ColorRGBA, Float64MultiArray, MultiArrayDimension
 from visualization_msgs.msg import Marker, MarkerArray
 
-from ..core.kinematics import Pose
+from ..core.kinematics import Pose, Twist
 from ..core.system import Outputs
 from ..io.message_fields import (  # noqa: F401  (re-exported for the ROS layer)
     _CLOUD, Stamp, cloud_to_array, finite_difference_twist, node_tension, odometry_fields,
-    pose_from_msg, stamp_ns, stamp_to_sec, tension_rgb, twist_from_msg, twist_from_values)
+    pose_from_msg, stamp_ns, stamp_to_sec, tension_rgb, twist_from_msg, twist_from_values,
+    twist_in_body)
+
+#: the rods' colour in the markers (a light steel grey, opaque)
+ROD_RGBA = (0.75, 0.75, 0.78, 1.0)
 
 
 def copy_stamp(stamp) -> TimeMsg:
@@ -129,7 +134,9 @@ def _colours(x: np.ndarray) -> list:
 
 
 def markers_msg(out: Outputs, first, last, frame_id: str, t_max: float,
-                stamp: TimeMsg) -> MarkerArray:
+                stamp: TimeMsg, cylinders=()) -> MarkerArray:
+    """The lines (LINE_STRIP coloured by tension), anchors, fairleads and free points (SPHERE_LIST)
+    and each rod of ``cylinders`` (:func:`rod_marker`)."""
     T = node_tension(out, first, last)
     size = max(1.0, float(np.ptp(out.nodes[:, 0])) / 20.0)
     arr = MarkerArray()
@@ -162,15 +169,64 @@ def markers_msg(out: Outputs, first, last, frame_id: str, t_max: float,
         m.color = ColorRGBA(r=0.2, g=0.9, b=0.4, a=1.0)
         m.points = _points(pts[np.all(np.isfinite(pts), axis=1)])
         arr.markers.append(m)
+    arr.markers += [rod_marker(i, c, frame_id, stamp) for i, c in enumerate(cylinders)]
     return arr
 
 
+def rod_marker(i: int, cylinder, frame_id: str, stamp: TimeMsg) -> Marker:
+    """Rod ``i`` as a CYLINDER marker (namespace ``rods``, id ``i``): ``cylinder`` is (name,
+    centre, quaternion xyzw turning z onto the rod's axis, length, diameter) as
+    ``MooringSystem.cylinders`` gives it; RViz draws a CYLINDER along its pose's z axis, of
+    diameters scale.x, scale.y and height scale.z, centred on the pose."""
+    _, centre, quat, length, diameter = cylinder
+    m = Marker()
+    m.header.stamp, m.header.frame_id = copy_stamp(stamp), frame_id
+    m.ns, m.id, m.type, m.action = "rods", i, Marker.CYLINDER, Marker.ADD
+    p, q = m.pose.position, m.pose.orientation
+    p.x, p.y, p.z = (float(v) for v in centre)
+    q.x, q.y, q.z, q.w = (float(v) for v in quat)
+    m.scale.x = m.scale.y = float(diameter)
+    m.scale.z = float(length)
+    m.color = ColorRGBA(r=ROD_RGBA[0], g=ROD_RGBA[1], b=ROD_RGBA[2], a=ROD_RGBA[3])
+    return m
+
+
+def odometry_msg(pose: Pose, twist: Twist, frame_id: str, child_frame_id: str, stamp: TimeMsg,
+                 msg: Odometry | None = None) -> Odometry:
+    """A free body's state as nav_msgs/Odometry: the pose in ``frame_id`` (the world frame),
+    the twist in the child frame ``child_frame_id`` (the body's axes, as nav_msgs defines it:
+    the world-axes velocities of ``twist`` rotated by the body's R^T,
+    :func:`~mooring_ros.io.message_fields.twist_in_body`); the covariances stay zero (a
+    simulated state: no estimate of its uncertainty)."""
+    msg = Odometry() if msg is None else msg
+    put_stamp(msg.header.stamp, stamp)
+    msg.header.frame_id, msg.child_frame_id = frame_id, child_frame_id
+    p, q = msg.pose.pose.position, msg.pose.pose.orientation
+    p.x, p.y, p.z = np.asarray(pose.position, dtype=float).tolist()
+    q.x, q.y, q.z, q.w = np.asarray(pose.orientation, dtype=float).tolist()
+    v, w = twist_in_body(pose, twist)
+    t = msg.twist.twist
+    (t.linear.x, t.linear.y, t.linear.z), (t.angular.x, t.angular.y, t.angular.z) = \
+        v.tolist(), w.tolist()
+    return msg
+
+
 def nodes_msg(out: Outputs, first, last, node_line: np.ndarray, frame_id: str,
-              stamp: TimeMsg, msg: PointCloud2 | None = None) -> PointCloud2:
+              stamp: TimeMsg, msg: PointCloud2 | None = None, rods=()) -> PointCloud2:
+    """Every line node (x, y, z, tension, line index), then each rod's nodes of ``rods``
+    ((name, nodes (N + 1, 3)) each, end A first) with tension 0 and ``line`` the number of
+    lines plus the rod's index."""
     T = node_tension(out, first, last)
-    data = np.empty(len(out.nodes), dtype=_CLOUD)
-    data["x"], data["y"], data["z"] = out.nodes[:, 0], out.nodes[:, 1], out.nodes[:, 2]
-    data["tension"], data["line"] = T, node_line
+    n = len(out.nodes)
+    data = np.empty(n + sum(len(r) for _, r in rods), dtype=_CLOUD)
+    data["x"][:n], data["y"][:n], data["z"][:n] = out.nodes[:, 0], out.nodes[:, 1], \
+        out.nodes[:, 2]
+    data["tension"][:n], data["line"][:n] = T, node_line
+    for i, (_, xyz) in enumerate(rods):
+        k = n + len(xyz)
+        data["x"][n:k], data["y"][n:k], data["z"][n:k] = xyz[:, 0], xyz[:, 1], xyz[:, 2]
+        data["tension"][n:k], data["line"][n:k] = 0.0, len(first) + i
+        n = k
     msg = PointCloud2() if msg is None else msg
     put_stamp(msg.header.stamp, stamp)
     msg.header.frame_id = frame_id

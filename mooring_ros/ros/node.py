@@ -35,7 +35,7 @@ from .bag import RosBagWriter, type_name
 from . import conversions as cv
 from .conversions import status
 from .params import declare, help_text
-from .pipeline import PARAMS, ParameterError, Pipeline
+from .pipeline import PARAMS, ParameterError, Pipeline, body_odom_topic
 from .process import InputExecutor, run_node
 from .topic_types import TypeWatch
 
@@ -58,13 +58,7 @@ class MooringNode(Node):
         qos = QoSProfile(depth=int(p["qos_depth"]), reliability=(
             ReliabilityPolicy.BEST_EFFORT if p["qos_reliability"] == "best_effort"
             else ReliabilityPolicy.RELIABLE))
-        types = {"mooring/wrench": WrenchStamped, "mooring/tensions": Float64MultiArray,
-                 "mooring/markers": MarkerArray, "mooring/nodes": PointCloud2,
-                 "mooring/wave_elevation": PointStamped}
-        types.update({f"mooring/fairlead_force/{n}": Vector3Stamped for n in self.names})
-        bodies = self.pipe.system.body_names
-        if len(bodies) > 1:
-            types.update({f"mooring/wrench/{b}": WrenchStamped for b in bodies})
+        types = output_types(self.pipe.system)
         self.pubs = {topic: self.create_publisher(cls, topic, qos) for topic, cls in types.items()}
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
         inputs = {}
@@ -264,6 +258,20 @@ class MooringNode(Node):
         return super().destroy_node()
 
 
+def output_types(system) -> dict:
+    """The node's output topics (but /diagnostics) and their message classes for ``system``:
+    a wrench per body with several bodies, an odometry per free body (issue 23)."""
+    types = {"mooring/wrench": WrenchStamped, "mooring/tensions": Float64MultiArray,
+             "mooring/markers": MarkerArray, "mooring/nodes": PointCloud2,
+             "mooring/wave_elevation": PointStamped}
+    types.update({f"mooring/fairlead_force/{n}": Vector3Stamped for n in system.names})
+    bodies = system.body_names
+    if len(bodies) > 1:
+        types.update({f"mooring/wrench/{b}": WrenchStamped for b in bodies})
+    types.update({body_odom_topic(b): Odometry for b in system.free_bodies()})
+    return types
+
+
 def cpu_set(value) -> set[int]:
     """The CPUs of parameter cpu_affinity (1, [0, 1] or '0,1'), each one this process may use."""
     items = value.split(",") if isinstance(value, str) else \
@@ -297,7 +305,9 @@ TOPICS = [
     ("out", "mooring/tensions", "std_msgs/Float64MultiArray"),
     ("out", "mooring/fairlead_force/<line>", "geometry_msgs/Vector3Stamped"),
     ("out", "mooring/markers", "visualization_msgs/MarkerArray"),
-    ("out", "mooring/nodes", "sensor_msgs/PointCloud2"),
+    ("out", "mooring/nodes", "sensor_msgs/PointCloud2 (the line nodes, then the rods')"),
+    ("out", "mooring/bodies/<body>/odom",
+     "nav_msgs/Odometry, each free body of a MoorDyn file (twist in the body's axes)"),
     ("out", "/diagnostics", "diagnostic_msgs/DiagnosticArray"),
     ("service", "~/reset", "std_srvs/Trigger"),
 ]

@@ -36,6 +36,12 @@ def _every(topic: str) -> bool:
     return True
 
 
+def body_odom_topic(name: str) -> str:
+    """The topic of free body ``name``'s state (nav_msgs/Odometry), ``name`` as the system
+    names it (MoorDyn's ``Body1``)."""
+    return f"mooring/bodies/{name}/odom"
+
+
 def check_parameters(p: dict) -> None:
     """The choices and ranges of the node's parameters (their types: ``coerce_all``)."""
     choices = {"input": ("odometry", "pose_twist"), "tick": ("input", "timer"),
@@ -177,12 +183,19 @@ class Pipeline(Session):
             if want(topic):
                 self.emit(topic, cv.fairlead_force_msg(out, j, wf, stamp,
                                                        msg(topic, Vector3Stamped)))
+        rigid = pub.rigid
         if pub.markers and want("mooring/markers"):
             self.emit("mooring/markers", cv.markers_msg(out, L.first, L.last, wf, self.t_color,
-                                                        stamp))
+                                                        stamp, rigid.cylinders if rigid else ()))
         if want("mooring/nodes"):
             self.emit("mooring/nodes", cv.nodes_msg(out, L.first, L.last, L.node_line, wf,
-                                                    stamp, msg("mooring/nodes", PointCloud2)))
+                                                    stamp, msg("mooring/nodes", PointCloud2),
+                                                    rigid.rods if rigid else ()))
+        for name, bpose, btwist in (rigid.bodies if rigid else ()):   # free bodies (issue 23)
+            topic = body_odom_topic(name)
+            if want(topic):
+                self.emit(topic, cv.odometry_msg(bpose, btwist, wf, name, stamp,
+                                                 msg(topic, Odometry)))
         if want("mooring/wave_elevation"):
             self.emit("mooring/wave_elevation", cv.wave_elevation_msg(
                 out, pose, wf, stamp, msg("mooring/wave_elevation", PointStamped)))

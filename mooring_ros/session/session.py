@@ -30,6 +30,7 @@ from .body_inputs import MISSING, WAIT, BodyInput, BodyInputs
 from .checks import Checks, Counters
 from .diagnostics import Report, report
 from .drops import SequenceGaps
+from .rigid_objects import RigidObjects, has_rigid_objects, rigid_objects
 from . import stamps
 
 _ROS_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
@@ -45,12 +46,14 @@ def copy_stamp(stamp) -> Stamp:
 class Publication:
     """One tick's outputs to publish: ``out`` at ``stamp`` (the input's), the first body at
     ``pose``; ``markers``: this one carries the markers (every ``markers_every``-th);
-    ``bodies``: every body's (name, pose), the first's ``pose`` included (several bodies)."""
+    ``bodies``: every body's (name, pose), the first's ``pose`` included (several bodies);
+    ``rigid``: the rods and free bodies (:mod:`.rigid_objects`; None: the system has none)."""
     out: Outputs
     pose: Pose
     stamp: Stamp
     markers: bool
     bodies: tuple = ()
+    rigid: RigidObjects | None = None
 
 
 class Session(Checks):
@@ -75,6 +78,7 @@ class Session(Checks):
         self.system = MooringSystem(cfg)
         self.system.set_start_reporter(warn)    # a relaxed or unrelaxed start is said
         self.names = self.system.names
+        self.has_rigid = has_rigid_objects(self.system)    # rods, free bodies: published
         warm = self._warm_up()
         self.counters = Counters()
         self.last_pose: tuple[float, Pose, Stamp] | None = None
@@ -486,7 +490,8 @@ class Session(Checks):
         bodies = ((names[0], pose),) + tuple((b, self.system.body_state(b)[0])
                                              for b in names[1:]) if len(names) > 1 else ()
         self.publish(Publication(out, pose, stamp,
-                                 (self.published - 1) % self.p["markers_every"] == 0, bodies))
+                                 (self.published - 1) % self.p["markers_every"] == 0, bodies,
+                                 rigid_objects(self.system) if self.has_rigid else None))
 
     def publish(self, pub: Publication) -> None:
         """The outputs of a tick (or of a reset), to publish: the ROS layer encodes them."""
