@@ -19,7 +19,9 @@ def pick_topics(bag, topic: str | None, exclude=()) -> tuple[str, str, str | Non
         if typ not in MOTION_TYPES:
             raise BagError(f"--topic: {topic!r} is {typ}, not Odometry or PoseStamped")
     else:
-        cands = [(t, ty) for t, ty in sorted(topics.items()) if ty in MOTION_TYPES]
+        # (not the node's outputs: the free bodies' /mooring/bodies/<body>/odom)
+        cands = [(t, ty) for t, ty in sorted(topics.items())
+                 if ty in MOTION_TYPES and not t.startswith("/mooring/")]
         if not cands:
             raise BagError(f"bag: no Odometry or PoseStamped topic in {str(bag)!r}")
         # the node's own first-body input (/platform/...) first, then by type

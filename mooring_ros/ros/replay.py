@@ -167,6 +167,7 @@ def replay_live(bag, topic: str | None, rate: float) -> int:
     # without --topic also the other motion topics (the inputs of further bodies, <body>/odom)
     extra = {} if topic else {t: ty for t, ty in topics_of(bag).items()
                               if t not in (motion_topic, twist_topic)
+                              and not t.startswith("/mooring/")      # (outputs)
                               and ty in MOTION_TYPES + ("geometry_msgs/msg/TwistStamped",)}
     rclpy.init()
     node = rclpy.create_node("mooring_replay")

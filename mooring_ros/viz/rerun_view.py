@@ -25,6 +25,12 @@ first message of the bag. Entities:
   ``force x``, ``surge``), and the recording its layout (:mod:`.blueprint`: the 3D scene
   large, a panel of every line end's tension, one of the wrench, one of the platform's DOFs,
   the diagnostics together in a tab);
+- ``world/rods``: the rods as cylinders (rerun's Cylinders3D) from the CYLINDER markers of
+  ``/mooring/markers`` (namespace ``rods``; every ``markers_every``-th tick), and
+  ``world/rod_axes``: each rod's nodes as a polyline (the rods' rows of ``/mooring/nodes``,
+  every tick);
+- ``world/bodies/<body>``: each free body's frame (a transform with its axes drawn) from
+  ``/mooring/bodies/<body>/odom``;
 - ``world/sea_surface``: the free surface (points on a grid over the moorings) at each
   ``/mooring/wave_elevation`` message, from the sea state recorded in the bag
   (``sea_state.json``: its wave components), and ``wave_elevation``: the elevation above the
@@ -43,6 +49,8 @@ from ..bag.topics import MOTION_TYPES
 from ..io.message_fields import cloud_to_array, tension_rgb
 
 FORCE_ARROW = 0.15     # arrow length of the largest first fairlead force, fraction of the scene
+BODY_AXES = 0.05       # axis length of a free body's frame, fraction of the scene
+CYLINDER = 3           # visualization_msgs/Marker CYLINDER
 PROGRESS_EVERY = 1.0   # s of wall time between view's progress lines
 
 
@@ -70,6 +78,7 @@ class RerunLogger:
         self.forces: dict[str, tuple[int, list[float]]] = {}
         self.f_scale = None
         self.wrench_frame = None
+        self.size = None                  # the scene's size (m): the lines' x extent
 
     def log(self, topic: str, typ: str, msg, t_ns: int) -> None:
         rr = self.rr
@@ -109,6 +118,14 @@ class RerunLogger:
                 for axis in "xyz":
                     self._series(f"wrench/{part}/{axis}", f"{part} {axis}")
                     rr.log(f"wrench/{part}/{axis}", rr.Scalars(float(getattr(v, axis))))
+        elif topic == "/mooring/markers":
+            self._rods(msg.markers)
+        elif topic.startswith("/mooring/bodies/") and typ.endswith("Odometry"):
+            p, q = msg.pose.pose.position, msg.pose.pose.orientation
+            rr.log(f"world/bodies/{msg.child_frame_id or topic.split('/')[3]}",
+                   rr.Transform3D(translation=[p.x, p.y, p.z],
+                                  quaternion=rr.Quaternion(xyzw=[q.x, q.y, q.z, q.w])),
+                   rr.TransformAxes3D(axis_length=BODY_AXES * (self.size or 1.0)))
         elif topic.startswith("/mooring/fairlead_force/"):
             v = msg.vector
             self.forces[topic.rsplit("/", 1)[1]] = (ns, [v.x, v.y, v.z])
@@ -153,12 +170,33 @@ class RerunLogger:
             origins=[fairleads[n] for n, _ in now], vectors=vec * self.f_scale,
             labels=[n for n, _ in now], colors=[[230, 60, 200]]))
 
+    def _rods(self, markers) -> None:
+        """The rods' CYLINDER markers as Cylinders3D (none: nothing logged)."""
+        rods = [m for m in markers if m.ns == "rods" and m.type == CYLINDER]
+        if not rods:
+            return
+        pos = [[m.pose.position.x, m.pose.position.y, m.pose.position.z] for m in rods]
+        quat = [self.rr.Quaternion(xyzw=[m.pose.orientation.x, m.pose.orientation.y,
+                                         m.pose.orientation.z, m.pose.orientation.w])
+                for m in rods]
+        self.rr.log("world/rods", self.rr.Cylinders3D(
+            centers=pos, quaternions=quat, lengths=[m.scale.z for m in rods],
+            radii=[0.5 * m.scale.x for m in rods],
+            colors=[[round(255 * m.color.r), round(255 * m.color.g), round(255 * m.color.b)]
+                    for m in rods]))
+
     def _nodes(self, pts, ns: int) -> None:
         rr = self.rr
+        if self.names:            # rows after the lines' (line >= number of lines): rods
+            rod = pts["line"] >= len(self.names)
+            if rod.any():
+                self._rod_axes(pts[rod])
+                pts = pts[~rod]
         xyz = np.c_[pts["x"], pts["y"], pts["z"]].astype(float)
         if self.t_scale is None:
             self.t_scale = 2.0 * max(float(np.max(pts["tension"])), 1e-9)
         size = max(1.0, float(np.ptp(xyz[:, 0])))
+        self.size = size
         if self.extent is None:
             self.extent = (xyz[:, :2].mean(axis=0), 0.6 * float(np.max(np.ptp(xyz[:, :2], 0))))
         firsts, lasts, fairleads = [], [], {}
@@ -190,6 +228,13 @@ class RerunLogger:
                                                   colors=[[194, 178, 128]]), static=True)
             self.seabed_done = True
 
+    def _rod_axes(self, pts) -> None:
+        """The rods' rows of a node cloud as one polyline per rod."""
+        xyz = np.c_[pts["x"], pts["y"], pts["z"]].astype(float)
+        strips = [xyz[pts["line"] == j] for j in np.unique(pts["line"])]
+        self.rr.log("world/rod_axes", self.rr.LineStrips3D(
+            strips, colors=[[150, 150, 160]], radii=0.002 * (self.size or 1.0)))
+
 
 def seabed_mesh(bed_z, centre, half, n: int = 21) -> tuple[np.ndarray, np.ndarray]:
     """The seabed z = bed_z(x, y) over the box ``centre`` +- ``half`` (x, y) as an n x n grid:
@@ -211,15 +256,23 @@ def euler(x: float, y: float, z: float, w: float) -> list[float]:
 
 
 def config_names_depth(text: bytes | str | None, source: str = "mooring_config.yaml"):
-    """Line names and water depth of a config's YAML text (validated as the loader does); on
-    a seabed with bathymetry the depth is its elevation query ``cfg.bed_z`` (x, y) -> z."""
-    from ..core import config as cfgmod
+    """Line names and water depth of a config's YAML (or MoorDyn) text (validated as the loader
+    does; a MoorDyn file that cannot be read without its folder: None, None); on a seabed with
+    bathymetry the depth is its elevation query ``cfg.bed_z`` (x, y) -> z."""
+    from ..core import config as cfgmod, moordyn_file
+    from ..core.schema import MooringInputError
     if not text:
         return None, None
     try:
         if isinstance(text, bytes):
             text = text.decode("utf-8")
-        cfg = cfgmod.from_dict(yaml.safe_load(text), source)
+        if moordyn_file.looks_like_moordyn(text):     # a MoorDyn file the node ran
+            try:
+                cfg = cfgmod.from_dict(moordyn_file.parse(text, source).config, source)
+            except MooringInputError:     # (its tables' files are not in the bag)
+                return None, None
+        else:
+            cfg = cfgmod.from_dict(yaml.safe_load(text), source)
     except UnicodeDecodeError:
         raise cfgmod.ConfigError(f"{source}: not UTF-8 text") from None
     except yaml.YAMLError as exc:
