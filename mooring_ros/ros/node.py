@@ -2,7 +2,7 @@
 
 Platform motion in (nav_msgs/Odometry, or PoseStamped + TwistStamped; with several bodies one
 input per body, and one per coupled point), loads out (wrench, per body too, tensions, fairlead
-forces, markers, node cloud, diagnostics). The data path is
+forces, markers, node cloud, diagnostics; the free bodies' odometry). The data path is
 :class:`~mooring_ros.ros.pipeline.Pipeline` (shared with the offline replay), and all physics is
 the core's :class:`~mooring_ros.core.system.MooringSystem`; this module only wires them to
 rclpy publishers, subscriptions, timers and the reset service, and records when asked.

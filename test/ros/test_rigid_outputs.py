@@ -150,6 +150,11 @@ def test_the_session_publishes_a_free_body_and_rods_of_a_rigid_system():
     from mooring_ros.core.rigid import RigidSystem, load_model
     rigid = RigidSystem(load_model(Path(__file__).resolve().parents[1] / "moordyn_cases"
                                    / "body_pitch_decay.dat"))
+    assert (rigid.free_bodies(), rigid.rods()) == (("Body1",), ("Rod1", "Rod2"))
+    np.testing.assert_array_equal(rigid.rod_nodes("Rod2"), rigid.rod_nodes(1))
+    for bad in (lambda: rigid.rod_nodes("Rod3"), lambda: rigid.free_body_state("body1")):
+        with pytest.raises(KeyError, match="not in this system"):
+            bad()
     pipe, sent = make_pipe()
     for name in ("free_bodies", "free_body_state", "rods", "rod_nodes", "cylinders"):
         setattr(pipe.system, name, getattr(rigid, name))
