@@ -162,11 +162,23 @@ class RigidSystem:
         self.evaluate()
 
     # ------------------------------------------------------------------ outputs
-    def rod_nodes(self, i: int | str) -> np.ndarray:
-        """World positions of rod ``i``'s nodes (N + 1, 3), end A first (``i``: its row, or its
-        name as :meth:`rods`)."""
+    def free_bodies(self) -> tuple[str, ...]:
+        """The free bodies' MoorDyn names ("Body1", ...)."""
+        return tuple(b.name.capitalize() for b in self.model.bodies if b.kind == "free")
+
+    def free_body_state(self, name: str) -> tuple[Pose, Twist]:
+        """:meth:`body_state` of the body named ``name`` ("Body1" or "body1")."""
+        return self.body_state(_named(self.model.bodies, name, "body"))
+
+    def rods(self) -> tuple[str, ...]:
+        """The rods' MoorDyn names ("Rod1", ...)."""
+        return tuple(r.name.capitalize() for r in self.model.rods)
+
+    def rod_nodes(self, i) -> np.ndarray:
+        """World positions of rod ``i``'s nodes (N + 1, 3), end A first (``i``: its index or
+        name, "Rod1" or "rod1")."""
         if isinstance(i, str):
-            i = _index(self.rods(), i, "rod", self.rods())
+            i = _named(self.model.rods, i, "rod")
         A = self.arrays
         return A['node_r'][A['rod_ptr'][i]:A['rod_ptr'][i + 1]].copy()
 
@@ -196,21 +208,6 @@ class RigidSystem:
             L = float(self.arrays["rod_p"][i, 6])
             out.append((rod.name, self.r[k] + 0.5 * L * q, _z_onto(q), L, rod.type.diameter))
         return out
-
-    # the read API by name of MooringSystem (core/system.py): "Body1", "Rod1" as MoorDyn names
-    # them (the model's "body1", "rod1" capitalised)
-    def free_bodies(self) -> tuple[str, ...]:
-        """The names of the free bodies ("Body1", ...)."""
-        return tuple(b.name.capitalize() for b in self.model.bodies if b.kind == "free")
-
-    def free_body_state(self, name: str) -> tuple[Pose, Twist]:
-        """Free body ``name``'s :meth:`body_state`."""
-        return self.body_state(_index(self.free_bodies(), name, "free body",
-                                      [b.name.capitalize() for b in self.model.bodies]))
-
-    def rods(self) -> tuple[str, ...]:
-        """The names of the rods ("Rod1", ...)."""
-        return tuple(r.name.capitalize() for r in self.model.rods)
 
     def channel(self, name: str) -> float:
         """The value of MoorDyn channel ``name`` (see the module docstring)."""
@@ -269,12 +266,13 @@ class RigidSystem:
         return times, out
 
 
-def _index(names, name: str, what: str, all_names) -> int:
-    """The row of ``name`` among ``all_names`` (``names``: those ``what`` may be)."""
-    if name not in names:
-        raise KeyError(f"{what} {name!r}: not in this system (defined: "
-                       f"{', '.join(names) or 'none'})")
-    return list(all_names).index(name)
+def _named(objs, name: str, what: str) -> int:
+    """The index of the object named ``name`` (case-insensitive) among ``objs``."""
+    names = [o.name for o in objs]
+    if name.lower() not in names:
+        raise ValueError(f"{what}: unknown {what} {name!r} (defined: "
+                         f"{', '.join(n.capitalize() for n in names) or 'none'})")
+    return names.index(name.lower())
 
 
 def _z_onto(q: np.ndarray) -> np.ndarray:

@@ -254,6 +254,25 @@ class MooringSystem:
             raise ValueError(f"body: unknown body {name!r} (defined: "
                              f"{', '.join(self.body_names)})") from None
 
+    # the read API of rods and free bodies (core/rigid_lines.RigidLineSystem has them): none
+    def free_bodies(self) -> tuple[str, ...]:
+        """The free bodies' names: none here (lines alone)."""
+        return ()
+
+    def free_body_state(self, name: str) -> tuple[Pose, Twist]:
+        raise ValueError(f"free body: unknown free body {name!r} (defined: none)")
+
+    def rods(self) -> tuple[str, ...]:
+        """The rods' names: none here (lines alone)."""
+        return ()
+
+    def rod_nodes(self, name: str) -> np.ndarray:
+        raise ValueError(f"rod: unknown rod {name!r} (defined: none)")
+
+    def cylinders(self) -> tuple:
+        """The rods as cylinders to draw: none here."""
+        return ()
+
     def set_progress(self, callback) -> None:
         """``callback(line)`` gets a status line during a static solve longer than a second."""
         self.lines.progress = callback
@@ -468,28 +487,3 @@ class MooringSystem:
     def line_nodes(self, j: int) -> slice:
         """The rows of line ``j``'s nodes (:meth:`Topology.line_nodes`)."""
         return self._topology.line_nodes(j)
-
-    # ------------------------------------------------------------------ rods, free bodies
-    # (issue 23: a system of lines alone has none; the rods and free bodies with lines fill
-    # these)
-    def free_bodies(self) -> tuple[str, ...]:
-        """The names of the free bodies ("Body1", ...): none in a system of lines alone."""
-        return ()
-
-    def free_body_state(self, name: str) -> tuple[Pose, Twist]:
-        """Free body ``name``'s pose (reference point, body-to-world quaternion) and twist
-        (linear and angular velocity, world axes)."""
-        raise KeyError(f"free body {name!r}: not in this system (free bodies: none)")
-
-    def rods(self) -> tuple[str, ...]:
-        """The names of the rods ("Rod1", ...): none in a system of lines alone."""
-        return ()
-
-    def rod_nodes(self, name: str) -> np.ndarray:
-        """World positions of rod ``name``'s nodes (N + 1, 3), end A first."""
-        raise KeyError(f"rod {name!r}: not in this system (rods: none)")
-
-    def cylinders(self) -> tuple:
-        """Each rod as (name, centre (3), quaternion xyzw turning z onto its axis, length,
-        diameter), as :meth:`~.rigid.RigidSystem.cylinders`: none here."""
-        return ()

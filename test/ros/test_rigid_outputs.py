@@ -119,7 +119,7 @@ def test_a_config_of_lines_alone_has_no_new_topics():
     pipe, sent = make_pipe("ecn_conf2")
     s = pipe.system
     assert (s.free_bodies(), s.rods(), s.cylinders()) == ((), (), ())
-    with pytest.raises(KeyError, match="free body 'Body1'"):
+    with pytest.raises(ValueError, match="unknown free body 'Body1' .defined: none"):
         s.free_body_state("Body1")
     assert not pipe.has_rigid
     want = {"mooring/wrench", "mooring/tensions", "mooring/markers", "mooring/nodes",
@@ -152,9 +152,10 @@ def test_the_session_publishes_a_free_body_and_rods_of_a_rigid_system():
                                    / "body_pitch_decay.dat"))
     assert (rigid.free_bodies(), rigid.rods()) == (("Body1",), ("Rod1", "Rod2"))
     np.testing.assert_array_equal(rigid.rod_nodes("Rod2"), rigid.rod_nodes(1))
-    for bad in (lambda: rigid.rod_nodes("Rod3"), lambda: rigid.free_body_state("body1")):
-        with pytest.raises(KeyError, match="not in this system"):
-            bad()
+    with pytest.raises(ValueError, match="unknown rod 'Rod3' .defined: Rod1, Rod2"):
+        rigid.rod_nodes("Rod3")
+    with pytest.raises(ValueError, match="unknown body 'Body9' .defined: Body1"):
+        rigid.free_body_state("Body9")
     pipe, sent = make_pipe()
     for name in ("free_bodies", "free_body_state", "rods", "rod_nodes", "cylinders"):
         setattr(pipe.system, name, getattr(rigid, name))
