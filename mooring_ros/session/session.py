@@ -78,7 +78,6 @@ class Session(Checks):
         self.system = MooringSystem(cfg)
         self.system.set_start_reporter(warn)    # a relaxed or unrelaxed start is said
         self.names = self.system.names
-        self.has_rigid = has_rigid_objects(self.system)    # rods, free bodies: published
         warm = self._warm_up()
         self.counters = Counters()
         self.last_pose: tuple[float, Pose, Stamp] | None = None
@@ -128,6 +127,7 @@ class Session(Checks):
         self.refused_stamp: float | None = None
         self.output_at: float | None = None       # wall time of the last answer (stalls)
         self.published = 0                # publications so far (markers_every counts them)
+        self.has_rigid = has_rigid_objects(self.system)    # rods, free bodies: published
         self._fairlead_labels = [f"line {n!r}: fairlead" for n in self.names]
         # classic lines (fixed anchors, end B on the body): the plausibility checks in one
         # compiled call (plausibility.classic_ok), the Python ones only to say why

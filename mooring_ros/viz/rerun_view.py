@@ -49,9 +49,9 @@ from ..bag.topics import MOTION_TYPES
 from ..io.message_fields import cloud_to_array, tension_rgb
 
 FORCE_ARROW = 0.15     # arrow length of the largest first fairlead force, fraction of the scene
+PROGRESS_EVERY = 1.0   # s of wall time between view's progress lines
 BODY_AXES = 0.05       # axis length of a free body's frame, fraction of the scene
 CYLINDER = 3           # visualization_msgs/Marker CYLINDER
-PROGRESS_EVERY = 1.0   # s of wall time between view's progress lines
 
 
 def colours(x: np.ndarray) -> np.ndarray:
