@@ -7,6 +7,11 @@ through the same force evaluation as the lines (:func:`.kernel.forces._accel`, h
 line nodes). Free objects start at rest at their input pose (MoorDyn with ``TmaxIC 0``); fixed
 and coupled ones are held there (a coupled object's motion input is not taken here).
 
+Waves and a current profile (``model.sea``) act at the rod nodes as on the line nodes: the sea
+is evaluated at the nodes' predicted positions every ``model.kinematics_dt`` s
+(:class:`~.rod_fluid.RodKinematics`) and interpolated in time at every stage
+(:func:`.kernel.forces.fluid_at`) into the kernel's ``node_Uf``, ``node_Af``, ``node_eta``.
+
 Channels as MoorDyn's (docs/moordyn_internals.md section 4): ``ROD<n>P{X,Y,Z}`` (end A),
 ``ROD<n>R{X,Y}`` (degrees: roll -phi sin(beta), pitch phi cos(beta), phi the axis's inclination
 from vertical, beta its heading), ``ROD<n>V{X,Y,Z}``, ``ROD<n>F{X,Y,Z}``/``M{X,Y,Z}`` (net force
@@ -28,6 +33,7 @@ from .kinematics import (Pose, Twist, euler_from_quaternion, quaternion_from_eul
                          rotation_matrix)
 from .moordyn_text import MoorDynFileError
 from .rigid_model import RigidModel
+from .rod_fluid import RodKinematics
 
 _KIND = {"fixed": 0, "coupled": 0, "free": 1, "pinned": 2, "coupled_pinned": 2}
 
@@ -50,24 +56,33 @@ def load_model(path: str | Path) -> RigidModel:
     env = parsed.config["environment"]
     bed = parsed.config.get("seabed") or {}
     cur = env.get("current", (0.0, 0.0, 0.0))
-    if isinstance(cur, dict) or len(env.get("current_profile", ())) or \
-            (parsed.config.get("environment", {}).get("waves")):
-        raise MoorDynFileError(f"{path.name}: rods and free bodies in waves or a current "
-                               "profile are not supported (still water or a uniform current)")
+    sea, kdt = None, 0.2
+    if isinstance(cur, dict) or env.get("waves"):
+        from .config import _current, waves_from_dict
+        from .model import Environment
+        extra = _current(cur, env["depth"]) if isinstance(cur, dict) else {"current": cur}
+        waves = waves_from_dict(env.get("waves"), env["depth"], path.parent)
+        e = Environment(depth=env["depth"], g=env["g"], rho_w=env["rho_w"], waves=waves,
+                        **extra)
+        sea, kdt = e.sea(), waves.kinematics_dt
+        cur = e.current
     return RigidModel(tuple(rods.values()), tuple(bodies.values()), g=env["g"],
                       rho_w=env["rho_w"], depth=env["depth"], current=tuple(cur),
                       kb=bed.get("stiffness_per_area", 3.0e6),
                       cb=bed.get("damping_per_area", 3.0e5),
-                      dt=float((parsed.config.get("solver") or {}).get("dt", 0.0)))
+                      dt=float((parsed.config.get("solver") or {}).get("dt", 0.0)),
+                      sea=sea, kinematics_dt=kdt)
 
 
-def _empty_lines(rigid) -> kernel.LineArrays:
+def _empty_lines(rigid, Uf, Af, eta_f) -> kernel.LineArrays:
+    """Lines' arrays without lines, whose fluid arrays are the rod nodes' (``fluid_at`` of
+    the schemes fills them)."""
     f0, i0, b0 = np.zeros(0), np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.bool_)
     v0, p0 = np.zeros((0, 3)), np.zeros((0, 2))
-    return kernel.new_line_arrays(i0, f0, f0, f0, f0, f0, f0, b0, f0, v0, f0, f0, f0, f0, b0,
+    return kernel.new_line_arrays(i0, f0, f0, f0, f0, f0, f0, b0, f0, Uf, f0, f0, f0, f0, b0,
                                   False, f0, 0.0, 0.0, p0, v0, f0, v0.copy(), f0, f0, p0, f0, f0,
                                   b0, f0, f0, f0, i0, f0, f0, i0, np.zeros(1, dtype=np.int64),
-                                  i0, np.zeros((0, 5)), f0, v0, v0, f0, f0,
+                                  i0, np.zeros((0, 5)), f0, v0, Af, eta_f, f0,
                                   np.zeros((1, 1)), np.zeros((1, 2)),       # flat bed, no
                                   np.array([0, 1], dtype=np.int64),         # EA/BA tables
                                   np.zeros((0, 2), dtype=np.int64), f0,     # nor EI
@@ -135,13 +150,26 @@ class RigidSystem:
             body_row=self.body_row, body_kind=bkind, body_M0=M0, body_p=bp,
             body_F6=np.zeros((nb, 6)), body_M6=np.zeros((nb, 6, 6)), body_w=np.zeros((nb, 3)),
             env=env, att_node=i0, att_kind=i0, att_obj=i0, att_local=np.zeros((0, 3)),
-            att_F=np.zeros((0, 3)))
+            att_F=np.zeros((0, 3)), node_Uf=np.tile(env[5:8], (nodes, 1)),
+            node_Af=np.zeros((nodes, 3)), node_eta=np.zeros(nodes))
         self.rigid = kernel.new_rigid_arrays(*(A[f] for f in kernel.rigid.RIGID_FIELDS))
-        self.data = _empty_lines(self.rigid)
+        self.data = _empty_lines(self.rigid, A["node_Uf"], A["node_Af"], A["node_eta"])
         self.r, self.v = r, np.zeros_like(r)
         self.t = 0.0
         self._none = (np.zeros((0, 3)),) * 4
+        self.kin = None
         self.evaluate()
+        if model.sea is not None:
+            self.kin = RodKinematics(model.sea, nodes, model.kinematics_dt, 0.0)
+            self.kin.start(0.0, A["node_r"])
+            self._fluid(0.0)
+            self.evaluate()
+
+    def _fluid(self, t: float) -> None:
+        """The rod nodes' fluid at time t from the kinematics window."""
+        k = self.kin
+        kernel.forces.fluid_at(t, k.coef, k.t0, max(k.t1 - k.t0, 1e-300), self.arrays["node_Uf"],
+                               self.arrays["node_Af"], self.arrays["node_eta"])
 
     def evaluate(self) -> np.ndarray:
         """The accelerations of the state (and every object's loads, kept for the outputs)."""
@@ -151,15 +179,42 @@ class RigidSystem:
         return acc
 
     def advance(self, duration: float) -> None:
-        """Advance by ``duration`` s in steps of at most dt (classic RK4, as MoorDyn's)."""
-        n = max(1, int(math.ceil(duration / self.dt - 1e-9)))
-        c = self._none
+        """Advance by ``duration`` s in steps of at most dt (classic RK4, as MoorDyn's); with
+        waves, in pieces that end at the kinematics windows' edges."""
+        if self.kin is None:
+            n = max(1, int(math.ceil(duration / self.dt - 1e-9)))
+            c = self._none
+            i0 = np.zeros(0, dtype=np.int64)
+            kernel.advance_rk4(n, duration / n, self.t, self.r, self.v, c[0], c[1], c[2], c[3],
+                               self.t, 1.0, i0, i0, np.zeros((0, 3)), self.data, False,
+                               np.zeros((4, 0, 7)), 0.0, 1.0)
+            self.t += duration
+            self.evaluate()
+            return
+        end = self.t + duration
+        while self.t < end - 1e-12:
+            stop = end
+            if self.kin is not None:
+                if self.t >= self.kin.t1 - 1e-12:
+                    self.kin.advance(self.arrays["node_r"], self.arrays["node_v"])
+                stop = min(stop, self.kin.t1)
+            n = max(1, int(math.ceil((stop - self.t) / self.dt - 1e-9)))
+            self._steps(n, (stop - self.t) / n)
+            self.t = stop
+            self.evaluate()
+        if self.kin is not None:
+            self.kin.forget()
+
+    def _steps(self, n: int, h: float) -> None:
+        """n RK4 steps of h from self.t, the fluid interpolated in time."""
+        fluid = self.kin is not None
+        coef = self.kin.coef if fluid else np.zeros((4, 0, 7))
+        kt0 = self.kin.t0 if fluid else 0.0
+        kH = (self.kin.t1 - self.kin.t0) if fluid else 1.0
         i0 = np.zeros(0, dtype=np.int64)
-        kernel.advance_rk4(n, duration / n, self.t, self.r, self.v, c[0], c[1], c[2], c[3],
-                           self.t, 1.0, i0, i0, np.zeros((0, 3)), self.data, False,
-                           np.zeros((4, 0, 7)), 0.0, 1.0)
-        self.t += duration
-        self.evaluate()
+        c = self._none
+        kernel.advance_rk4(n, h, self.t, self.r, self.v, c[0], c[1], c[2], c[3], self.t,
+                           1.0, i0, i0, np.zeros((0, 3)), self.data, fluid, coef, kt0, kH)
 
     # ------------------------------------------------------------------ outputs
     def rod_nodes(self, i: int) -> np.ndarray:

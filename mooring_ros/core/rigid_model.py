@@ -66,7 +66,10 @@ class RigidBody:
 @dataclass(frozen=True)
 class RigidModel:
     """The rods and bodies of one file, with the environment they are in: g (m/s^2), rho_w
-    (kg/m^3), depth (m), the uniform current (m/s), the seabed's kb (Pa/m) and cb (Pa s/m)."""
+    (kg/m^3), depth (m), the uniform current (m/s), the seabed's kb (Pa/m) and cb (Pa s/m);
+    ``sea`` (a :class:`~mooring_ros.core.waves.Sea`, or None: still water and the uniform
+    current) the waves and current profile at the rod nodes, evaluated every
+    ``kinematics_dt`` s (cubic Hermite in time in between, as the lines' kinematics)."""
 
     rods: tuple[Rod, ...]
     bodies: tuple[RigidBody, ...]
@@ -77,3 +80,5 @@ class RigidModel:
     kb: float = 3.0e6
     cb: float = 3.0e5
     dt: float = 0.0
+    sea: object = None
+    kinematics_dt: float = 0.2

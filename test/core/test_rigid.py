@@ -203,3 +203,31 @@ def test_body_state_and_rod_cylinders_for_the_node_and_the_views():
         axis = (nodes[-1] - nodes[0]) / length
         np.testing.assert_allclose(rotation_matrix(quat)[:, 2], axis, atol=1e-12)
         assert length == pytest.approx(25.0) and d == 2.0
+
+
+@pytest.mark.slow
+def test_submerged_vertical_cylinder_carries_morisons_inertia_force_in_deep_water():
+    """A held vertical cylinder from 20 m to 5 m below the still water level in a linear deep
+    water wave (1 m, 8 s, 1000 m deep, no stretching), no drag: the horizontal force is
+    Morison's inertia term integrated over the length, rho (1 + Ca) A a w^2
+    (e^{-k 5} - e^{-k 20}) / k sin(-w t) at x = 0 (k = w^2 / g); within 0.1 % of its amplitude
+    at every sample of one period (the lumped nodes sum it by the trapezoidal rule)."""
+    from mooring_ros.core import waves as wv
+
+    d, Ca, a, T, depth = 2.0, 1.0, 1.0, 8.0, 1000.0
+    rt = RodType("c", d, 0.0, 0.0, Ca, 0.0, 0.0)
+    rod = Rod("rod1", rt, "coupled", (0.0, 0.0, -20.0), (0.0, 0.0, -5.0), 60)
+    sea = wv.Sea(wv.regular(2 * a, T), depth, G, "none")
+    s = RigidSystem(RigidModel((rod,), (), g=G, rho_w=RHO, depth=depth, sea=sea))
+    w = 2 * math.pi / T
+    k = float(sea.k[0])
+    assert k == pytest.approx(w * w / G, rel=1e-12)              # deep water
+    amp = RHO * (1 + Ca) * math.pi / 4 * d * d * a * w * w * (
+        math.exp(-5 * k) - math.exp(-20 * k)) / k
+    t, fx = [], []
+    for _ in range(80):
+        s.advance(0.1)
+        t.append(s.t)
+        fx.append(s.arrays["rod_F6"][0, 0])
+    exact = amp * np.sin(-w * np.array(t))
+    assert np.abs(np.array(fx) - exact).max() < 1e-3 * amp

@@ -111,3 +111,53 @@ def test_free_body_pitch_decay_follows_moordyn():
     for k in (1, 2):
         travel = np.ptp(ref[:, k])
         assert np.max(np.abs(ours[:, k] - ref[:, k])) < TIGHT * travel
+
+
+def test_rods_in_regular_waves_carry_moordyns_forces(tmp_path, monkeypatch):
+    """Three held surface-piercing rods in a regular wave (WaveKin 7, 1 m, 8 s, depth 100 m):
+    each rod's force and moment about end A (MoorDyn: what ``Step`` returns for a coupled rod)
+    over 8-24 s, its mean and amplitude (half the range) within 1 % of MoorDyn's amplitude,
+    and every sample within 1 % of it. The vertical force of the vertical rods is the end's
+    axial inertia term alone on both sides (MoorDyn 2.7 has no dynamic pressure on the caps),
+    their horizontal force transverse inertia and drag below the moving surface."""
+    import math
+    import shutil
+
+    moordyn = pytest.importorskip("moordyn")
+    shutil.copy(CASES / "rod_in_waves.dat", tmp_path)
+    w = 2.0 * math.pi / 8.0
+    (tmp_path / "wave_frequencies.txt").write_text(f"0.0 0.0 0.0\n{w!r} 0.0 1.0 0.0\n")
+    monkeypatch.chdir(tmp_path)
+    path = tmp_path / "rod_in_waves.dat"
+    dtc, T = 0.01, 24.0
+    with quiet_stdout():
+        system = moordyn.Create(str(path))
+        moordyn.SetVerbosity(system, moordyn.LEVEL_NONE)
+        x = []
+        for i in (1, 2, 3):
+            x += list(moordyn.GetRodNodePos(moordyn.GetRod(system, i), 0)) + [0.0] * 3
+        moordyn.Init(system, x, [0.0] * len(x))
+        ref = []
+        for k in range(int(round(T / dtc))):
+            ref.append(moordyn.Step(system, x, [0.0] * len(x), k * dtc, dtc))
+        moordyn.Close(system)
+    ref = np.array(ref).reshape(-1, 3, 6)
+    s = RigidSystem(load_model(path))
+    ours = []
+    for _ in range(len(ref)):
+        s.advance(dtc)
+        ours.append(s.arrays["rod_F6"].copy())
+    ours = np.array(ours)
+    keep = dtc * np.arange(1, len(ref) + 1) > 8.0
+    for i in range(3):
+        for c in (0, 2, 4):
+            a, b = ref[keep, i, c], ours[keep, i, c]
+            amp = 0.5 * np.ptp(a)
+            if amp < 1.0:                   # (none: FZ of a vertical rod is 226 N)
+                continue
+            print(f"rod {i + 1} F6[{c}]: amplitude {amp:.6g} (MoorDyn) {0.5 * np.ptp(b):.6g} "
+                  f"(ours), means {a.mean():.6g} {b.mean():.6g}, largest difference "
+                  f"{np.abs(b - a).max() / amp:.2%} of the amplitude")
+            assert 0.5 * np.ptp(b) == pytest.approx(amp, rel=0.01), (i, c)
+            assert abs(b.mean() - a.mean()) < 0.01 * amp, (i, c)
+            assert np.abs(b - a).max() < 0.01 * amp, (i, c)

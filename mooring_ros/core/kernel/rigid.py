@@ -23,10 +23,15 @@ The rod loads per node (i = 0..N, dL the node's share of the axis: half a segmen
 are MoorDyn-C 2.7's (docs/moordyn_internals.md section 1): dry weight; the side buoyancy
 VOF rho g A dL sin(phi) along the in-plane normal and the end-cap pressures rho g |z_c| A_sub
 along the axis into the rod (partial submergence by the node's wetted share of the axis and
-the circular segment of its section below the still-water level, VOF = VOF0 cos^2 phi +
-A_sub / A sin^2 phi), the cap and waterplane moments; transverse Morison drag
-VOF 1/2 rho Cd d dL |u_p| u_p, no axial drag on the sides, end drag
-1/2 rho A CdEnd |u_q| u_q on each wetted end; added mass VOF rho A dL Ca (I - qq^T) per node
+the circular segment of its section below the free surface zeta, VOF = VOF0 cos^2 phi +
+A_sub / A sin^2 phi; zeta the elevation above the rod's higher end, as MoorDyn's), the cap and
+waterplane moments; transverse Morison drag VOF 1/2 rho Cd d dL |u_p| u_p on the relative
+velocity u = U - v (U the fluid's: current and waves), no axial drag on the sides, end drag
+1/2 rho A CdEnd |u_q| u_q on each wetted end; fluid inertia VOF rho (1 + Ca) A dL a_p
+(Froude-Krylov plus added mass on the fluid acceleration's transverse part a_p; none along
+the axis on the sides) and rho CaEnd V_end a_q at each wetted end, the caps' pressure the
+still water's at their wet part (MoorDyn-C 2.7's Rod.cpp, whose dynamic pressure on the caps
+is zero: Waves/SpectrumKin.cpp leaves it to do); added mass VOF rho A dL Ca (I - qq^T) per node
 (none along the axis on the sides: MoorDyn-C 2.7.2 has none, which the pitch decay of
 test/moordyn_cases/body_pitch_decay.dat without drag reproduces to 10 digits) plus
 rho CaEnd V_end qq^T at each wetted end (V_end = (2/3) pi (d/2)^3);
@@ -55,11 +60,15 @@ from numba.experimental import structref
 #: (g, rho, depth, kb, cb, current x y z); line ends on the objects: ``att_node`` (the line
 #: node), ``att_kind`` (0 rod end A, 1 rod end B, 2 body point), ``att_obj``, ``att_local``
 #: (a body point's
-#: coordinates in the body frame), written ``att_F`` (the line's force on the object there)
+#: coordinates in the body frame), written ``att_F`` (the line's force on the object there);
+#: the fluid at each rod node (set by the caller, as the lines' ``Uf``, ``Af``, ``eta_f``):
+#: ``node_Uf`` (velocity: current and waves), ``node_Af`` (local acceleration), ``node_eta``
+#: (the free-surface elevation above the node)
 RIGID_FIELDS = ("rod_row", "rod_kind", "rod_body", "rod_local", "rod_p", "rod_ptr", "node_r",
                 "node_v", "node_F", "node_vof", "rod_F6", "rod_M6", "rod_sub", "rod_w", "rod_C6",
                 "body_row", "body_kind", "body_M0", "body_p", "body_F6", "body_M6", "body_w",
-                "env", "att_node", "att_kind", "att_obj", "att_local", "att_F")
+                "env", "att_node", "att_kind", "att_obj", "att_local", "att_F", "node_Uf",
+                "node_Af", "node_eta")
 
 
 @structref.register
@@ -79,13 +88,13 @@ structref.define_proxy(RigidArrays, RigidArraysType, list(RIGID_FIELDS))
 def new_rigid_arrays(rod_row, rod_kind, rod_body, rod_local, rod_p, rod_ptr, node_r, node_v,
                      node_F, node_vof, rod_F6, rod_M6, rod_sub, rod_w, rod_C6, body_row, body_kind,
                      body_M0, body_p, body_F6, body_M6, body_w, env, att_node, att_kind,
-                     att_obj, att_local, att_F):
+                     att_obj, att_local, att_F, node_Uf, node_Af, node_eta):
     """A :class:`RigidArrays` of these, in the order of :data:`RIGID_FIELDS` (compiled)."""
     return RigidArrays(rod_row, rod_kind, rod_body, rod_local, rod_p, rod_ptr, node_r, node_v,
                        node_F, node_vof, rod_F6, rod_M6, rod_sub, rod_w, rod_C6, body_row,
                        body_kind,
                        body_M0, body_p, body_F6, body_M6, body_w, env, att_node, att_kind,
-                       att_obj, att_local, att_F)
+                       att_obj, att_local, att_F, node_Uf, node_Af, node_eta)
 
 
 # ------------------------------------------------------------------ small vector helpers
@@ -157,13 +166,13 @@ def _segment(d, G):
 def rod_loads(i_rod, rA, q, vA, w, R):
     """Net force and moment about end A (``R.rod_F6[i_rod]``) and the 6x6 mass about end A
     (``R.rod_M6[i_rod]``) of rod ``i_rod`` with end A at rA moving with vA, axis q, angular
-    velocity w, in still water with the uniform current of ``R.env`` (see the module's
-    docstring for the terms; the line ends on the rod are added by :func:`rigid_accel`)."""
+    velocity w, in the fluid of ``R.node_Uf``, ``R.node_Af``, ``R.node_eta`` at its nodes (see
+    the module's docstring for the terms; the line ends on the rod are added by
+    :func:`rigid_accel`)."""
     p = R.rod_p[i_rod]
     d, wl, Cd, Ca, CdE, CaE, L = p[0], p[1], p[2], p[3], p[4], p[5], p[6]
     N = int(p[7])
     g, rho, depth, kb, cb = R.env[0], R.env[1], R.env[2], R.env[3], R.env[4]
-    U = R.env[5:8]
     A = 0.25 * math.pi * d * d
     Vend = 2.0 / 3.0 * math.pi * (0.5 * d) ** 3
     F6 = R.rod_F6[i_rod]
@@ -186,9 +195,10 @@ def rod_loads(i_rod, rA, q, vA, w, R):
     # the in-plane normal of the side buoyancy and the axis of the cap/waterplane moments
     nb0, nb1, nb2 = -cb_ * cosp, -sb_ * cosp, sinp
     ax0, ax1 = sb_, -cb_
-    zeta = 0.0
     ls = L / N if N > 0 else 0.0
     zA, zB = rA[2], rA[2] + L * q[2]
+    # the free surface of the whole rod: the elevation above its higher end (MoorDyn's)
+    zeta = R.node_eta[n0 + N] if zB > zA else R.node_eta[n0]
     Mi = np.empty((3, 3))
     ri = np.empty(3)
     vi = np.empty(3)
@@ -221,6 +231,9 @@ def rod_loads(i_rod, rA, q, vA, w, R):
         else:
             Asub = A if ri[2] < zeta else 0.0
         vof = f0 * cosp * cosp + Asub / A * sinp * sinp
+        U = R.node_Uf[n0 + i]
+        Af = R.node_Af[n0 + i]
+        af = Af[0] * q[0] + Af[1] * q[1] + Af[2] * q[2]       # its part along the axis
         m_i = wl * dL
         rv = rho * A * dL * vof
         for a in range(3):
@@ -242,6 +255,12 @@ def rod_loads(i_rod, rA, q, vA, w, R):
             Fi[0] += cd * px
             Fi[1] += cd * py
             Fi[2] += cd * pz
+            if Af[0] != 0.0 or Af[1] != 0.0 or Af[2] != 0.0:
+                # transverse fluid inertia: Froude-Krylov plus added mass, VOF rho (1 + Ca)
+                # A dL a_p on the fluid acceleration's part normal to the axis (none along it)
+                ci = rv * (1.0 + Ca)
+                for c in range(3):
+                    Fi[c] += ci * (Af[c] - af * q[c])
             if ri[2] < -depth:
                 Fi[2] += ((-depth - ri[2]) * kb - vi[2] * cb) * d * dL
         for end in range(2):
@@ -257,7 +276,9 @@ def rod_loads(i_rod, rA, q, vA, w, R):
                 continue
             fr = Ac / A
             sign = 1.0 if end == 0 else -1.0      # into the rod: +q at A, -q at B
-            pc = -rho * g * (zc - zeta) * Ac * sign
+            # the still water's pressure at the wet part's centroid (MoorDyn's: in waves the
+            # wet part is below the instantaneous surface, the pressure the hydrostatic one)
+            pc = -rho * g * zc * Ac * sign
             for c in range(3):
                 Fi[c] += pc * q[c]
             mc = -sign * fr * math.pi * d ** 4 / 64.0 * rho * g * sinp
@@ -266,6 +287,10 @@ def rod_loads(i_rod, rA, q, vA, w, R):
             ux, uy, uz = U[0] - vi[0], U[1] - vi[1], U[2] - vi[2]
             uq = ux * q[0] + uy * q[1] + uz * q[2]
             ce = fr * 0.5 * rho * A * CdE * abs(uq) * uq
+            # the end's axial fluid inertia rho CaEnd V_end a_q (MoorDyn's "long-wave
+            # diffraction" term)
+            if af != 0.0:
+                ce += fr * rho * CaE * Vend * af
             for c in range(3):
                 Fi[c] += ce * q[c]
             for a in range(3):

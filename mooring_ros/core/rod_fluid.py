@@ -1,0 +1,25 @@
+"""The fluid at the rod nodes: the lines' windowed wave kinematics, with MoorDyn's rule above
+the surface.
+
+A rod node above the instantaneous free surface can still carry a wetted share of the rod (its
+half segments reach below the surface); MoorDyn-C 2.7 (Waves/SpectrumKin.cpp) gives such a
+point the kinematics at the surface itself (its Wheeler-stretched depth clipped to zero), where
+the lines' sea (:meth:`~.waves.Sea.kinematics`) makes a point above the surface dry. Here the
+rod nodes are sampled at (x, y, min(z, eta)): below the surface as the lines, above it at the
+surface. The elevation column is eta at the node either way.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .waves import NodeKinematics
+
+
+class RodKinematics(NodeKinematics):
+    """:class:`~.waves.NodeKinematics` of rod nodes, a node above the surface sampled at it."""
+
+    def _sample(self, r: np.ndarray, tau: float) -> tuple[np.ndarray, np.ndarray]:
+        eta = self.sea.elevation(r[:, 0], r[:, 1], tau - self.t_zero)
+        p = np.array(r, dtype=float)
+        p[:, 2] = np.minimum(p[:, 2], eta)
+        return super()._sample(p, tau)
