@@ -5,7 +5,11 @@ arrays (:mod:`.kernel.rigid`: a rod's end A and axis, a body's reference point a
 and advances them with :func:`.kernel.advance_rk4` (or any scheme of :mod:`.kernel.schemes`)
 through the same force evaluation as the lines (:func:`.kernel.forces._accel`, here with no
 line nodes). Free objects start at rest at their input pose (MoorDyn with ``TmaxIC 0``); fixed
-and coupled ones are held there (a coupled object's motion input is not taken here).
+ones are held there, and coupled rods follow their motion input (``motion``: MoorDyn's 6
+coordinates of a Coupled rod, end A's x y z and roll pitch yaw turning the input axis, or the 3
+of end A of a CoupledPinned one, whose axis is free), on the cubic Hermite path of the
+positions and velocities at each step's ends (:mod:`.rigid_drive`); without a motion input
+they are held at their input pose.
 
 Waves and a current profile (``model.sea``) act at the rod nodes as on the line nodes: the sea
 is evaluated at the nodes' predicted positions every ``model.kinematics_dt`` s
@@ -15,7 +19,8 @@ is evaluated at the nodes' predicted positions every ``model.kinematics_dt`` s
 Channels as MoorDyn's (docs/moordyn_internals.md section 4): ``ROD<n>P{X,Y,Z}`` (end A),
 ``ROD<n>R{X,Y}`` (degrees: roll -phi sin(beta), pitch phi cos(beta), phi the axis's inclination
 from vertical, beta its heading), ``ROD<n>V{X,Y,Z}``, ``ROD<n>F{X,Y,Z}``/``M{X,Y,Z}`` (net force
-and moment about end A, no inertia), ``ROD<n>SUB`` (mean submerged fraction of its nodes),
+and moment about end A, no inertia; of a coupled rod, less its inertial reaction: the load on
+its driver, :meth:`RigidSystem.rod_force`), ``ROD<n>SUB`` (mean submerged fraction of its nodes),
 ``ROD<n>N<k>P{X,Y,Z}``; ``BODY<n>P{X,Y,Z}``, ``R{X,Y,Z}`` (degrees), ``V{X,Y,Z}``,
 ``RV{X,Y,Z}`` (deg/s), ``F{X,Y,Z}``, ``M{X,Y,Z}``.
 """
@@ -32,6 +37,7 @@ from . import kernel
 from .kinematics import (Pose, Twist, euler_from_quaternion, quaternion_from_euler,
                          rotation_matrix)
 from .moordyn_text import MoorDynFileError
+from .rigid_drive import RodDrive, hermite
 from .rigid_model import RigidModel
 from .rod_fluid import RodKinematics
 
@@ -90,9 +96,12 @@ def _empty_lines(rigid, Uf, Af, eta_f) -> kernel.LineArrays:
 
 
 class RigidSystem:
-    """The rods and bodies of a :class:`~.rigid_model.RigidModel`, stepped in time."""
+    """The rods and bodies of a :class:`~.rigid_model.RigidModel`, stepped in time; ``motion``
+    (rod name -> a source of ``coordinates(t)``, sampled from ``t_zero``: :mod:`.rigid_drive`)
+    moves its coupled rods."""
 
-    def __init__(self, model: RigidModel, dt: float | None = None):
+    def __init__(self, model: RigidModel, dt: float | None = None, motion: dict | None = None,
+                 t_zero: float = 0.0):
         self.model = model
         self.dt = float(dt or model.dt or 0.002)
         bodies = {b.name: i for i, b in enumerate(model.bodies)}
@@ -151,12 +160,17 @@ class RigidSystem:
             body_F6=np.zeros((nb, 6)), body_M6=np.zeros((nb, 6, 6)), body_w=np.zeros((nb, 3)),
             env=env, att_node=i0, att_kind=i0, att_obj=i0, att_local=np.zeros((0, 3)),
             att_F=np.zeros((0, 3)), node_Uf=np.tile(env[5:8], (nodes, 1)),
-            node_Af=np.zeros((nodes, 3)), node_eta=np.zeros(nodes))
+            node_Af=np.zeros((nodes, 3)), node_eta=np.zeros(nodes), rod_aA=np.zeros((nr, 3)))
         self.rigid = kernel.new_rigid_arrays(*(A[f] for f in kernel.rigid.RIGID_FIELDS))
         self.data = _empty_lines(self.rigid, A["node_Uf"], A["node_Af"], A["node_eta"])
         self.r, self.v = r, np.zeros_like(r)
         self.t = 0.0
         self._none = (np.zeros((0, 3)),) * 4
+        q0 = np.array([r[k + 1] for k in self.rod_row]).reshape(-1, 3)
+        self.drive = RodDrive(model, motion or {}, q0, self.rod_row, t_zero)
+        self.rod_a6 = np.zeros((nr, 6))       # driven rods' accelerations (end A, angular)
+        if self.drive:
+            self.drive.place(self.r, self.v, 0.0)
         self.kin = None
         self.evaluate()
         if model.sea is not None:
@@ -181,7 +195,7 @@ class RigidSystem:
     def advance(self, duration: float) -> None:
         """Advance by ``duration`` s in steps of at most dt (classic RK4, as MoorDyn's); with
         waves, in pieces that end at the kinematics windows' edges."""
-        if self.kin is None:
+        if self.kin is None and not self.drive:
             n = max(1, int(math.ceil(duration / self.dt - 1e-9)))
             c = self._none
             i0 = np.zeros(0, dtype=np.int64)
@@ -206,15 +220,30 @@ class RigidSystem:
             self.kin.forget()
 
     def _steps(self, n: int, h: float) -> None:
-        """n RK4 steps of h from self.t, the fluid interpolated in time."""
+        """n RK4 steps of h from self.t, the driven rows on their path, the fluid in time."""
         fluid = self.kin is not None
         coef = self.kin.coef if fluid else np.zeros((4, 0, 7))
         kt0 = self.kin.t0 if fluid else 0.0
         kH = (self.kin.t1 - self.kin.t0) if fluid else 1.0
         i0 = np.zeros(0, dtype=np.int64)
-        c = self._none
-        kernel.advance_rk4(n, h, self.t, self.r, self.v, c[0], c[1], c[2], c[3], self.t,
-                           1.0, i0, i0, np.zeros((0, 3)), self.data, fluid, coef, kt0, kH)
+        if not self.drive:
+            c = self._none
+            kernel.advance_rk4(n, h, self.t, self.r, self.v, c[0], c[1], c[2], c[3], self.t,
+                               1.0, i0, i0, np.zeros((0, 3)), self.data, fluid, coef, kt0, kH)
+            return
+        t = self.t
+        x0, v0 = self.drive.state(t)
+        for _ in range(n):
+            x1, v1 = self.drive.state(t + h)
+            c = hermite(x0, v0, x1, v1, h)
+            for i, a6 in self.drive.accelerations(t, t + h):
+                self.rod_a6[i] = a6
+                self.arrays["rod_aA"][i] = a6[:3]
+            kernel.advance_rk4(1, h, t, self.r, self.v, c[0], c[1], c[2], c[3], t, h,
+                               self.drive.rows, i0, np.zeros((0, 3)), self.data, fluid, coef,
+                               kt0, kH)
+            t += h
+            x0, v0 = x1, v1
 
     # ------------------------------------------------------------------ outputs
     def rod_nodes(self, i: int) -> np.ndarray:
@@ -237,6 +266,21 @@ class RigidSystem:
         pose = self.body_pose(i)
         return (Pose(np.array(pose[:3]), quaternion_from_euler(*pose[3:])),
                 Twist(self.v[k].copy(), self.arrays["body_w"][i].copy()))
+
+    def rod_force(self, i: int) -> np.ndarray:
+        """Rod ``i``'s net force and moment about end A (6,): every load but its inertia; of
+        a coupled rod, less its inertial reaction M6 a6 (a6: end A's acceleration and the
+        angular one, the driven rod's by its motion, a CoupledPinned rod's own), the load it
+        puts on what drives it, as MoorDyn-C 2.7.2's ``Step`` returns it for a coupled rod."""
+        A = self.arrays
+        F6 = A["rod_F6"][i].copy()
+        if self.model.rods[i].kind in ("coupled", "coupled_pinned"):
+            a6 = self.rod_a6[i].copy()
+            if self.model.rods[i].kind == "coupled_pinned":
+                k = self.rod_row[i]
+                a6[3:] = np.cross(self.r[k + 1], self.acc[k + 1])
+            F6 -= A["rod_M6"][i] @ a6
+        return F6
 
     def cylinders(self) -> list[tuple[str, np.ndarray, np.ndarray, float, float]]:
         """Each rod as a cylinder to draw (RViz CYLINDER markers, Rerun): (name, centre (3),
@@ -275,8 +319,8 @@ class RigidSystem:
             k = self.rod_row[i]
             if q == "SUB":
                 return float(R.rod_sub[i])
-            table = {"P": self.r[k], "V": self.v[k], "F": R.rod_F6[i, :3],
-                     "M": R.rod_F6[i, 3:], "A": self.acc[k],
+            F6 = self.rod_force(i)
+            table = {"P": self.r[k], "V": self.v[k], "F": F6[:3], "M": F6[3:], "A": self.acc[k],
                      "RV": np.degrees(R.rod_w[i])}
             if q in ("RX", "RY"):
                 qv = self.r[k + 1]

@@ -63,12 +63,13 @@ from numba.experimental import structref
 #: coordinates in the body frame), written ``att_F`` (the line's force on the object there);
 #: the fluid at each rod node (set by the caller, as the lines' ``Uf``, ``Af``, ``eta_f``):
 #: ``node_Uf`` (velocity: current and waves), ``node_Af`` (local acceleration), ``node_eta``
-#: (the free-surface elevation above the node)
+#: (the free-surface elevation above the node); ``rod_aA`` (R, 3): a coupled pinned rod's end A
+#: acceleration (set by the caller with its motion; zero for the others)
 RIGID_FIELDS = ("rod_row", "rod_kind", "rod_body", "rod_local", "rod_p", "rod_ptr", "node_r",
                 "node_v", "node_F", "node_vof", "rod_F6", "rod_M6", "rod_sub", "rod_w", "rod_C6",
                 "body_row", "body_kind", "body_M0", "body_p", "body_F6", "body_M6", "body_w",
                 "env", "att_node", "att_kind", "att_obj", "att_local", "att_F", "node_Uf",
-                "node_Af", "node_eta")
+                "node_Af", "node_eta", "rod_aA")
 
 
 @structref.register
@@ -88,13 +89,13 @@ structref.define_proxy(RigidArrays, RigidArraysType, list(RIGID_FIELDS))
 def new_rigid_arrays(rod_row, rod_kind, rod_body, rod_local, rod_p, rod_ptr, node_r, node_v,
                      node_F, node_vof, rod_F6, rod_M6, rod_sub, rod_w, rod_C6, body_row, body_kind,
                      body_M0, body_p, body_F6, body_M6, body_w, env, att_node, att_kind,
-                     att_obj, att_local, att_F, node_Uf, node_Af, node_eta):
+                     att_obj, att_local, att_F, node_Uf, node_Af, node_eta, rod_aA):
     """A :class:`RigidArrays` of these, in the order of :data:`RIGID_FIELDS` (compiled)."""
     return RigidArrays(rod_row, rod_kind, rod_body, rod_local, rod_p, rod_ptr, node_r, node_v,
                        node_F, node_vof, rod_F6, rod_M6, rod_sub, rod_w, rod_C6, body_row,
                        body_kind,
                        body_M0, body_p, body_F6, body_M6, body_w, env, att_node, att_kind,
-                       att_obj, att_local, att_F, node_Uf, node_Af, node_eta)
+                       att_obj, att_local, att_F, node_Uf, node_Af, node_eta, rod_aA)
 
 
 # ------------------------------------------------------------------ small vector helpers
@@ -588,9 +589,16 @@ def rigid_accel(r, v, R, F, am, q, mass, acc):
             _point_acc(a3, alpha[b], R.body_w[b], d, acc[k])
         else:
             acc[k, :] = 0.0
-        if kind == 2:                # pinned: the rotational block about end A
-            al[:] = np.linalg.solve(R.rod_M6[i, 3:, 3:].copy(),
-                                    R.rod_F6[i, 3:] - R.rod_C6[i, 3:])
+        if kind == 2:                # pinned: the rotational block about end A, with the
+            # inertial moment of end A's acceleration (on a body: the body's there; driven:
+            # rod_aA; a fixed pin: none)
+            for c in range(3):
+                a3[c] = acc[k, c] if b >= 0 else R.rod_aA[i, c]
+            for c in range(3):
+                t[c] = R.rod_F6[i, 3 + c] - R.rod_C6[i, 3 + c] - (
+                    R.rod_M6[i, 3 + c, 0] * a3[0] + R.rod_M6[i, 3 + c, 1] * a3[1]
+                    + R.rod_M6[i, 3 + c, 2] * a3[2])
+            al[:] = np.linalg.solve(R.rod_M6[i, 3:, 3:].copy(), t)
             _axis_acc(al, w, r[k + 1], acc[k + 1])
         elif b >= 0:
             _axis_acc(alpha[b], R.body_w[b], r[k + 1], acc[k + 1])
