@@ -2,7 +2,10 @@
 (issue 23): :class:`mooring_ros.core.rigid.RigidSystem` from the file's input poses at rest for
 ``--duration`` s, a CSV row every ``--output-dt`` s (default 0.05 s) of the file's OUTPUTS
 channels, or without any, every rod's ``ROD<n>P{X,Y,Z}``, ``RX``, ``RY``, ``SUB`` and every
-body's ``BODY<n>P{X,Y,Z}``, ``R{X,Y,Z}``. A file with lines goes the usual way."""
+body's ``BODY<n>P{X,Y,Z}``, ``R{X,Y,Z}``. ``--motion M.dat`` moves the file's coupled rods
+(a MoorDyn driver inputs file: time, then 6 columns per Coupled rod and 3 per CoupledPinned
+one, by number: :func:`~mooring_ros.io.driver_inputs.read_rigid_inputs`), from its first
+sample, for ``--duration`` s or the whole file. A file with lines goes the usual way."""
 from __future__ import annotations
 
 import argparse
@@ -14,7 +17,7 @@ from ..core.config import config_path
 from ..io.motion import MotionError
 
 #: the options of ``simulate`` that have no meaning for rods and bodies alone
-NOT_HERE = ("motion", "harmonic", "rao", "platform", "initial_offset", "external_force",
+NOT_HERE = ("harmonic", "rao", "platform", "initial_offset", "external_force",
             "channels", "mode", "integrator")
 
 
@@ -42,15 +45,17 @@ def simulate_rigid(args: argparse.Namespace, path: Path) -> int:
         if getattr(args, name, None):
             raise MotionError(f"--{name.replace('_', '-')}: {path.name} has rods and free "
                               "bodies only, which start at rest from their input poses (no "
-                              "motion input, no lines)")
-    if args.duration is None or not (args.duration > 0.0):
+                              "lines; --motion moves its coupled rods)")
+    model = load_model(path)
+    motion, duration = _motion(args, path, model)
+    if duration is None or not (duration > 0.0):
         raise MotionError(f"--duration: required and > 0 for {path.name} (rods and free "
-                          f"bodies), got {args.duration!r}")
+                          f"bodies), got {duration!r}")
     dt_out = args.output_dt or 0.05
     if not (dt_out > 0.0):
         raise MotionError(f"--output-dt: must be > 0, got {dt_out!r}")
-    model = load_model(path)
-    system = RigidSystem(model, dt=args.dt or None)
+    t_zero = min((float(m.t[0]) for m in motion.values()), default=0.0)
+    system = RigidSystem(model, dt=args.dt or None, motion=motion, t_zero=t_zero)
     from ..core.moordyn_file import parse
     wanted = [c for c in parse(path.read_text(), path.name, rigid=True).config["outputs"]
               if c.upper().startswith(("ROD", "BODY"))]
@@ -66,7 +71,7 @@ def simulate_rigid(args: argparse.Namespace, path: Path) -> int:
             system.channel(c)
         except ValueError as exc:
             raise MotionError(f"{path.name} OUTPUTS: {exc}") from None
-    steps = int(round(args.duration / dt_out))
+    steps = int(round(duration / dt_out))
     with open(args.output, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["time"] + wanted)
@@ -78,3 +83,25 @@ def simulate_rigid(args: argparse.Namespace, path: Path) -> int:
         print(f"wrote {steps + 1} rows to {args.output} ({len(model.rods)} rods, "
               f"{len(model.bodies)} free bodies)", file=sys.stderr)
     return 0
+
+
+def _motion(args, path: Path, model) -> tuple[dict, float | None]:
+    """The coupled rods' motion sources of ``--motion`` (or none) and the duration to run:
+    ``--duration``, else the motion file's length (a longer one is refused: the motion is not
+    extrapolated)."""
+    if not getattr(args, "motion", None):
+        return {}, args.duration
+    from ..io.driver_inputs import read_rigid_inputs
+    if len(args.motion) > 1:
+        raise MotionError(f"--motion: {path.name} (rods and free bodies) takes one driver "
+                          f"inputs file moving every coupled rod, got {len(args.motion)}: "
+                          f"{', '.join(map(repr, args.motion))}")
+    motion = read_rigid_inputs(args.motion[0], model)
+    length = min(m.length for m in motion.values())
+    if args.duration is None:
+        return motion, length
+    if args.duration > length * (1 + 1e-12) + 1e-9:
+        raise MotionError(f"--duration: {float(args.duration)!r} s is longer than the motion "
+                          f"of {Path(args.motion[0]).name}, which lasts {length!r} s; omit "
+                          "--duration to run all of it")
+    return motion, args.duration

@@ -11,7 +11,11 @@ model: names of the forms ``P<k>x``/``Point<k>x``/``Con<k>x`` (point k's x), ``B
 (the first body), units in brackets ignored; a comment header with names that are not such
 names is free text and not checked.
 
-The model's coupled objects are its bodies (6 columns) and its coupled points (3). The Vessel
+The model's coupled objects are its bodies (6 columns) and its coupled points (3); a file of
+rods and free bodies without lines (:func:`read_rigid_inputs`) has its Coupled rods (6
+columns: end A's x, y, z, then roll, pitch, yaw in rad turning the rod's input axis) and
+CoupledPinned rods (3: end A), by number, with header names ``Rod<k>x`` .. ``Rod<k>yaw``. The
+Vessel
 points of a MoorDyn file are read here as points of a body ``platform`` (``vessel<n>``) moved
 rigidly, as MoorDyn-F's driver and OpenFAST move them (6 columns for the platform), but
 MoorDyn-C and MoorDyn v2's driver take each Vessel point as a coupled point of its own (3
@@ -39,7 +43,8 @@ _BODY_ALIASES = {"x": 0, "surge": 0, "px": 0, "y": 1, "sway": 1, "py": 1, "z": 2
 
 @dataclass(frozen=True)
 class Layout:
-    """Coupled objects in column order: (kind 'body'|'point', name, number of columns)."""
+    """Coupled objects in column order: (kind 'body'|'rod'|'point', name, number of
+    columns)."""
 
     objects: tuple
 
@@ -50,7 +55,7 @@ class Layout:
     def labels(self) -> list[str]:
         out = ["Time"]
         for kind, name, n in self.objects:
-            axes = BODY_AXES if kind == "body" else ("x", "y", "z")
+            axes = BODY_AXES if kind in ("body", "rod") else ("x", "y", "z")
             out += [f"{name}.{a}" for a in axes[:n]]
         return out
 
@@ -98,8 +103,11 @@ def _token(text: str, cfg) -> tuple[str, str, int] | None:
     m = re.fullmatch(r"(?:b|body)(\d+)([a-z]+)", t)
     if m and m.group(2) in _BODY_ALIASES:
         return ("body", f"body{int(m.group(1))}", _BODY_ALIASES[m.group(2)])
+    m = re.fullmatch(r"(?:r|rod)(\d+)([a-z]+)", t)
+    if m and m.group(2) in _BODY_ALIASES:
+        return ("rod", f"rod{int(m.group(1))}", _BODY_ALIASES[m.group(2)])
     m = re.fullmatch(r"ptfm([a-z]+)", t)
-    if m and m.group(1) in _BODY_ALIASES and cfg.bodies:
+    if m and m.group(1) in _BODY_ALIASES and getattr(cfg, "bodies", ()):
         return ("body", cfg.bodies[0].name, _BODY_ALIASES[m.group(1)])
     return None
 
@@ -165,16 +173,7 @@ def read_driver_inputs(path: str | Path, cfg, flag: str = "--motion"):
                               f"{a.describe()} and {b.describe()}; give a header row naming "
                               "them (e.g. Time P1x P1y P1z ... or Time PtfmSurge ... PtfmYaw)")
         chosen = fits[0]
-    for vals, n in zip(rows, lines):
-        if len(vals) != chosen.columns:
-            raise MotionError(f"{flag}: {p.name} line {n}: {len(vals)} values, expected "
-                              f"{chosen.describe()}")
-    data = np.array(rows)
-    for k in range(1, len(data)):
-        if not data[k, 0] > data[k - 1, 0]:
-            raise MotionError(f"{flag}: {p.name} line {lines[k]}: time {float(data[k, 0])!r} "
-                              f"does not increase (after {float(data[k - 1, 0])!r} on line "
-                              f"{lines[k - 1]})")
+    data = _samples(p, rows, lines, chosen, flag)
     if chosen is b:
         cfg = with_coupled_points(cfg, vessels)
     t, col = data[:, 0], 1
@@ -187,3 +186,55 @@ def read_driver_inputs(path: str | Path, cfg, flag: str = "--motion"):
         else:
             points[name] = PointSeries(t, q)
     return cfg, bodies, points
+
+
+def _samples(p: Path, rows, lines, chosen: Layout, flag: str) -> np.ndarray:
+    """The rows as an array, each with ``chosen``'s column count and a later time."""
+    for vals, n in zip(rows, lines):
+        if len(vals) != chosen.columns:
+            raise MotionError(f"{flag}: {p.name} line {n}: {len(vals)} values, expected "
+                              f"{chosen.describe()}")
+    data = np.array(rows)
+    for k in range(1, len(data)):
+        if not data[k, 0] > data[k - 1, 0]:
+            raise MotionError(f"{flag}: {p.name} line {lines[k]}: time {float(data[k, 0])!r} "
+                              f"does not increase (after {float(data[k - 1, 0])!r} on line "
+                              f"{lines[k - 1]})")
+    return data
+
+
+def rigid_layout(model) -> Layout:
+    """The coupled objects of a :class:`~mooring_ros.core.rigid_model.RigidModel` in MoorDyn's
+    order: its Coupled rods (6 columns) and CoupledPinned rods (3), by number."""
+    from ..core.rigid_drive import coupled_rods
+    return Layout(tuple(("rod", name, n) for _, name, n in coupled_rods(model)))
+
+
+def read_rigid_inputs(path: str | Path, model, flag: str = "--motion") -> dict:
+    """Read a driver inputs file for the rods of ``model`` (a file of rods and free bodies
+    without lines): a :class:`TimeSeriesMotion` (6 columns) or :class:`PointSeries` (3) per
+    coupled rod by name, in :func:`rigid_layout`'s order; the column count and a header's
+    names checked against it, a mismatch refused naming what was expected."""
+    p = Path(path)
+    layout = rigid_layout(model)
+    if not layout.objects:
+        raise MotionError(f"{flag}: {p.name} is a motion input, but the model has no coupled "
+                          "rods (Coupled or CoupledPinned) to move")
+    header, head_line, comment, rows, lines = read_rows(p, flag)
+    if len(rows) < 2:
+        raise MotionError(f"{flag}: {p.name} needs at least two rows of samples, got "
+                          f"{len(rows)}")
+    if len(rows[0]) != layout.columns:
+        raise MotionError(f"{flag}: {p.name} line {lines[0]}: {len(rows[0])} values, expected "
+                          f"{layout.describe()}")
+    if header is not None:
+        _check_header(p, head_line, header, layout, None, True, flag)
+    elif comment:
+        _check_header(p, comment[0], comment[1], layout, None, False, flag)
+    data = _samples(p, rows, lines, layout, flag)
+    t, col, out = data[:, 0], 1, {}
+    for _, name, n in layout.objects:
+        q = data[:, col:col + n]
+        col += n
+        out[name] = TimeSeriesMotion(t, q) if n == 6 else PointSeries(t, q)
+    return out

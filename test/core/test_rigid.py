@@ -160,10 +160,10 @@ def test_reader_refuses_what_is_not_modelled_naming_the_line(edit, message):
 
 
 @pytest.mark.slow
-def test_simulate_runs_a_file_of_rods_and_refuses_motion_inputs(tmp_path):
+def test_simulate_runs_a_file_of_rods_and_refuses_platform_motion_inputs(tmp_path):
     """``mooring_ros simulate`` on a MoorDyn file of rods without lines: a CSV of the rods'
     channels from rest (the file's OUTPUTS, or each rod's end A, angles and submergence);
-    motion inputs are refused (exit 2), naming the option."""
+    platform motion inputs are refused (exit 2), naming the option."""
     from support import cli_main
 
     out = tmp_path / "rods.csv"
@@ -231,3 +231,86 @@ def test_submerged_vertical_cylinder_carries_morisons_inertia_force_in_deep_wate
         fx.append(s.arrays["rod_F6"][0, 0])
     exact = amp * np.sin(-w * np.array(t))
     assert np.abs(np.array(fx) - exact).max() < 1e-3 * amp
+
+
+@pytest.mark.slow
+def test_coupled_pinned_rod_driven_in_air_swings_as_a_driven_pendulum():
+    """A CoupledPinned rod hanging in air (20 m, from 30 m above the water), its pin driven
+    along x by X sin(W t) from rest: the linear driven pendulum
+    theta'' + w0^2 theta = (m L / 2) / I X W^2 sin(W t) (I = m (L^2 / 3 + d^2 / 16) about the
+    pin: the lumped nodes and MoorDyn's cross-section term; w0^2 = m g L / 2 / I), whose
+    solution from rest is B / (w0^2 - W^2) (sin W t - W / w0 sin w0 t): within 0.1 % of its
+    amplitude (0.9 degrees) over 20 s (measured 0.03 %; the pin's acceleration enters the
+    rod's rotation)."""
+    L, d, m_l, X, W = 20.0, 0.5, 400.0, 0.05, 1.5
+    rt = RodType("p", d, m_l, 1.0, 1.0, 0.5, 0.5)
+    rod = Rod("rod1", rt, "coupled_pinned", (0.0, 0.0, 30.0), (0.0, 0.0, 10.0), 20)
+
+    class Pivot:
+        def coordinates(self, t):
+            return (np.array([X * math.sin(W * t), 0.0, 30.0]),
+                    np.array([X * W * math.cos(W * t), 0.0, 0.0]))
+
+    s = RigidSystem(RigidModel((rod,), (), g=G, rho_w=RHO, depth=100.0),
+                    motion={"rod1": Pivot()})
+    inertia = L * L / 3 + d * d / 16          # per unit mass
+    w0 = math.sqrt(G * L / 2 / inertia)
+    B = L / 2 / inertia * X * W * W
+    t, theta = [], []
+    for _ in range(200):
+        s.advance(0.1)
+        n = s.rod_nodes(0)
+        t.append(s.t)
+        theta.append(math.asin((n[-1, 0] - n[0, 0]) / L))
+    t = np.array(t)
+    exact = B / (w0 * w0 - W * W) * (np.sin(W * t) - W / w0 * np.sin(w0 * t))
+    assert np.abs(np.array(theta) - exact).max() < 1e-3 * np.abs(exact).max()
+    assert s.channel("ROD1PX") == pytest.approx(X * math.sin(W * s.t), abs=1e-9)
+
+
+def test_rod_motion_files_are_read_in_moordyns_order_and_checked(tmp_path):
+    """A driver inputs file for the rods (time, 6 columns of each Coupled rod, 3 of each
+    CoupledPinned one, by number): read into one source per rod; a wrong column count, a
+    header naming another rod, or a model without coupled rods are refused naming what was
+    expected."""
+    from mooring_ros.io.driver_inputs import read_rigid_inputs
+    from mooring_ros.io.motion import MotionError
+
+    model = load_model(CASES / "rods_driven.dat")
+    motion = read_rigid_inputs(CASES / "rods_driven_motion.dat", model)
+    c1, _ = motion["rod1"].coordinates(12.34)
+    c2, _ = motion["rod2"].coordinates(12.34)
+    assert len(c1) == 6 and len(c2) == 3 and c2[2] == -5.0
+    bad = tmp_path / "bad.dat"
+    bad.write_text("0 0 0 -20 0 0 0 30 0\n1 0 0 -20 0 0 0 30 0\n")
+    with pytest.raises(MotionError, match=r"bad.dat line 1: 9 values, expected 10 columns: "
+                                          r"time, rod1 \(6\), rod2 \(3\)"):
+        read_rigid_inputs(bad, model)
+    bad.write_text("Time Rod1x Rod1y Rod1z Rod1roll Rod1pitch Rod1yaw Rod3x Rod3y Rod3z\n"
+                   "0 0 0 -20 0 0 0 30 0 -5\n1 0 0 -20 0 0 0 30 0 -5\n")
+    with pytest.raises(MotionError, match=r"column 8 'Rod3x': expected rod2.x"):
+        read_rigid_inputs(bad, model)
+    with pytest.raises(MotionError, match="no coupled rods"):
+        read_rigid_inputs(CASES / "rods_driven_motion.dat", load_model(CASES / "rod_sinking.dat"))
+
+
+@pytest.mark.slow
+def test_simulate_moves_coupled_rods_by_a_motion_file(tmp_path):
+    """``simulate FILE.dat --motion M.dat``: the coupled rods follow the file (end A of both
+    rods as its columns), for all of it without --duration; a longer --duration is refused
+    (exit 2)."""
+    from support import cli_main
+
+    out = tmp_path / "rods.csv"
+    assert cli_main("simulate", CASES / "rods_driven.dat", "--motion",
+                    CASES / "rods_driven_motion.dat", "--duration", 8.0, "--output-dt", 0.5,
+                    "--output", out, "--quiet") == 0
+    rows = np.genfromtxt(out, delimiter=",", names=True)
+    ref = np.loadtxt(CASES / "rods_driven_motion.dat")
+    at = [int(round(t / 0.01)) for t in rows["time"]]
+    np.testing.assert_allclose(rows["ROD1PX"], ref[at, 1], atol=1e-9)
+    np.testing.assert_allclose(rows["ROD2PX"], ref[at, 7], atol=1e-9)
+    assert np.ptp(rows["ROD1RY"]) > 4.0                       # it pitches (degrees)
+    assert cli_main("simulate", CASES / "rods_driven.dat", "--motion",
+                    CASES / "rods_driven_motion.dat", "--duration", 40.0, "--output",
+                    tmp_path / "x.csv") == 2
