@@ -11,7 +11,8 @@ from dataclasses import dataclass
 
 #: a rod's attachment: ``fixed`` (held at its input pose, or fixed to its ``body``), ``pinned``
 #: (end A held or on its ``body``, its axis free), ``free`` (6 DOF), ``coupled`` (6 DOF driven
-#: by the caller: held at its input pose here), ``coupled_pinned`` (end A driven, axis free)
+#: by the caller's motion input, else held at its input pose), ``coupled_pinned`` (end A
+#: driven, axis free)
 ROD_KINDS = ("fixed", "pinned", "free", "coupled", "coupled_pinned")
 BODY_KINDS = ("free", "fixed", "coupled")
 

@@ -136,11 +136,12 @@ def test_reader_takes_every_rod_attachment_and_free_bodies():
     assert b.inertia == (2e4, 2e4, 1e4) and b.CdA == (2.0, 2.0, 1.0, 0.0, 0.0, 0.0)
     assert b.Ca == (1.0, 1.0, 1.0, 0.0, 0.0, 0.0)
     assert b.pose[4] == pytest.approx(math.radians(10.0))
+    pinned = moordyn_file.parse(ROD_FILE.replace("6    pipe     Body1 ", "6    pipe     Body1Pinned "),
+                                "rods.dat", rigid=True).rigid[0][6]
+    assert (pinned.kind, pinned.body) == ("pinned", "body1")
 
 
 @pytest.mark.parametrize("edit,message", [
-    (("6    pipe     Body1 ", "6    pipe     Body1Pinned "),
-     "rods.dat:19: rod 6: attachment 'Body1Pinned': rods pinned to a body are not supported"),
     (("6    pipe     Body1 ", "6    pipe     Body2 "),
      "rods.dat:19: rod 6: attachment 'Body2' names body 2, which is not in a BODIES section"),
     (("3    pipe     Free        10   0    -20    10   0    -10   4",
@@ -314,3 +315,36 @@ def test_simulate_moves_coupled_rods_by_a_motion_file(tmp_path):
     assert cli_main("simulate", CASES / "rods_driven.dat", "--motion",
                     CASES / "rods_driven_motion.dat", "--duration", 40.0, "--output",
                     tmp_path / "x.csv") == 2
+
+
+@pytest.mark.slow
+def test_rod_pinned_to_a_free_body_keeps_the_systems_mass_centre():
+    """A free body (5 t, its weight and the rod's carried by its own volume, no drag) in air
+    with a heavy rod (8 t) pinned to it, released 30 degrees from hanging: the rod swings and
+    the body moves back and forth against it, the pin carrying no moment; no external force
+    acts on the pair but the body's constant net buoyancy, zero, so the mass centre of body
+    and rod stays where it was (to 1e-6 of the rod's swing) while the body travels metres."""
+    from mooring_ros.core.rigid_model import RigidBody
+
+    M, L, m_l = 5000.0, 20.0, 400.0
+    m = m_l * L
+    body = RigidBody("body1", "free", (0.0, 0.0, 60.0, 0.0, 0.0, 0.0), M, (0.0, 0.0, 0.0),
+                     (1e4, 1e4, 1e4), (M + m) / RHO)
+    rt = RodType("p", 0.5, m_l, 1.0, 1.0, 0.5, 0.5)
+    rod = Rod("rod1", rt, "pinned", (0.0, 0.0, 0.0), (L * 0.5, 0.0, -L * math.sqrt(0.75)), 20,
+              "body1")
+    s = RigidSystem(RigidModel((rod,), (body,), g=G, rho_w=RHO, depth=100.0))
+
+    def centre():
+        n = s.rod_nodes(0)
+        return (M * s.body_pose(0)[:3] + m * 0.5 * (n[0] + n[-1])) / (M + m)
+
+    c0 = centre()
+    xb, xr = [], []
+    for _ in range(60):
+        s.advance(0.1)
+        np.testing.assert_allclose(centre(), c0, atol=1e-6 * L)
+        xb.append(s.body_pose(0)[0])
+        xr.append(s.rod_nodes(0)[-1, 0])
+    assert np.ptp(xb) > 2.0 and np.ptp(xr) > 10.0           # both move, against each other
+    assert abs(s.body_pose(0)[4]) < 1e-9                     # the pin turns no moment over

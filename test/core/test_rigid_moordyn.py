@@ -223,3 +223,23 @@ def test_coupled_rod_driven_by_a_motion_file_follows_moordyn():
         assert abs(b.mean() - a.mean()) < 0.01 * amp
         assert np.abs(b - a).max() < 0.015 * amp
     assert np.abs(ours[:, [1, 3, 5]]).max() < 1e-6 * np.abs(ours).max()     # in its plane
+
+
+def test_rod_pinned_to_a_body_swings_as_moordyns():
+    """rod_pinned_to_body.dat: a heavy rod pinned to a Fixed body (Body1Pinned) and the same
+    rod Pinned in place 30 m away, released 30 degrees from hanging in still water: both ends
+    B follow MoorDyn's over 10 s within TIGHT of their travel."""
+    def probe(md, system):
+        return (list(md.GetRodNodePos(md.GetRod(system, 1), 20))
+                + list(md.GetRodNodePos(md.GetRod(system, 2), 20)))
+
+    ref = _moordyn("rod_pinned_to_body.dat", 10.0, probe)
+    s = RigidSystem(load_model(CASES / "rod_pinned_to_body.dat"))
+    ours = []
+    for _ in range(len(ref)):
+        s.advance(DTC)
+        ours.append(np.concatenate([s.rod_nodes(0)[-1], s.rod_nodes(1)[-1]]))
+    ours = np.array(ours)
+    for c in (0, 2, 3, 5):
+        assert np.ptp(ref[:, c]) > 1.0
+        assert np.abs(ours[:, c] - ref[:, c]).max() < TIGHT * np.ptp(ref[:, c])

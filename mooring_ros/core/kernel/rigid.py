@@ -47,7 +47,7 @@ from numba import njit, types
 from numba.experimental import structref
 
 #: per rod: ``rod_row`` (its first state row), ``rod_kind`` (0 held: fixed, coupled or fixed
-#: to a body; 1 free; 2 pinned: end A held or on its body, the axis free), ``rod_body`` (its
+#: to a body; 1 free; 2 pinned: end A held, driven or on its body, the axis free), ``rod_body`` (its
 #: body, -1: none), ``rod_local`` (end A and axis in the body frame, (R, 6)), ``rod_p`` (d,
 #: mass per length, Cd, Ca, CdEnd, CaEnd, length, segments), ``rod_ptr`` (its nodes in the
 #: node arrays); written: ``node_r``, ``node_v``, ``node_F`` (each rod node's net force:
@@ -555,6 +555,8 @@ def rigid_accel(r, v, R, F, am, q, mass, acc):
             F6[4] += f[4] + d[2] * f[0] - d[0] * f[2]
             F6[5] += f[5] + d[0] * f[1] - d[1] * f[0]
             shift6(R.rod_M6[i], d, R.body_M6[b])
+        elif b >= 0 and R.rod_kind[i] == 2:
+            _pinned_on_body(i, b, r, R)
     al = np.empty(3)
     a3 = np.empty(3)
     alpha = np.zeros((nb, 3))
@@ -637,3 +639,42 @@ def _add_force(F6, f, d):
     F6[3] += d[1] * f[2] - d[2] * f[1]
     F6[4] += d[2] * f[0] - d[0] * f[2]
     F6[5] += d[0] * f[1] - d[1] * f[0]
+
+
+@njit(cache=True)
+def _pinned_on_body(i, b, r, R):
+    """Add rod ``i``, pinned by end A to body ``b``, to the body's force and mass: its own
+    rotation eliminated (the rod's rotational equations M_rr alpha + M_rt a_A = F_r - C_r about
+    the pin, with rod_M6 = [[M_tt, M_tr], [M_rt, M_rr]] about end A), the body feels at the pin
+    the force F_t - C_t - M_tr M_rr^-1 (F_r - C_r) and the 3x3 mass
+    M_tt - M_tr M_rr^-1 M_rt (no moment: a pin carries none), less that mass times the
+    pin's centripetal acceleration w x (w x d) with the body; :func:`rigid_accel` then turns
+    the rod with the pin's acceleration."""
+    k = R.rod_row[i]
+    kb = R.body_row[b]
+    M6 = R.rod_M6[i]
+    rhs = np.empty((3, 4))
+    for a in range(3):
+        rhs[a, 0] = R.rod_F6[i, 3 + a] - R.rod_C6[i, 3 + a]
+        for c in range(3):
+            rhs[a, 1 + c] = M6[3 + a, c]
+    X = np.linalg.solve(M6[3:, 3:].copy(), rhs)
+    f = np.empty(3)
+    Mi = np.empty((3, 3))
+    d = np.empty(3)
+    t = np.empty(3)
+    cen = np.empty(3)
+    for a in range(3):
+        f[a] = R.rod_F6[i, a] - R.rod_C6[i, a]
+        for c in range(3):
+            f[a] -= M6[a, 3 + c] * X[c, 0]
+            Mi[a, c] = M6[a, c]
+            for e in range(3):
+                Mi[a, c] -= M6[a, 3 + e] * X[e, 1 + c]
+        d[a] = r[k, a] - r[kb, a]
+    wb = R.body_w[b]
+    _cross(wb, d, t)
+    _cross(wb, t, cen)
+    for a in range(3):
+        f[a] -= Mi[a, 0] * cen[0] + Mi[a, 1] * cen[1] + Mi[a, 2] * cen[2]
+    _accum(R.body_F6[b], R.body_M6[b], f, Mi, d)
