@@ -2,10 +2,11 @@
 (issue 23): :class:`mooring_ros.core.rigid.RigidSystem` from the file's input poses at rest for
 ``--duration`` s, a CSV row every ``--output-dt`` s (default 0.05 s) of the file's OUTPUTS
 channels, or without any, every rod's ``ROD<n>P{X,Y,Z}``, ``RX``, ``RY``, ``SUB`` and every
-body's ``BODY<n>P{X,Y,Z}``, ``R{X,Y,Z}``. ``--motion M.dat`` moves the file's coupled rods
-(a MoorDyn driver inputs file: time, then 6 columns per Coupled rod and 3 per CoupledPinned
-one, by number: :func:`~mooring_ros.io.driver_inputs.read_rigid_inputs`), from its first
-sample, for ``--duration`` s or the whole file. A file with lines goes the usual way."""
+body's ``BODY<n>P{X,Y,Z}``, ``R{X,Y,Z}``. ``--motion M.dat`` moves the file's coupled bodies
+and rods (a MoorDyn driver inputs file: time, then 6 columns per Coupled body, 6 per Coupled
+rod and 3 per CoupledPinned one, by number:
+:func:`~mooring_ros.io.driver_inputs.read_rigid_inputs`), from its first sample, for
+``--duration`` s or the whole file. A file with lines goes the usual way."""
 from __future__ import annotations
 
 import argparse
@@ -45,7 +46,7 @@ def simulate_rigid(args: argparse.Namespace, path: Path) -> int:
         if getattr(args, name, None):
             raise MotionError(f"--{name.replace('_', '-')}: {path.name} has rods and free "
                               "bodies only, which start at rest from their input poses (no "
-                              "lines; --motion moves its coupled rods)")
+                              "lines; --motion moves its coupled bodies and rods)")
     model = load_model(path)
     motion, duration = _motion(args, path, model)
     if duration is None or not (duration > 0.0):
@@ -81,20 +82,20 @@ def simulate_rigid(args: argparse.Namespace, path: Path) -> int:
             w.writerow([f"{system.t:.6f}"] + [repr(system.channel(c)) for c in wanted])
     if not args.quiet:
         print(f"wrote {steps + 1} rows to {args.output} ({len(model.rods)} rods, "
-              f"{len(model.bodies)} free bodies)", file=sys.stderr)
+              f"{len(model.bodies)} bodies)", file=sys.stderr)
     return 0
 
 
 def _motion(args, path: Path, model) -> tuple[dict, float | None]:
-    """The coupled rods' motion sources of ``--motion`` (or none) and the duration to run:
-    ``--duration``, else the motion file's length (a longer one is refused: the motion is not
-    extrapolated)."""
+    """The coupled bodies' and rods' motion sources of ``--motion`` (or none) and the
+    duration to run: ``--duration``, else the motion file's length (a longer one is refused:
+    the motion is not extrapolated)."""
     if not getattr(args, "motion", None):
         return {}, args.duration
     from ..io.driver_inputs import read_rigid_inputs
     if len(args.motion) > 1:
         raise MotionError(f"--motion: {path.name} (rods and free bodies) takes one driver "
-                          f"inputs file moving every coupled rod, got {len(args.motion)}: "
+                          f"inputs file moving every coupled body and rod, got {len(args.motion)}: "
                           f"{', '.join(map(repr, args.motion))}")
     motion = read_rigid_inputs(args.motion[0], model)
     length = min(m.length for m in motion.values())

@@ -201,7 +201,8 @@ def _rigid(r: _Reader, got: dict):
 
     bodies, first = {}, 0
     if "bodies" in got:
-        bodies, got["bodies"] = moordyn_rods.free_bodies(r, got["bodies"])
+        bodies, got["bodies"] = moordyn_rods.free_bodies(r, got["bodies"],
+                                                         coupled="lines" not in got)
         if bodies:
             first = got["bodies"][0]
         if not _rows(r, got["bodies"][2], 2)[1]:

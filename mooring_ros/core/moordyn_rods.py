@@ -1,5 +1,6 @@
 """MoorDyn v2 input files: the ROD TYPES and RODS sections and the bodies with their own
-dynamics (BODIES rows Free or Fixed), read into :mod:`mooring_ros.core.rigid_model` objects.
+dynamics (BODIES rows Free or Fixed; Coupled ones in a file without lines), read into
+:mod:`mooring_ros.core.rigid_model` objects.
 
 Called by :func:`mooring_ros.core.moordyn_file.parse`. Columns as MoorDyn v2's documentation
 ("Input Files"):
@@ -53,15 +54,17 @@ def _split(r: _Reader, n: int, text: str, what: str, sizes: tuple[int, ...]) -> 
     return vals
 
 
-def free_bodies(r: _Reader, sec):
-    """The Free and Fixed rows of BODIES as :class:`RigidBody` by ID, and the section with only
-    its other rows (the coupled bodies, for the line reader)."""
+def free_bodies(r: _Reader, sec, coupled: bool = False):
+    """The Free and Fixed rows of BODIES (and with ``coupled``, in a file without lines, the
+    Coupled/Vessel ones, moved by a motion input) as :class:`RigidBody` by ID, and the section
+    with only its other rows (the coupled bodies, for the line reader)."""
     n0, header, body = sec
     _, rows = _rows(r, body, 2)
     out = {}
     taken = set()
+    kinds = ("free", "fixed", "fix") + (("coupled", "vessel", "cpld") if coupled else ())
     for n, row in rows:
-        if len(row) < 2 or row[1].lower() not in ("free", "fixed", "fix"):
+        if len(row) < 2 or row[1].lower() not in kinds:
             continue
         taken.add(n)
         bid = _int(r, n, row[0], "BODIES ID")
@@ -86,7 +89,8 @@ def free_bodies(r: _Reader, sec):
         for what, col, vals in (("I", 10, inertia), ("CdA", 12, cda), ("Ca", 13, ca)):
             if any(v < 0.0 for v in vals):
                 raise r.err(n, f"{p} {what}: must be >= 0, got {row[col]!r}")
-        kind = "free" if row[1].lower() == "free" else "fixed"
+        kind = {"free": "free", "coupled": "coupled", "vessel": "coupled",
+                "cpld": "coupled"}.get(row[1].lower(), "fixed")
         if kind == "free" and mass == 0.0 and vol == 0.0:
             r.warn(n, f"{p}: no mass and no volume of its own (its rods and points must give "
                       "it inertia)")

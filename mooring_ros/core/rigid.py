@@ -167,8 +167,9 @@ class RigidSystem:
         self.t = 0.0
         self._none = (np.zeros((0, 3)),) * 4
         q0 = np.array([r[k + 1] for k in self.rod_row]).reshape(-1, 3)
-        self.drive = RodDrive(model, motion or {}, q0, self.rod_row, t_zero)
+        self.drive = RodDrive(model, motion or {}, q0, self.rod_row, t_zero, self.body_row)
         self.rod_a6 = np.zeros((nr, 6))       # driven rods' accelerations (end A, angular)
+        self.body_a6 = np.zeros((nb, 6))      # driven bodies' (reference point, angular)
         if self.drive:
             self.drive.place(self.r, self.v, 0.0)
         self.kin = None
@@ -236,7 +237,10 @@ class RigidSystem:
         for _ in range(n):
             x1, v1 = self.drive.state(t + h)
             c = hermite(x0, v0, x1, v1, h)
-            for i, a6 in self.drive.accelerations(t, t + h):
+            for kind, i, a6 in self.drive.accelerations(t, t + h):
+                if kind == "body":
+                    self.body_a6[i] = a6
+                    continue
                 self.rod_a6[i] = a6
                 self.arrays["rod_aA"][i] = a6[:3]
             kernel.advance_rk4(1, h, t, self.r, self.v, c[0], c[1], c[2], c[3], t, h,
@@ -271,7 +275,9 @@ class RigidSystem:
         """Rod ``i``'s net force and moment about end A (6,): every load but its inertia; of
         a coupled rod, less its inertial reaction M6 a6 (a6: end A's acceleration and the
         angular one, the driven rod's by its motion, a CoupledPinned rod's own), the load it
-        puts on what drives it, as MoorDyn-C 2.7.2's ``Step`` returns it for a coupled rod."""
+        puts on what drives it, as MoorDyn-C 2.7.2's ``Step`` returns it for a coupled rod
+        (without the centripetal forces of its rotation, as there: a 37.5 t, 25 m column
+        pitching 5 degrees at 12 s would get some 500 N of them)."""
         A = self.arrays
         F6 = A["rod_F6"][i].copy()
         if self.model.rods[i].kind in ("coupled", "coupled_pinned"):
@@ -280,6 +286,26 @@ class RigidSystem:
                 k = self.rod_row[i]
                 a6[3:] = np.cross(self.r[k + 1], self.acc[k + 1])
             F6 -= A["rod_M6"][i] @ a6
+        return F6
+
+    def body_force(self, i: int) -> np.ndarray:
+        """Body ``i``'s net force and moment about its reference point (6,), every load but
+        its inertia (its rods' included); of a coupled body, the load of what it carries on
+        its driver, as MoorDyn-C 2.7.2's ``Step`` returns it: its rods' loads less their
+        inertial reaction (M6 a6, a6 by its motion), without the body's own weight, buoyancy,
+        drag and mass (the driver's to model)."""
+        A = self.arrays
+        F6 = A["body_F6"][i].copy()
+        b = self.model.bodies[i]
+        if b.kind == "coupled":
+            k = self.body_row[i]
+            R = np.column_stack([self.r[k + 1], np.cross(self.r[k + 2], self.r[k + 1]),
+                                 self.r[k + 2]])
+            RR = np.zeros((6, 6))
+            RR[:3, :3] = RR[3:, 3:] = R
+            own = RR @ A["body_M0"][i] @ RR.T
+            F6 -= _own_loads(b, R, self.v[k], A["body_w"][i], self.model)
+            F6 -= (A["body_M6"][i] - own) @ self.body_a6[i]
         return F6
 
     def cylinders(self) -> list[tuple[str, np.ndarray, np.ndarray, float, float]]:
@@ -331,9 +357,9 @@ class RigidSystem:
         else:
             k = self.body_row[i]
             pose = self.body_pose(i)
+            F6 = self.body_force(i)
             table = {"P": pose[:3], "R": np.degrees(pose[3:]), "V": self.v[k],
-                     "RV": np.degrees(R.body_w[i]), "F": R.body_F6[i, :3],
-                     "M": R.body_F6[i, 3:], "A": self.acc[k]}
+                     "RV": np.degrees(R.body_w[i]), "F": F6[:3], "M": F6[3:], "A": self.acc[k]}
         if q[-1] in xyz and q[:-1] in table:
             return float(table[q[:-1]][xyz[q[-1]]])
         raise ValueError(f"channel {name!r}: unknown quantity {q!r}")
@@ -371,6 +397,24 @@ def _euler(R: np.ndarray) -> np.ndarray:
         q[2] = (R[0, 2] + R[2, 0]) / (4 * q[0])
         q[3] = (R[2, 1] - R[1, 2]) / (4 * q[0])
     return np.array(euler_from_quaternion(q / np.linalg.norm(q)))
+
+
+def _own_loads(b, R: np.ndarray, v: np.ndarray, w: np.ndarray, model) -> np.ndarray:
+    """A body's own loads about its reference point (6,) as :func:`.kernel.rigid.rigid_accel`
+    sums them: weight and buoyancy at its CG, its drag, less the inertial forces of its own
+    rotation."""
+    F = np.zeros(6)
+    fz = model.rho_w * model.g * b.volume - b.mass * model.g
+    cg = R @ np.array(b.cg, dtype=float)
+    F[2] = fz
+    F[3], F[4] = cg[1] * fz, -cg[0] * fz
+    u = np.concatenate([np.array(model.current) - v, -w])
+    F += 0.5 * model.rho_w * np.array(b.CdA) * np.abs(u) * u
+    fc = b.mass * np.cross(w, np.cross(w, cg))
+    Icg = R @ np.diag(b.inertia) @ R.T
+    F[:3] -= fc
+    F[3:] -= np.cross(cg, fc) + np.cross(w, Icg @ w)
+    return F
 
 
 def _body_mass(b, rho: float) -> np.ndarray:

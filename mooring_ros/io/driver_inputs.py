@@ -14,7 +14,8 @@ names is free text and not checked.
 The model's coupled objects are its bodies (6 columns) and its coupled points (3); a file of
 rods and free bodies without lines (:func:`read_rigid_inputs`) has its Coupled rods (6
 columns: end A's x, y, z, then roll, pitch, yaw in rad turning the rod's input axis) and
-CoupledPinned rods (3: end A), by number, with header names ``Rod<k>x`` .. ``Rod<k>yaw``. The
+CoupledPinned rods (3: end A), by number, with header names ``Rod<k>x`` .. ``Rod<k>yaw``, after
+its Coupled bodies (6 each). The
 Vessel
 points of a MoorDyn file are read here as points of a body ``platform`` (``vessel<n>``) moved
 rigidly, as MoorDyn-F's driver and OpenFAST move them (6 columns for the platform), but
@@ -205,21 +206,23 @@ def _samples(p: Path, rows, lines, chosen: Layout, flag: str) -> np.ndarray:
 
 def rigid_layout(model) -> Layout:
     """The coupled objects of a :class:`~mooring_ros.core.rigid_model.RigidModel` in MoorDyn's
-    order: its Coupled rods (6 columns) and CoupledPinned rods (3), by number."""
-    from ..core.rigid_drive import coupled_rods
-    return Layout(tuple(("rod", name, n) for _, name, n in coupled_rods(model)))
+    order: its Coupled bodies (6 columns), then its Coupled rods (6) and CoupledPinned rods
+    (3), by number."""
+    from ..core.rigid_drive import coupled_bodies, coupled_rods
+    return Layout(tuple(("body", name, n) for _, name, n in coupled_bodies(model))
+                  + tuple(("rod", name, n) for _, name, n in coupled_rods(model)))
 
 
 def read_rigid_inputs(path: str | Path, model, flag: str = "--motion") -> dict:
-    """Read a driver inputs file for the rods of ``model`` (a file of rods and free bodies
-    without lines): a :class:`TimeSeriesMotion` (6 columns) or :class:`PointSeries` (3) per
-    coupled rod by name, in :func:`rigid_layout`'s order; the column count and a header's
-    names checked against it, a mismatch refused naming what was expected."""
+    """Read a driver inputs file for the coupled bodies and rods of ``model`` (a file of rods
+    and bodies without lines): a :class:`TimeSeriesMotion` (6 columns) or :class:`PointSeries`
+    (3) per coupled object by name, in :func:`rigid_layout`'s order; the column count and a
+    header's names checked against it, a mismatch refused naming what was expected."""
     p = Path(path)
     layout = rigid_layout(model)
     if not layout.objects:
         raise MotionError(f"{flag}: {p.name} is a motion input, but the model has no coupled "
-                          "rods (Coupled or CoupledPinned) to move")
+                          "bodies or rods (Coupled or CoupledPinned) to move")
     header, head_line, comment, rows, lines = read_rows(p, flag)
     if len(rows) < 2:
         raise MotionError(f"{flag}: {p.name} needs at least two rows of samples, got "

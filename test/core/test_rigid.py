@@ -291,7 +291,7 @@ def test_rod_motion_files_are_read_in_moordyns_order_and_checked(tmp_path):
                    "0 0 0 -20 0 0 0 30 0 -5\n1 0 0 -20 0 0 0 30 0 -5\n")
     with pytest.raises(MotionError, match=r"column 8 'Rod3x': expected rod2.x"):
         read_rigid_inputs(bad, model)
-    with pytest.raises(MotionError, match="no coupled rods"):
+    with pytest.raises(MotionError, match="no coupled bodies or rods"):
         read_rigid_inputs(CASES / "rods_driven_motion.dat", load_model(CASES / "rod_sinking.dat"))
 
 
@@ -348,3 +348,17 @@ def test_rod_pinned_to_a_free_body_keeps_the_systems_mass_centre():
         xr.append(s.rod_nodes(0)[-1, 0])
     assert np.ptp(xb) > 2.0 and np.ptp(xr) > 10.0           # both move, against each other
     assert abs(s.body_pose(0)[4]) < 1e-9                     # the pin turns no moment over
+
+
+def test_coupled_bodies_of_a_file_without_lines_take_the_first_columns():
+    """In a file of rods and bodies without lines a Coupled body is read with its rods (here a
+    column fixed to it) and moved by the motion file's first 6 columns, before any rod's."""
+    from mooring_ros.io.driver_inputs import rigid_layout
+
+    model = load_model(CASES / "body_driven.dat")
+    assert [b.kind for b in model.bodies] == ["coupled"] and model.rods[0].body == "body1"
+    assert rigid_layout(model).describe() == "7 columns: time, body1 (6)"
+    both = moordyn_file.parse((CASES / "body_driven.dat").read_text().replace(
+        "1    column   Body1 ", "1    column   Coupled "), "b.dat", rigid=True).rigid
+    assert rigid_layout(type(model)(tuple(both[0].values()), tuple(both[1].values()))
+                        ).describe() == "13 columns: time, body1 (6), rod1 (6)"

@@ -163,31 +163,23 @@ def test_rods_in_regular_waves_carry_moordyns_forces(tmp_path, monkeypatch):
             assert np.abs(b - a).max() < 0.01 * amp, (i, c)
 
 
-def test_coupled_rod_driven_by_a_motion_file_follows_moordyn():
-    """rods_driven.dat with rods_driven_motion.dat (MoorDyn's driver order: time, 6 columns of
-    Coupled rod 1, 3 of CoupledPinned rod 2), read as ``simulate --motion`` reads it; MoorDyn-C
-    fed the same processed inputs (position and velocity at each coupling step's start). Rod
-    1 surges 2 m and pitches 5 degrees: its end B follows MoorDyn's within 1e-4 of its travel,
-    and the force and moment it returns to its driver (F6 less its inertial reaction M6 a6:
-    MoorDyn-C's ``Step``) agree over 6-30 s, amplitude and mean within 1 % of the amplitude,
-    every sample within 1.5 % (MoorDyn's acceleration is the input velocity's change over the
-    previous coupling step, ours over the last time step). Rod 2 is not compared: MoorDyn-C
-    2.7.2 keeps a CoupledPinned rod's axis at its input orientation (a heavy one tilted 30
-    degrees does not swing: see test_rigid.py for its check)."""
+def _driven(name: str, motion_name: str, objects, rod: int, node: int, T: float = 30.0):
+    """The file driven by its motion file (read as ``simulate --motion`` reads it) in MoorDyn-C,
+    fed the same processed inputs (position and velocity at each 0.01 s coupling step's start),
+    and here: (MoorDyn's Step returns, its rod ``rod``'s node ``node``, the system, ours of
+    the latter) per step."""
     from mooring_ros.io.driver_inputs import read_rigid_inputs
 
     moordyn = pytest.importorskip("moordyn")
-    path = _copy("rods_driven.dat")
+    path = _copy(name)
     model = load_model(path)
-    motion = read_rigid_inputs(CASES / "rods_driven_motion.dat", model)
-    kinds = [type(motion[n]).__name__ for n in ("rod1", "rod2")]
-    assert kinds == ["TimeSeriesMotion", "PointSeries"]
-    dtc, T = 0.01, 30.0
+    motion = read_rigid_inputs(CASES / motion_name, model)
+    dtc = 0.01
 
     def coupled(t):
         x, v = [], []
-        for name in ("rod1", "rod2"):
-            c, d = motion[name].coordinates(t)
+        for obj in objects:
+            c, d = motion[obj].coordinates(t)
             x += list(c)
             v += list(d)
         return x, v
@@ -195,34 +187,64 @@ def test_coupled_rod_driven_by_a_motion_file_follows_moordyn():
     with quiet_stdout():
         system = moordyn.Create(path)
         moordyn.SetVerbosity(system, moordyn.LEVEL_NONE)
-        assert moordyn.NCoupledDOF(system) == 9
         moordyn.Init(system, *coupled(0.0))
         ref, ref_b = [], []
         for k in range(int(round(T / dtc))):
-            ref.append(moordyn.Step(system, *coupled(k * dtc), k * dtc, dtc)[:6])
-            ref_b.append(moordyn.GetRodNodePos(moordyn.GetRod(system, 1), 25))
+            ref.append(moordyn.Step(system, *coupled(k * dtc), k * dtc, dtc))
+            ref_b.append(moordyn.GetRodNodePos(moordyn.GetRod(system, rod), node))
         moordyn.Close(system)
-    ref, ref_b = np.array(ref), np.array(ref_b)
     s = RigidSystem(model, motion=motion)
-    ours, ours_b = [], []
+    ours_b = []
+    ours = []
     for _ in range(len(ref)):
         s.advance(dtc)
-        ours.append(s.rod_force(0))
-        ours_b.append(s.rod_nodes(0)[-1])
-    ours, ours_b = np.array(ours), np.array(ours_b)
+        ours.append(s.body_force(0) if model.bodies else s.rod_force(0))
+        ours_b.append(s.rod_nodes(rod - 1)[node])
     keep = dtc * np.arange(1, len(ref) + 1) > 6.0
+    return np.array(ref), np.array(ref_b), np.array(ours), np.array(ours_b), keep
+
+
+def _agree(what, ref, ours, keep, ref_b, ours_b):
+    """End B within 1e-4 of its travel; surge force, heave force and pitch moment: amplitude
+    and mean within 1 % of the amplitude, every sample within 1.5 %; nothing out of plane."""
     for c in (0, 2):
         assert np.abs(ours_b[:, c] - ref_b[:, c]).max() < 1e-4 * np.ptp(ref_b[:, c])
     for c in (0, 2, 4):
         a, b = ref[keep, c], ours[keep, c]
         amp = 0.5 * np.ptp(a)
-        print(f"rod 1 F6[{c}]: amplitude {amp:.6g} (MoorDyn) {0.5 * np.ptp(b):.6g} (ours), "
+        print(f"{what} F6[{c}]: amplitude {amp:.6g} (MoorDyn) {0.5 * np.ptp(b):.6g} (ours), "
               f"means {a.mean():.6g} {b.mean():.6g}, largest difference "
               f"{np.abs(b - a).max() / amp:.2%} of the amplitude")
         assert 0.5 * np.ptp(b) == pytest.approx(amp, rel=0.01)
         assert abs(b.mean() - a.mean()) < 0.01 * amp
         assert np.abs(b - a).max() < 0.015 * amp
     assert np.abs(ours[:, [1, 3, 5]]).max() < 1e-6 * np.abs(ours).max()     # in its plane
+
+
+def test_coupled_rod_driven_by_a_motion_file_follows_moordyn():
+    """rods_driven.dat with rods_driven_motion.dat (MoorDyn's driver order: time, 6 columns of
+    Coupled rod 1, 3 of CoupledPinned rod 2). Rod 1 surges 2 m and pitches 5 degrees: its end
+    B follows MoorDyn's, and the force and moment it returns to its driver (F6 less its
+    inertial reaction M6 a6: MoorDyn-C's ``Step``) agree over 6-30 s (:func:`_agree`; every
+    sample within 1.5 %: MoorDyn's acceleration is the input velocity's change over the
+    previous coupling step, ours over the last time step). Rod 2 is not compared: MoorDyn-C
+    2.7.2 keeps a CoupledPinned rod's axis at its input orientation (a heavy one tilted 30
+    degrees does not swing: see test_rigid.py for its check)."""
+    ref, ref_b, ours, ours_b, keep = _driven("rods_driven.dat", "rods_driven_motion.dat",
+                                             ("rod1", "rod2"), 1, 25)
+    assert ref.shape[1] == 9
+    _agree("rod 1", ref[:, :6], ours, keep, ref_b, ours_b)
+
+
+def test_coupled_body_driven_by_a_motion_file_follows_moordyn():
+    """body_driven.dat with body_driven_motion.dat (time, 6 columns of Coupled body 1): the
+    body surges 2 m and pitches 5 degrees with a surface-piercing column fixed to it; the
+    column's end B follows MoorDyn's, and the load the body returns to its driver agrees
+    (:func:`_agree`): its rods' loads less their inertial reaction, without the body's own
+    weight and mass (MoorDyn-C 2.7.2's ``Step``: a coupled body's own mass is the driver's)."""
+    ref, ref_b, ours, ours_b, keep = _driven("body_driven.dat", "body_driven_motion.dat",
+                                             ("body1",), 1, 25)
+    _agree("body 1", ref, ours, keep, ref_b, ours_b)
 
 
 def test_rod_pinned_to_a_body_swings_as_moordyns():
