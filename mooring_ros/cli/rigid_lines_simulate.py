@@ -93,7 +93,7 @@ def simulate_rigid_lines(args: argparse.Namespace, path: Path) -> int:
     from ..io.results import CsvSink, close_sinks
     from .options import environment_args
 
-    dt_out = check_options(args, path, [x for x in NOT_HERE if x != "channels"],
+    dt_out = check_options(args, path, ["motion"] + [x for x in NOT_HERE if x != "channels"],
                            "lines with rods or free bodies, which start at rest from their "
                            "input poses (no motion input)")
     system = rigid_lines.load(path, environment_args(args), dt=args.dt or None)

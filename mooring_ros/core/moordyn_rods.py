@@ -1,5 +1,6 @@
 """MoorDyn v2 input files: the ROD TYPES and RODS sections and the bodies with their own
-dynamics (BODIES rows Free or Fixed), read into :mod:`mooring_ros.core.rigid_model` objects.
+dynamics (BODIES rows Free or Fixed; Coupled ones in a file without lines), read into
+:mod:`mooring_ros.core.rigid_model` objects.
 
 Called by :func:`mooring_ros.core.moordyn_file.parse`. Columns as MoorDyn v2's documentation
 ("Input Files"):
@@ -12,8 +13,8 @@ Called by :func:`mooring_ros.core.moordyn_file.parse`. Columns as MoorDyn v2's d
   value (z) or x|y|z; I one value or Ixx|Iyy|Izz; CdA 1, 3 or 6 values; Ca 1, 3 or 6).
 
 What is not modelled stops with an error naming it: zero-length rods (NumSegs 0), rods pinned
-to a body (their end A on a moving body with a free axis), per-rod output files (RodOutputs
-other than ``-``: a warning, they are not written).
+to a coupled body, per-rod output files (RodOutputs other than ``-``: a warning, they are not
+written).
 """
 from __future__ import annotations
 
@@ -54,15 +55,17 @@ def _split(r: _Reader, n: int, text: str, what: str, sizes: tuple[int, ...]) -> 
     return vals
 
 
-def free_bodies(r: _Reader, sec):
-    """The Free and Fixed rows of BODIES as :class:`RigidBody` by ID, and the section with only
-    its other rows (the coupled bodies, for the line reader)."""
+def free_bodies(r: _Reader, sec, coupled: bool = False):
+    """The Free and Fixed rows of BODIES (and with ``coupled``, in a file without lines, the
+    Coupled/Vessel ones, moved by a motion input) as :class:`RigidBody` by ID, and the section
+    with only its other rows (the coupled bodies, for the line reader)."""
     n0, header, body = sec
     _, rows = _rows(r, body, 2)
     out = {}
     taken = set()
+    kinds = ("free", "fixed", "fix") + (("coupled", "vessel", "cpld") if coupled else ())
     for n, row in rows:
-        if len(row) < 2 or row[1].lower() not in ("free", "fixed", "fix"):
+        if len(row) < 2 or row[1].lower() not in kinds:
             continue
         taken.add(n)
         bid = _int(r, n, row[0], "BODIES ID")
@@ -87,7 +90,8 @@ def free_bodies(r: _Reader, sec):
         for what, col, vals in (("I", 10, inertia), ("CdA", 12, cda), ("Ca", 13, ca)):
             if any(v < 0.0 for v in vals):
                 raise r.err(n, f"{p} {what}: must be >= 0, got {row[col]!r}")
-        kind = "free" if row[1].lower() == "free" else "fixed"
+        kind = {"free": "free", "coupled": "coupled", "vessel": "coupled",
+                "cpld": "coupled"}.get(row[1].lower(), "fixed")
         if kind == "free" and mass == 0.0 and vol == 0.0:
             r.warn(n, f"{p}: no mass and no volume of its own (its rods and points must give "
                       "it inertia)")
@@ -145,10 +149,10 @@ def rods(r: _Reader, sec, types: dict, bodies: dict, coupled_bodies: dict) -> di
             if bid not in bodies:
                 raise r.err(n, f"{p}: attachment {row[2]!r} names body {bid}, which is not in "
                                "a BODIES section")
-            if m.group(2):
-                raise r.err(n, f"{p}: attachment {row[2]!r}: rods pinned to a body are not "
-                               "supported")
-            kind, owner = "fixed", bodies[bid].name
+            if m.group(2) and bodies[bid].kind == "coupled":
+                raise r.err(n, f"{p}: attachment {row[2]!r}: rods pinned to a coupled body are "
+                               "not supported (its acceleration is the driver's)")
+            kind, owner = ("pinned" if m.group(2) else "fixed"), bodies[bid].name
         else:
             raise r.err(n, f"{p}: unknown attachment {row[2]!r} (Fixed, Pinned, Free, Coupled, "
                            "CoupledPinned, Body<n>, Body<n>Pinned)")

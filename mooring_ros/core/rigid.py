@@ -5,12 +5,22 @@ arrays (:mod:`.kernel.rigid`: a rod's end A and axis, a body's reference point a
 and advances them with :func:`.kernel.advance_rk4` (or any scheme of :mod:`.kernel.schemes`)
 through the same force evaluation as the lines (:func:`.kernel.forces._accel`, here with no
 line nodes). Free objects start at rest at their input pose (MoorDyn with ``TmaxIC 0``); fixed
-and coupled ones are held there (a coupled object's motion input is not taken here).
+ones are held there, and coupled rods follow their motion input (``motion``: MoorDyn's 6
+coordinates of a Coupled rod, end A's x y z and roll pitch yaw turning the input axis, or the 3
+of end A of a CoupledPinned one, whose axis is free), on the cubic Hermite path of the
+positions and velocities at each step's ends (:mod:`.rigid_drive`); without a motion input
+they are held at their input pose.
+
+Waves and a current profile (``model.sea``) act at the rod nodes as on the line nodes: the sea
+is evaluated at the nodes' predicted positions every ``model.kinematics_dt`` s
+(:class:`~.rod_fluid.RodKinematics`) and interpolated in time at every stage
+(:func:`.kernel.forces.fluid_at`) into the kernel's ``node_Uf``, ``node_Af``, ``node_eta``.
 
 Channels as MoorDyn's (docs/moordyn_internals.md section 4): ``ROD<n>P{X,Y,Z}`` (end A),
 ``ROD<n>R{X,Y}`` (degrees: roll -phi sin(beta), pitch phi cos(beta), phi the axis's inclination
 from vertical, beta its heading), ``ROD<n>V{X,Y,Z}``, ``ROD<n>F{X,Y,Z}``/``M{X,Y,Z}`` (net force
-and moment about end A, no inertia), ``ROD<n>SUB`` (mean submerged fraction of its nodes),
+and moment about end A, no inertia; of a coupled rod, less its inertial reaction: the load on
+its driver, :meth:`RigidSystem.rod_force`), ``ROD<n>SUB`` (mean submerged fraction of its nodes),
 ``ROD<n>N<k>P{X,Y,Z}``; ``BODY<n>P{X,Y,Z}``, ``R{X,Y,Z}`` (degrees), ``V{X,Y,Z}``,
 ``RV{X,Y,Z}`` (deg/s), ``F{X,Y,Z}``, ``M{X,Y,Z}``.
 """
@@ -27,7 +37,9 @@ from . import kernel
 from .kinematics import (Pose, Twist, euler_from_quaternion, quaternion_from_euler,
                          rotation_matrix)
 from .moordyn_text import MoorDynFileError
+from .rigid_drive import RodDrive, hermite
 from .rigid_model import RigidModel
+from .rod_fluid import RodKinematics
 
 _KIND = {"fixed": 0, "coupled": 0, "free": 1, "pinned": 2, "coupled_pinned": 2}
 
@@ -50,24 +62,33 @@ def load_model(path: str | Path) -> RigidModel:
     env = parsed.config["environment"]
     bed = parsed.config.get("seabed") or {}
     cur = env.get("current", (0.0, 0.0, 0.0))
-    if isinstance(cur, dict) or len(env.get("current_profile", ())) or \
-            (parsed.config.get("environment", {}).get("waves")):
-        raise MoorDynFileError(f"{path.name}: rods and free bodies in waves or a current "
-                               "profile are not supported (still water or a uniform current)")
+    sea, kdt = None, 0.2
+    if isinstance(cur, dict) or env.get("waves"):
+        from .config import _current, waves_from_dict
+        from .model import Environment
+        extra = _current(cur, env["depth"]) if isinstance(cur, dict) else {"current": cur}
+        waves = waves_from_dict(env.get("waves"), env["depth"], path.parent)
+        e = Environment(depth=env["depth"], g=env["g"], rho_w=env["rho_w"], waves=waves,
+                        **extra)
+        sea, kdt = e.sea(), waves.kinematics_dt
+        cur = e.current
     return RigidModel(tuple(rods.values()), tuple(bodies.values()), g=env["g"],
                       rho_w=env["rho_w"], depth=env["depth"], current=tuple(cur),
                       kb=bed.get("stiffness_per_area", 3.0e6),
                       cb=bed.get("damping_per_area", 3.0e5),
-                      dt=float((parsed.config.get("solver") or {}).get("dt", 0.0)))
+                      dt=float((parsed.config.get("solver") or {}).get("dt", 0.0)),
+                      sea=sea, kinematics_dt=kdt)
 
 
-def _empty_lines(rigid) -> kernel.LineArrays:
+def _empty_lines(rigid, Uf, Af, eta_f) -> kernel.LineArrays:
+    """Lines' arrays without lines, whose fluid arrays are the rod nodes' (``fluid_at`` of
+    the schemes fills them)."""
     f0, i0, b0 = np.zeros(0), np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.bool_)
     v0, p0 = np.zeros((0, 3)), np.zeros((0, 2))
-    return kernel.new_line_arrays(i0, f0, f0, f0, f0, f0, f0, b0, f0, v0, f0, f0, f0, f0, b0,
+    return kernel.new_line_arrays(i0, f0, f0, f0, f0, f0, f0, b0, f0, Uf, f0, f0, f0, f0, b0,
                                   False, f0, 0.0, 0.0, p0, v0, f0, v0.copy(), f0, f0, p0, f0, f0,
                                   b0, f0, f0, f0, i0, f0, f0, i0, np.zeros(1, dtype=np.int64),
-                                  i0, np.zeros((0, 5)), f0, v0, v0, f0, f0,
+                                  i0, np.zeros((0, 5)), f0, v0, Af, eta_f, f0,
                                   np.zeros((1, 1)), np.zeros((1, 2)),       # flat bed, no
                                   np.array([0, 1], dtype=np.int64),         # EA/BA tables
                                   np.zeros((0, 2), dtype=np.int64), f0,     # nor EI
@@ -75,9 +96,12 @@ def _empty_lines(rigid) -> kernel.LineArrays:
 
 
 class RigidSystem:
-    """The rods and bodies of a :class:`~.rigid_model.RigidModel`, stepped in time."""
+    """The rods and bodies of a :class:`~.rigid_model.RigidModel`, stepped in time; ``motion``
+    (rod name -> a source of ``coordinates(t)``, sampled from ``t_zero``: :mod:`.rigid_drive`)
+    moves its coupled rods."""
 
-    def __init__(self, model: RigidModel, dt: float | None = None):
+    def __init__(self, model: RigidModel, dt: float | None = None, motion: dict | None = None,
+                 t_zero: float = 0.0):
         self.model = model
         self.dt = float(dt or model.dt or 0.002)
         bodies = {b.name: i for i, b in enumerate(model.bodies)}
@@ -135,13 +159,32 @@ class RigidSystem:
             body_row=self.body_row, body_kind=bkind, body_M0=M0, body_p=bp,
             body_F6=np.zeros((nb, 6)), body_M6=np.zeros((nb, 6, 6)), body_w=np.zeros((nb, 3)),
             env=env, att_node=i0, att_kind=i0, att_obj=i0, att_local=np.zeros((0, 3)),
-            att_F=np.zeros((0, 3)))
+            att_F=np.zeros((0, 3)), node_Uf=np.tile(env[5:8], (nodes, 1)),
+            node_Af=np.zeros((nodes, 3)), node_eta=np.zeros(nodes), rod_aA=np.zeros((nr, 3)))
         self.rigid = kernel.new_rigid_arrays(*(A[f] for f in kernel.rigid.RIGID_FIELDS))
-        self.data = _empty_lines(self.rigid)
+        self.data = _empty_lines(self.rigid, A["node_Uf"], A["node_Af"], A["node_eta"])
         self.r, self.v = r, np.zeros_like(r)
         self.t = 0.0
         self._none = (np.zeros((0, 3)),) * 4
+        q0 = np.array([r[k + 1] for k in self.rod_row]).reshape(-1, 3)
+        self.drive = RodDrive(model, motion or {}, q0, self.rod_row, t_zero, self.body_row)
+        self.rod_a6 = np.zeros((nr, 6))       # driven rods' accelerations (end A, angular)
+        self.body_a6 = np.zeros((nb, 6))      # driven bodies' (reference point, angular)
+        if self.drive:
+            self.drive.place(self.r, self.v, 0.0)
+        self.kin = None
         self.evaluate()
+        if model.sea is not None:
+            self.kin = RodKinematics(model.sea, nodes, model.kinematics_dt, 0.0)
+            self.kin.start(0.0, A["node_r"])
+            self._fluid(0.0)
+            self.evaluate()
+
+    def _fluid(self, t: float) -> None:
+        """The rod nodes' fluid at time t from the kinematics window."""
+        k = self.kin
+        kernel.forces.fluid_at(t, k.coef, k.t0, max(k.t1 - k.t0, 1e-300), self.arrays["node_Uf"],
+                               self.arrays["node_Af"], self.arrays["node_eta"])
 
     def evaluate(self) -> np.ndarray:
         """The accelerations of the state (and every object's loads, kept for the outputs)."""
@@ -151,15 +194,60 @@ class RigidSystem:
         return acc
 
     def advance(self, duration: float) -> None:
-        """Advance by ``duration`` s in steps of at most dt (classic RK4, as MoorDyn's)."""
-        n = max(1, int(math.ceil(duration / self.dt - 1e-9)))
-        c = self._none
+        """Advance by ``duration`` s in steps of at most dt (classic RK4, as MoorDyn's); with
+        waves, in pieces that end at the kinematics windows' edges."""
+        if self.kin is None and not self.drive:
+            n = max(1, int(math.ceil(duration / self.dt - 1e-9)))
+            c = self._none
+            i0 = np.zeros(0, dtype=np.int64)
+            kernel.advance_rk4(n, duration / n, self.t, self.r, self.v, c[0], c[1], c[2], c[3],
+                               self.t, 1.0, i0, i0, np.zeros((0, 3)), self.data, False,
+                               np.zeros((4, 0, 7)), 0.0, 1.0)
+            self.t += duration
+            self.evaluate()
+            return
+        end = self.t + duration
+        while self.t < end - 1e-12:
+            stop = end
+            if self.kin is not None:
+                if self.t >= self.kin.t1 - 1e-12:
+                    self.kin.advance(self.arrays["node_r"], self.arrays["node_v"])
+                stop = min(stop, self.kin.t1)
+            n = max(1, int(math.ceil((stop - self.t) / self.dt - 1e-9)))
+            self._steps(n, (stop - self.t) / n)
+            self.t = stop
+            self.evaluate()
+        if self.kin is not None:
+            self.kin.forget()
+
+    def _steps(self, n: int, h: float) -> None:
+        """n RK4 steps of h from self.t, the driven rows on their path, the fluid in time."""
+        fluid = self.kin is not None
+        coef = self.kin.coef if fluid else np.zeros((4, 0, 7))
+        kt0 = self.kin.t0 if fluid else 0.0
+        kH = (self.kin.t1 - self.kin.t0) if fluid else 1.0
         i0 = np.zeros(0, dtype=np.int64)
-        kernel.advance_rk4(n, duration / n, self.t, self.r, self.v, c[0], c[1], c[2], c[3],
-                           self.t, 1.0, i0, i0, np.zeros((0, 3)), self.data, False,
-                           np.zeros((4, 0, 7)), 0.0, 1.0)
-        self.t += duration
-        self.evaluate()
+        if not self.drive:
+            c = self._none
+            kernel.advance_rk4(n, h, self.t, self.r, self.v, c[0], c[1], c[2], c[3], self.t,
+                               1.0, i0, i0, np.zeros((0, 3)), self.data, fluid, coef, kt0, kH)
+            return
+        t = self.t
+        x0, v0 = self.drive.state(t)
+        for _ in range(n):
+            x1, v1 = self.drive.state(t + h)
+            c = hermite(x0, v0, x1, v1, h)
+            for kind, i, a6 in self.drive.accelerations(t, t + h):
+                if kind == "body":
+                    self.body_a6[i] = a6
+                    continue
+                self.rod_a6[i] = a6
+                self.arrays["rod_aA"][i] = a6[:3]
+            kernel.advance_rk4(1, h, t, self.r, self.v, c[0], c[1], c[2], c[3], t, h,
+                               self.drive.rows, i0, np.zeros((0, 3)), self.data, fluid, coef,
+                               kt0, kH)
+            t += h
+            x0, v0 = x1, v1
 
     # ------------------------------------------------------------------ outputs
     def free_bodies(self) -> tuple[str, ...]:
@@ -198,6 +286,43 @@ class RigidSystem:
         return (Pose(np.array(pose[:3]), quaternion_from_euler(*pose[3:])),
                 Twist(self.v[k].copy(), self.arrays["body_w"][i].copy()))
 
+    def rod_force(self, i: int) -> np.ndarray:
+        """Rod ``i``'s net force and moment about end A (6,): every load but its inertia; of
+        a coupled rod, less its inertial reaction M6 a6 (a6: end A's acceleration and the
+        angular one, the driven rod's by its motion, a CoupledPinned rod's own), the load it
+        puts on what drives it, as MoorDyn-C 2.7.2's ``Step`` returns it for a coupled rod
+        (without the centripetal forces of its rotation, as there: a 37.5 t, 25 m column
+        pitching 5 degrees at 12 s would get some 500 N of them)."""
+        A = self.arrays
+        F6 = A["rod_F6"][i].copy()
+        if self.model.rods[i].kind in ("coupled", "coupled_pinned"):
+            a6 = self.rod_a6[i].copy()
+            if self.model.rods[i].kind == "coupled_pinned":
+                k = self.rod_row[i]
+                a6[3:] = np.cross(self.r[k + 1], self.acc[k + 1])
+            F6 -= A["rod_M6"][i] @ a6
+        return F6
+
+    def body_force(self, i: int) -> np.ndarray:
+        """Body ``i``'s net force and moment about its reference point (6,), every load but
+        its inertia (its rods' included); of a coupled body, the load of what it carries on
+        its driver, as MoorDyn-C 2.7.2's ``Step`` returns it: its rods' loads less their
+        inertial reaction (M6 a6, a6 by its motion), without the body's own weight, buoyancy,
+        drag and mass (the driver's to model)."""
+        A = self.arrays
+        F6 = A["body_F6"][i].copy()
+        b = self.model.bodies[i]
+        if b.kind == "coupled":
+            k = self.body_row[i]
+            R = np.column_stack([self.r[k + 1], np.cross(self.r[k + 2], self.r[k + 1]),
+                                 self.r[k + 2]])
+            RR = np.zeros((6, 6))
+            RR[:3, :3] = RR[3:, 3:] = R
+            own = RR @ A["body_M0"][i] @ RR.T
+            F6 -= _own_loads(b, R, self.v[k], A["body_w"][i], self.model)
+            F6 -= (A["body_M6"][i] - own) @ self.body_a6[i]
+        return F6
+
     def cylinders(self) -> list[tuple[str, np.ndarray, np.ndarray, float, float]]:
         """Each rod as a cylinder to draw (RViz CYLINDER markers, Rerun): (name, centre (3),
         quaternion (x, y, z, w) turning the z axis onto the rod's axis, length, diameter)."""
@@ -235,8 +360,8 @@ class RigidSystem:
             k = self.rod_row[i]
             if q == "SUB":
                 return float(R.rod_sub[i])
-            table = {"P": self.r[k], "V": self.v[k], "F": R.rod_F6[i, :3],
-                     "M": R.rod_F6[i, 3:], "A": self.acc[k],
+            F6 = self.rod_force(i)
+            table = {"P": self.r[k], "V": self.v[k], "F": F6[:3], "M": F6[3:], "A": self.acc[k],
                      "RV": np.degrees(R.rod_w[i])}
             if q in ("RX", "RY"):
                 qv = self.r[k + 1]
@@ -247,9 +372,9 @@ class RigidSystem:
         else:
             k = self.body_row[i]
             pose = self.body_pose(i)
+            F6 = self.body_force(i)
             table = {"P": pose[:3], "R": np.degrees(pose[3:]), "V": self.v[k],
-                     "RV": np.degrees(R.body_w[i]), "F": R.body_F6[i, :3],
-                     "M": R.body_F6[i, 3:], "A": self.acc[k]}
+                     "RV": np.degrees(R.body_w[i]), "F": F6[:3], "M": F6[3:], "A": self.acc[k]}
         if q[-1] in xyz and q[:-1] in table:
             return float(table[q[:-1]][xyz[q[-1]]])
         raise ValueError(f"channel {name!r}: unknown quantity {q!r}")
@@ -296,6 +421,24 @@ def _euler(R: np.ndarray) -> np.ndarray:
         q[2] = (R[0, 2] + R[2, 0]) / (4 * q[0])
         q[3] = (R[2, 1] - R[1, 2]) / (4 * q[0])
     return np.array(euler_from_quaternion(q / np.linalg.norm(q)))
+
+
+def _own_loads(b, R: np.ndarray, v: np.ndarray, w: np.ndarray, model) -> np.ndarray:
+    """A body's own loads about its reference point (6,) as :func:`.kernel.rigid.rigid_accel`
+    sums them: weight and buoyancy at its CG, its drag, less the inertial forces of its own
+    rotation."""
+    F = np.zeros(6)
+    fz = model.rho_w * model.g * b.volume - b.mass * model.g
+    cg = R @ np.array(b.cg, dtype=float)
+    F[2] = fz
+    F[3], F[4] = cg[1] * fz, -cg[0] * fz
+    u = np.concatenate([np.array(model.current) - v, -w])
+    F += 0.5 * model.rho_w * np.array(b.CdA) * np.abs(u) * u
+    fc = b.mass * np.cross(w, np.cross(w, cg))
+    Icg = R @ np.diag(b.inertia) @ R.T
+    F[:3] -= fc
+    F[3:] -= np.cross(cg, fc) + np.cross(w, Icg @ w)
+    return F
 
 
 def _body_mass(b, rho: float) -> np.ndarray:

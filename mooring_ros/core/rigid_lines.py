@@ -20,8 +20,8 @@ held there as the fixed ends. Failures (FAILURE rows, also at rod ends ``R<n>A``
 line end from its object as a point failure does (:meth:`.outputs.OutputAssembler.check_failures`).
 
 Coupled points and bodies of such a file are held at their input positions (no motion input
-here, as :class:`~.rigid.RigidSystem` holds coupled rods); waves and depth-varying currents are
-refused by :func:`.rigid.load_model`.
+here); waves and depth-varying currents are refused (the rods alone take them,
+:class:`~.rigid.RigidSystem`).
 """
 from __future__ import annotations
 
@@ -52,6 +52,11 @@ def load(path: str | Path, environment: dict | None = None, dt: float | None = N
     parsed = parse(path.read_text(), path.name, environment=environment, folder=path.parent,
                    rigid=True)
     cfg = from_dict(parsed.config, source=path.name)
+    if model.sea is not None:
+        from .moordyn_text import MoorDynFileError
+        raise MoorDynFileError(f"{path.name}: waves or a current profile (WaveKin/Currents) with "
+                               "lines on rods or bodies are not supported yet (rods alone take "
+                               "them; lines alone take them)")
     free = [o.name for o in (*model.rods, *model.bodies) if o.kind in ("free", "pinned")]
     if free and cfg.start_up.method != "unrelaxed":
         logging.getLogger("mooring_ros.config").warning(

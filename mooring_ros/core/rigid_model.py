@@ -11,7 +11,8 @@ from dataclasses import dataclass
 
 #: a rod's attachment: ``fixed`` (held at its input pose, or fixed to its ``body``), ``pinned``
 #: (end A held or on its ``body``, its axis free), ``free`` (6 DOF), ``coupled`` (6 DOF driven
-#: by the caller: held at its input pose here), ``coupled_pinned`` (end A driven, axis free)
+#: by the caller's motion input, else held at its input pose), ``coupled_pinned`` (end A
+#: driven, axis free)
 ROD_KINDS = ("fixed", "pinned", "free", "coupled", "coupled_pinned")
 BODY_KINDS = ("free", "fixed", "coupled")
 
@@ -66,7 +67,10 @@ class RigidBody:
 @dataclass(frozen=True)
 class RigidModel:
     """The rods and bodies of one file, with the environment they are in: g (m/s^2), rho_w
-    (kg/m^3), depth (m), the uniform current (m/s), the seabed's kb (Pa/m) and cb (Pa s/m)."""
+    (kg/m^3), depth (m), the uniform current (m/s), the seabed's kb (Pa/m) and cb (Pa s/m);
+    ``sea`` (a :class:`~mooring_ros.core.waves.Sea`, or None: still water and the uniform
+    current) the waves and current profile at the rod nodes, evaluated every
+    ``kinematics_dt`` s (cubic Hermite in time in between, as the lines' kinematics)."""
 
     rods: tuple[Rod, ...]
     bodies: tuple[RigidBody, ...]
@@ -77,3 +81,5 @@ class RigidModel:
     kb: float = 3.0e6
     cb: float = 3.0e5
     dt: float = 0.0
+    sea: object = None
+    kinematics_dt: float = 0.2

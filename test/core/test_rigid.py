@@ -136,11 +136,12 @@ def test_reader_takes_every_rod_attachment_and_free_bodies():
     assert b.inertia == (2e4, 2e4, 1e4) and b.CdA == (2.0, 2.0, 1.0, 0.0, 0.0, 0.0)
     assert b.Ca == (1.0, 1.0, 1.0, 0.0, 0.0, 0.0)
     assert b.pose[4] == pytest.approx(math.radians(10.0))
+    pinned = moordyn_file.parse(ROD_FILE.replace("6    pipe     Body1 ", "6    pipe     Body1Pinned "),
+                                "rods.dat", rigid=True).rigid[0][6]
+    assert (pinned.kind, pinned.body) == ("pinned", "body1")
 
 
 @pytest.mark.parametrize("edit,message", [
-    (("6    pipe     Body1 ", "6    pipe     Body1Pinned "),
-     "rods.dat:19: rod 6: attachment 'Body1Pinned': rods pinned to a body are not supported"),
     (("6    pipe     Body1 ", "6    pipe     Body2 "),
      "rods.dat:19: rod 6: attachment 'Body2' names body 2, which is not in a BODIES section"),
     (("3    pipe     Free        10   0    -20    10   0    -10   4",
@@ -160,10 +161,10 @@ def test_reader_refuses_what_is_not_modelled_naming_the_line(edit, message):
 
 
 @pytest.mark.slow
-def test_simulate_runs_a_file_of_rods_and_refuses_motion_inputs(tmp_path):
+def test_simulate_runs_a_file_of_rods_and_refuses_platform_motion_inputs(tmp_path):
     """``mooring_ros simulate`` on a MoorDyn file of rods without lines: a CSV of the rods'
     channels from rest (the file's OUTPUTS, or each rod's end A, angles and submergence);
-    motion inputs are refused (exit 2), naming the option."""
+    platform motion inputs are refused (exit 2), naming the option."""
     from support import cli_main
 
     out = tmp_path / "rods.csv"
@@ -203,3 +204,164 @@ def test_body_state_and_rod_cylinders_for_the_node_and_the_views():
         axis = (nodes[-1] - nodes[0]) / length
         np.testing.assert_allclose(rotation_matrix(quat)[:, 2], axis, atol=1e-12)
         assert length == pytest.approx(25.0) and d == 2.0
+
+
+@pytest.mark.slow
+def test_submerged_vertical_cylinder_carries_morisons_inertia_force_in_deep_water():
+    """A held vertical cylinder from 20 m to 5 m below the still water level in a linear deep
+    water wave (1 m, 8 s, 1000 m deep, no stretching), no drag: the horizontal force is
+    Morison's inertia term integrated over the length, rho (1 + Ca) A a w^2
+    (e^{-k 5} - e^{-k 20}) / k sin(-w t) at x = 0 (k = w^2 / g); within 0.1 % of its amplitude
+    at every sample of one period (the lumped nodes sum it by the trapezoidal rule)."""
+    from mooring_ros.core import waves as wv
+
+    d, Ca, a, T, depth = 2.0, 1.0, 1.0, 8.0, 1000.0
+    rt = RodType("c", d, 0.0, 0.0, Ca, 0.0, 0.0)
+    rod = Rod("rod1", rt, "coupled", (0.0, 0.0, -20.0), (0.0, 0.0, -5.0), 60)
+    sea = wv.Sea(wv.regular(2 * a, T), depth, G, "none")
+    s = RigidSystem(RigidModel((rod,), (), g=G, rho_w=RHO, depth=depth, sea=sea))
+    w = 2 * math.pi / T
+    k = float(sea.k[0])
+    assert k == pytest.approx(w * w / G, rel=1e-12)              # deep water
+    amp = RHO * (1 + Ca) * math.pi / 4 * d * d * a * w * w * (
+        math.exp(-5 * k) - math.exp(-20 * k)) / k
+    t, fx = [], []
+    for _ in range(80):
+        s.advance(0.1)
+        t.append(s.t)
+        fx.append(s.arrays["rod_F6"][0, 0])
+    exact = amp * np.sin(-w * np.array(t))
+    assert np.abs(np.array(fx) - exact).max() < 1e-3 * amp
+
+
+@pytest.mark.slow
+def test_coupled_pinned_rod_driven_in_air_swings_as_a_driven_pendulum():
+    """A CoupledPinned rod hanging in air (20 m, from 30 m above the water), its pin driven
+    along x by X sin(W t) from rest: the linear driven pendulum
+    theta'' + w0^2 theta = (m L / 2) / I X W^2 sin(W t) (I = m (L^2 / 3 + d^2 / 16) about the
+    pin: the lumped nodes and MoorDyn's cross-section term; w0^2 = m g L / 2 / I), whose
+    solution from rest is B / (w0^2 - W^2) (sin W t - W / w0 sin w0 t): within 0.1 % of its
+    amplitude (0.9 degrees) over 20 s (measured 0.03 %; the pin's acceleration enters the
+    rod's rotation)."""
+    L, d, m_l, X, W = 20.0, 0.5, 400.0, 0.05, 1.5
+    rt = RodType("p", d, m_l, 1.0, 1.0, 0.5, 0.5)
+    rod = Rod("rod1", rt, "coupled_pinned", (0.0, 0.0, 30.0), (0.0, 0.0, 10.0), 20)
+
+    class Pivot:
+        def coordinates(self, t):
+            return (np.array([X * math.sin(W * t), 0.0, 30.0]),
+                    np.array([X * W * math.cos(W * t), 0.0, 0.0]))
+
+    s = RigidSystem(RigidModel((rod,), (), g=G, rho_w=RHO, depth=100.0),
+                    motion={"rod1": Pivot()})
+    inertia = L * L / 3 + d * d / 16          # per unit mass
+    w0 = math.sqrt(G * L / 2 / inertia)
+    B = L / 2 / inertia * X * W * W
+    t, theta = [], []
+    for _ in range(200):
+        s.advance(0.1)
+        n = s.rod_nodes(0)
+        t.append(s.t)
+        theta.append(math.asin((n[-1, 0] - n[0, 0]) / L))
+    t = np.array(t)
+    exact = B / (w0 * w0 - W * W) * (np.sin(W * t) - W / w0 * np.sin(w0 * t))
+    assert np.abs(np.array(theta) - exact).max() < 1e-3 * np.abs(exact).max()
+    assert s.channel("ROD1PX") == pytest.approx(X * math.sin(W * s.t), abs=1e-9)
+
+
+def test_rod_motion_files_are_read_in_moordyns_order_and_checked(tmp_path):
+    """A driver inputs file for the rods (time, 6 columns of each Coupled rod, 3 of each
+    CoupledPinned one, by number): read into one source per rod; a wrong column count, a
+    header naming another rod, or a model without coupled rods are refused naming what was
+    expected."""
+    from mooring_ros.io.driver_inputs import read_rigid_inputs
+    from mooring_ros.io.motion import MotionError
+
+    model = load_model(CASES / "rods_driven.dat")
+    motion = read_rigid_inputs(CASES / "rods_driven_motion.dat", model)
+    c1, _ = motion["rod1"].coordinates(12.34)
+    c2, _ = motion["rod2"].coordinates(12.34)
+    assert len(c1) == 6 and len(c2) == 3 and c2[2] == -5.0
+    bad = tmp_path / "bad.dat"
+    bad.write_text("0 0 0 -20 0 0 0 30 0\n1 0 0 -20 0 0 0 30 0\n")
+    with pytest.raises(MotionError, match=r"bad.dat line 1: 9 values, expected 10 columns: "
+                                          r"time, rod1 \(6\), rod2 \(3\)"):
+        read_rigid_inputs(bad, model)
+    bad.write_text("Time Rod1x Rod1y Rod1z Rod1roll Rod1pitch Rod1yaw Rod3x Rod3y Rod3z\n"
+                   "0 0 0 -20 0 0 0 30 0 -5\n1 0 0 -20 0 0 0 30 0 -5\n")
+    with pytest.raises(MotionError, match=r"column 8 'Rod3x': expected rod2.x"):
+        read_rigid_inputs(bad, model)
+    with pytest.raises(MotionError, match="no coupled bodies or rods"):
+        read_rigid_inputs(CASES / "rods_driven_motion.dat", load_model(CASES / "rod_sinking.dat"))
+
+
+@pytest.mark.slow
+def test_simulate_moves_coupled_rods_by_a_motion_file(tmp_path):
+    """``simulate FILE.dat --motion M.dat``: the coupled rods follow the file (end A of both
+    rods as its columns), for all of it without --duration; a longer --duration is refused
+    (exit 2)."""
+    from support import cli_main
+
+    out = tmp_path / "rods.csv"
+    assert cli_main("simulate", CASES / "rods_driven.dat", "--motion",
+                    CASES / "rods_driven_motion.dat", "--duration", 8.0, "--output-dt", 0.5,
+                    "--output", out, "--quiet") == 0
+    rows = np.genfromtxt(out, delimiter=",", names=True)
+    ref = np.loadtxt(CASES / "rods_driven_motion.dat")
+    at = [int(round(t / 0.01)) for t in rows["time"]]
+    np.testing.assert_allclose(rows["ROD1PX"], ref[at, 1], atol=1e-9)
+    np.testing.assert_allclose(rows["ROD2PX"], ref[at, 7], atol=1e-9)
+    assert np.ptp(rows["ROD1RY"]) > 4.0                       # it pitches (degrees)
+    assert cli_main("simulate", CASES / "rods_driven.dat", "--motion",
+                    CASES / "rods_driven_motion.dat", "--duration", 40.0, "--output",
+                    tmp_path / "x.csv") == 2
+
+
+@pytest.mark.slow
+def test_rod_pinned_to_a_free_body_keeps_the_systems_mass_centre():
+    """A free body (5 t, its weight and the rod's carried by its own volume, no drag) in air
+    with a heavy rod (8 t) pinned to it, released 30 degrees from hanging: the rod swings and
+    the body moves back and forth against it, the pin carrying no moment; no external force
+    acts on the pair but the body's constant net buoyancy, zero, so the mass centre of body
+    and rod stays where it was (to 1e-6 of the rod's swing) while the body travels metres."""
+    from mooring_ros.core.rigid_model import RigidBody
+
+    M, L, m_l = 5000.0, 20.0, 400.0
+    m = m_l * L
+    body = RigidBody("body1", "free", (0.0, 0.0, 60.0, 0.0, 0.0, 0.0), M, (0.0, 0.0, 0.0),
+                     (1e4, 1e4, 1e4), (M + m) / RHO)
+    rt = RodType("p", 0.5, m_l, 1.0, 1.0, 0.5, 0.5)
+    rod = Rod("rod1", rt, "pinned", (0.0, 0.0, 0.0), (L * 0.5, 0.0, -L * math.sqrt(0.75)), 20,
+              "body1")
+    s = RigidSystem(RigidModel((rod,), (body,), g=G, rho_w=RHO, depth=100.0))
+
+    def centre():
+        n = s.rod_nodes(0)
+        return (M * s.body_pose(0)[:3] + m * 0.5 * (n[0] + n[-1])) / (M + m)
+
+    c0 = centre()
+    xb, xr = [], []
+    for _ in range(60):
+        s.advance(0.1)
+        np.testing.assert_allclose(centre(), c0, atol=1e-6 * L)
+        xb.append(s.body_pose(0)[0])
+        xr.append(s.rod_nodes(0)[-1, 0])
+    assert np.ptp(xb) > 2.0 and np.ptp(xr) > 10.0           # both move, against each other
+    assert abs(s.body_pose(0)[4]) < 1e-9                     # the pin turns no moment over
+
+
+def test_coupled_bodies_of_a_file_without_lines_take_the_first_columns():
+    """In a file of rods and bodies without lines a Coupled body is read with its rods (here a
+    column fixed to it) and moved by the motion file's first 6 columns, before any rod's."""
+    from mooring_ros.io.driver_inputs import rigid_layout
+
+    model = load_model(CASES / "body_driven.dat")
+    assert [b.kind for b in model.bodies] == ["coupled"] and model.rods[0].body == "body1"
+    assert rigid_layout(model).describe() == "7 columns: time, body1 (6)"
+    both = moordyn_file.parse((CASES / "body_driven.dat").read_text().replace(
+        "1    column   Body1 ", "1    column   Coupled "), "b.dat", rigid=True).rigid
+    assert rigid_layout(type(model)(tuple(both[0].values()), tuple(both[1].values()))
+                        ).describe() == "13 columns: time, body1 (6), rod1 (6)"
+    with pytest.raises(moordyn_file.MoorDynFileError, match="rods pinned to a coupled body"):
+        moordyn_file.parse((CASES / "body_driven.dat").read_text().replace(
+            "1    column   Body1 ", "1    column   Body1Pinned "), "b.dat", rigid=True)

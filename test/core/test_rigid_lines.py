@@ -208,3 +208,23 @@ def test_line_ends_move_with_their_body_and_the_read_api_names_the_objects():
     assert abs(pose.position[0] - 3.0) > 0.01           # it has moved
     names = [c[0] for c in s.cylinders()]
     assert names == ["rod1", "rod2"]
+
+
+def test_waves_with_lines_on_rods_are_refused_naming_them(tmp_path, capsys):
+    """Waves reach rods alone and lines alone, not yet a file of lines on rods: refused by name
+    (exit 2), never simulated in still water silently; so is a motion input on this path."""
+    from support import cli_main
+
+    p = tmp_path / "t.dat"
+    head, _, rest = TETHER.partition("OPTIONS")
+    eol = rest.index("\n") + 1
+    p.write_text(head + "OPTIONS" + rest[:eol] + "7 WaveKin\n" + rest[eol:])
+    (tmp_path / "wave_frequencies.txt").write_text("0.0 0.0 0.0\n0.6 0.0 1.0 0.0\n")
+    assert cli_main("simulate", p, "--duration", 0.2, "--output", tmp_path / "o.csv") == 2
+    assert "waves or a current profile" in capsys.readouterr().err
+    m = tmp_path / "m.dat"
+    m.write_text("Time x\n0 0\n1 0\n")
+    p.write_text(TETHER)
+    assert cli_main("simulate", p, "--duration", 0.2, "--motion", m,
+                    "--output", tmp_path / "o.csv") == 2
+    assert "--motion" in capsys.readouterr().err
