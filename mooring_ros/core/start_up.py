@@ -22,7 +22,9 @@ moordyn_internals.md section 3).
   reproducing MoorDyn's transients).
 
 :func:`initial_shape` puts the start's node positions into the stepper and returns one line that
-says which start was used and how well it converged.
+says which start was used and how well it converged (every dynamic start, the converged default
+too: it begins with :data:`EQUILIBRIUM`; a quasi-static run has no start to say: its lines are
+their catenaries at every step).
 """
 from __future__ import annotations
 
@@ -37,6 +39,8 @@ from .statics import StaticsError
 
 METHODS = ("equilibrium", "relaxation", "unrelaxed")
 RELAXATIONS = ("dynamic", "stationary")
+#: the head of the converged default start's report line
+EQUILIBRIUM = "start: the static equilibrium (Newton-Raphson from each line's catenary)"
 
 
 @dataclass(frozen=True)
@@ -81,8 +85,7 @@ def _fallback(exc: Exception) -> bool:
 def initial_shape(start: StartUp, statics, st, fl: np.ndarray, sweeps: int, t: float, pose,
                   arm: np.ndarray) -> str:
     """The start's node positions into ``st.r`` (the stepper, not started: its ``start`` follows)
-    with the moving nodes at ``fl``; returns the report line (empty for a converged default
-    equilibrium: the start of every run before this option, said nowhere)."""
+    with the moving nodes at ``fl``; returns the report line (empty in quasi-static mode)."""
     if start.method == "equilibrium" or st.mode != "dynamic":
         try:
             statics.equilibrium(st, fl, sweeps)
@@ -91,7 +94,9 @@ def initial_shape(start: StartUp, statics, st, fl: np.ndarray, sweeps: int, t: f
                 raise
             why = f"the static equilibrium failed ({exc}); "
         else:
-            return ""
+            if st.mode != "dynamic":
+                return ""
+            return f"{EQUILIBRIUM} converged: {_residual(statics.lines, st)}"
     else:
         why = ""
     profiles(statics, st, fl)

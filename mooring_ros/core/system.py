@@ -173,8 +173,8 @@ class MooringSystem:
                                          if self.lines.n_nodes >= PARALLEL_NODES else 1)
         self.stepper = Stepper(cfg, self.lines, self.out, self.dt_limit, fluid_varies,
                                min(threads, numba.config.NUMBA_NUM_THREADS))
-        #: called with the start's report line (start_up.initial_shape) when it is not the
-        #: converged default equilibrium; None: the progress callback (set_progress) if any
+        #: called with the start's report line (start_up.initial_shape) at each dynamic start;
+        #: None: the progress callback (set_progress) if any
         self.report_start = None
         self.start_report = ""
 
@@ -266,8 +266,8 @@ class MooringSystem:
         self.stepper.progress = callback
 
     def set_start_reporter(self, callback) -> None:
-        """``callback(line)`` with the start's report (:attr:`start_report`) when a start is not
-        the converged default equilibrium; None: the progress callback (set_progress)."""
+        """``callback(line)`` with the start's report (:attr:`start_report`) at each dynamic
+        start; None: the progress callback (set_progress)."""
         self.report_start = callback
 
     def reset(self) -> None:
@@ -377,7 +377,7 @@ class MooringSystem:
         st = self.stepper
         if st.t is None:
             st.sea_t0 = float(t)
-        #: which start was used and how well it converged ('' for the default equilibrium)
+        #: which start was used and how well it converged ('' in quasi-static mode)
         self.start_report = start_up.initial_shape(self.cfg.start_up, self.statics, st, fl,
                                                    self._sweeps, t, pose, arm)
         say = self.report_start or self.lines.progress

@@ -52,7 +52,8 @@ class MooringNode(Node):
         self.record_error = ""           # why recording stopped (ERROR on /diagnostics)
         self.rerun = None
         self.pubs = {}
-        self.pipe = Pipeline(p, self.get_logger().warn, self._emit)
+        self.pipe = Pipeline(p, self.get_logger().warn, self._emit,
+                             info=self.get_logger().info)
         self.names = self.pipe.names
         self.pipe.now = self._now        # a stamp far ahead of it is refused (issue 26.8)
         qos = QoSProfile(depth=int(p["qos_depth"]), reliability=(

@@ -71,7 +71,8 @@ class Pipeline(Session):
 
     def __init__(self, p: dict, warn: Callable[[str], None],
                  emit: Callable[[str, object], None],
-                 clock: Callable[[], float] = time.monotonic):
+                 clock: Callable[[], float] = time.monotonic,
+                 info: Callable[[str], None] | None = None):
         p = coerce_all(PARAMS, p)
         check_parameters(p)
         self.emit = emit
@@ -82,7 +83,7 @@ class Pipeline(Session):
         # emit publishes, i.e. serialises, the message before it returns)
         self.reuse_messages = False
         self._messages: dict = {}
-        super().__init__(p, warn, clock)
+        super().__init__(p, warn, clock, info)
         self._force_topics = [f"mooring/fairlead_force/{n}" for n in self.names]
 
     def set_parameters(self, changes: dict) -> tuple[bool, str]:

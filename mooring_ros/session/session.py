@@ -21,7 +21,7 @@ from typing import Callable
 import numpy as np
 
 from ..core import config as cfgmod
-from ..core import plausibility
+from ..core import plausibility, start_up
 from ..core.catenary import CatenaryError
 from ..core.kinematics import Pose, Twist, fairlead_kinematics
 from ..core.system import MooringSystem, Outputs, SolverDiverged
@@ -56,12 +56,15 @@ class Publication:
 class Session(Checks):
     """Platform motion in, mooring outputs out (see the module doc). ``p``: the settings
     (:data:`.settings.PARAMS`, coerced and checked); ``warn``: a log line (each kind of
-    rejection once); ``clock``: wall time (s) for the input's age."""
+    rejection once); ``clock``: wall time (s) for the input's age; ``info``: a log line of
+    information (the converged default start; None: ``warn``)."""
 
     def __init__(self, p: dict, warn: Callable[[str], None],
-                 clock: Callable[[], float] = time.monotonic):
+                 clock: Callable[[], float] = time.monotonic,
+                 info: Callable[[str], None] | None = None):
         self.p = p
         self.warn = warn
+        self.info = info or warn
         self.clock = clock                      # wall time (s) for staleness
         self.last_input_at: float | None = None
         self.first_input_at: float | None = None
@@ -73,9 +76,9 @@ class Session(Checks):
             cfg = cfg.with_start_up(method=p["start_up"])
         self.cfg = cfg
         self.system = MooringSystem(cfg)
-        self.system.set_start_reporter(warn)    # a relaxed or unrelaxed start is said
         self.names = self.system.names
-        warm = self._warm_up()
+        warm = self._warm_up()                  # (its start is not said: the input's is)
+        self.system.set_start_reporter(self._say_start)
         self.counters = Counters()
         self.last_pose: tuple[float, Pose, Stamp] | None = None
         # pose_twist: the last twist (t, frame_id, linear, angular) of the first body
@@ -490,6 +493,11 @@ class Session(Checks):
 
     def publish(self, pub: Publication) -> None:
         """The outputs of a tick (or of a reset), to publish: the ROS layer encodes them."""
+
+    def _say_start(self, line: str) -> None:
+        """Each start's report (start_up.initial_shape): the converged default equilibrium as
+        information, any other start (a relaxation, the unrelaxed profiles) as a warning."""
+        (self.info if line.startswith(start_up.EQUILIBRIUM) else self.warn)(line)
 
     def _warm_up(self):
         """Compile the solver kernels (numba) now, not on the first input, so that no input

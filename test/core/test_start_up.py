@@ -88,13 +88,25 @@ def test_unrelaxed_start_is_the_straight_chord_at_rest():
     assert reports == [system.start_report] and "unrelaxed start (TmaxIC 0)" in reports[0]
 
 
-def test_converged_equilibrium_says_nothing():
+def test_converged_equilibrium_says_it_with_its_residual():
+    """The default start says itself too, once, with how far from rest it is: the largest
+    free-node acceleration at rest, tiny against g (Newton's tolerance is 1e-8 of a node's
+    weight); a quasi-static run (catenaries at every step) has no start to say."""
     reports = []
     cfg = config.load(DOUBLED)
     text = DOUBLED.read_text().replace("120.0     40", "55.0      20")     # a plain catenary
     short = config.from_dict(moordyn_file.parse(text, "short.dat").config)
-    _start(short, reports)
-    assert reports == [] and cfg.start_up.method == "equilibrium"
+    system, _ = _start(short, reports)
+    assert cfg.start_up.method == "equilibrium" and reports == [system.start_report]
+    head = ("start: the static equilibrium (Newton-Raphson from each line's catenary) "
+            "converged: largest node acceleration at rest ")
+    assert reports[0].startswith(head) and reports[0].endswith(" m/s^2")
+    assert float(reports[0][len(head):-len(" m/s^2")]) < 1e-6 * 9.81
+    system.step(0.1, Pose.from_euler(*short.initial_pose))
+    assert len(reports) == 1
+    quiet = []
+    _start(short.overridden(mode="quasi-static"), quiet)
+    assert quiet == []
 
 
 @pytest.mark.slow

@@ -302,13 +302,19 @@ def test_diagnostics_report_the_step_and_warn_when_the_tolerance_is_not_met(tmp_
 
 
 def test_start_up_parameter_chooses_the_start_and_the_log_says_it():
-    """The node's start_up parameter overrides the config's start_up.method; a start other
-    than the converged equilibrium is said in the log (at the warm-up and at the first input)."""
+    """The node's start_up parameter overrides the config's start_up.method; each start is
+    said in the log once (the first input's, not the warm-up's): a start other than the
+    converged equilibrium as a warning, the converged equilibrium as information."""
     pipe, sent, warnings = make_pipe("ecn_conf1", start_up="unrelaxed")
     assert pipe.cfg.start_up.method == "unrelaxed"
     feed(pipe, odometry(HarmonicMotion([]), 0.0, Stamp(1, 0), "world", "platform"))
-    said = [w for w in warnings if w.startswith("start: MoorDyn's unrelaxed start")]
-    assert len(said) == 2 and pipe.system.start_report == said[-1]
-    quiet, _, warnings = make_pipe("ecn_conf1")
+    said = [w for w in warnings if w.startswith("start:")]
+    assert said == [pipe.system.start_report]
+    assert said[0].startswith("start: MoorDyn's unrelaxed start")
+    infos, warnings = [], []
+    quiet = Collect(defaults(config="ecn_conf1"), warnings.append, info=infos.append)
     feed(quiet, odometry(HarmonicMotion([]), 0.0, Stamp(1, 0), "world", "platform"))
     assert not [w for w in warnings if w.startswith("start:")]
+    assert infos == [quiet.system.start_report]
+    assert infos[0].startswith("start: the static equilibrium (Newton-Raphson from each line's "
+                               "catenary) converged: largest node acceleration at rest ")
