@@ -34,9 +34,12 @@ def test_network_statics_match_moorpy(name, n):
     0.005-0.12 %), free points within 0.1 m; the stiffness of the first coupled object against
     MoorPy's analytic one (getCoupledStiffnessA, free points re-equilibrated): translational
     diagonal within 4 % (measured: clump +0.4, +0.1, +2.0 %; buoy +0.5, 0.0, +3.3 %; shared
-    line +2.1, +2.7, +3.6 %, with 4x the segments -0.7, -0.9, -1.3 %: the lumped-mass
-    discretisation and the penalty seabed against MoorPy's rigid one at the touch-down),
-    rotational diagonal (shared line) within 0.5 % (measured 0.03 %)."""
+    line +2.1, +2.7, +3.6 %, with 4x the segments -0.7, -0.9, -1.3 %), rotational diagonal
+    (shared line) within 0.5 % (measured 0.03 %). The translational difference is the lumped-
+    mass touch-down (test_lumped_touchdown_sawtooth_is_first_order_in_the_segments): the
+    tangent stiffness of lumped masses at one pose is the continuous one plus a sawtooth of
+    the touch-down node's lift-off, not an error of the solve; averaged over offsets it is the
+    continuous catenary's within 0.2 % (test_network_stiffness_over_offsets_is_the_catenarys)."""
     cfg = config.load(FILES / f"{name}.dat")
     ns = NetworkStatics(cfg)
     q = np.array(cfg.bodies[0].initial_pose)
@@ -56,6 +59,76 @@ def test_network_statics_match_moorpy(name, n):
     if n == 6:
         np.testing.assert_allclose(np.diag(K)[3:], np.diag(KA)[3:], rtol=0.005)
     np.testing.assert_allclose(K[:3, :3], K[:3, :3].T, rtol=0, atol=1e-3 * np.max(np.abs(K)))
+
+
+def _secants(statics, q0, span):
+    """The translational stiffness over +-``span`` m about ``q0``: -(F(q0 + d) - F(q0 - d)) / 2d
+    per axis, N/m."""
+    out = []
+    for d in range(3):
+        up, down = q0.copy(), q0.copy()
+        up[d] += span
+        down[d] -= span
+        out.append(-(statics.wrench(up)[d] - statics.wrench(down)[d]) / (2.0 * span))
+    return np.array(out)
+
+
+def _with_segments(name, factor):
+    """The MoorDyn file's network with ``factor`` times the segments on every line."""
+    from mooring_ros.core import moordyn_file
+    d = moordyn_file.parse((FILES / f"{name}.dat").read_text(), f"{name}.dat").config
+    for ln in d["lines"]:
+        ln["segments"] *= factor
+    return config.from_dict(d)
+
+
+def test_network_stiffness_over_offsets_is_the_catenarys():
+    """The lumped-mass network's stiffness (the shipped segments) over +-4 m of offset (a few
+    touch-down node passages) is the continuous catenary network's (core/catenary_network.py,
+    within 0.04 % of MoorPy: test_catenary_network_statics_match_moorpy) over the same offsets,
+    within 0.5 % (measured clump -0.07, +0.11, +0.07 %; buoy -0.16, -0.04, +0.01 %; shared line
+    -0.10, -0.25, -0.62 %), though the tangent at the pose differs by up to 1.5 % (the
+    touch-down's sawtooth: test_lumped_touchdown_sawtooth_is_first_order_in_the_segments)."""
+    from mooring_ros.core.catenary_network import CatenaryNetworkStatics
+    cfg = config.load(FILES / "chain_polyester_clump.dat")
+    q0 = np.array(cfg.bodies[0].initial_pose, dtype=float)
+    lumped = _secants(NetworkStatics(cfg), q0, 4.0)
+    continuous = _secants(CatenaryNetworkStatics(cfg), q0, 4.0)
+    np.testing.assert_allclose(lumped, continuous, rtol=0.005)
+
+
+@pytest.mark.slow
+def test_lumped_touchdown_sawtooth_is_first_order_in_the_segments():
+    """The shared line's heave stiffness at offsets -8..8 m (0.2 m apart) of lumped masses
+    against the continuous catenary network's: each node leaving the bed at the touch-down
+    makes the tangent stiffness a sawtooth about the continuous one, whose range falls as the
+    segments double (measured 17.3, 7.5, 3.3 % at 1x, 2x, 4x the segments: order 1.1-1.2) and
+    whose mean over the offsets is the continuous stiffness (measured -0.56, +0.03, +0.03 %).
+    The lumped-mass network's tangent at one pose is therefore within the sawtooth's half range
+    of MoorPy's continuous one (the 4 % of test_network_statics_match_moorpy), not 0.5 %."""
+    from mooring_ros.core.catenary_network import CatenaryNetworkStatics
+    cfg = config.load(FILES / "shared_line.dat")
+    q0 = np.array(cfg.bodies[0].initial_pose, dtype=float)
+    xs = np.linspace(-8.0, 8.0, 81)
+
+    def local(statics):
+        F = []
+        for x in xs:
+            q = q0.copy()
+            q[2] += x
+            F.append(statics.wrench(q)[2])
+        return -np.gradient(np.array(F), xs)[1:-1]
+
+    continuous = local(CatenaryNetworkStatics(cfg))
+    ranges, means = [], []
+    for factor in (1, 2, 4):
+        dev = local(NetworkStatics(_with_segments("shared_line", factor))) / continuous - 1.0
+        ranges.append(float(np.ptp(dev)))
+        means.append(float(np.mean(dev)))
+    assert ranges[0] == pytest.approx(0.173, rel=0.05)
+    order = np.log2(np.array(ranges[:-1]) / np.array(ranges[1:]))
+    assert np.all(order > 1.0) and np.all(order < 1.4)
+    assert abs(means[0]) < 0.007 and max(abs(m) for m in means[1:]) < 0.001
 
 
 def test_single_leg_sway_stiffness_is_h_over_r():
