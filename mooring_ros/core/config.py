@@ -21,6 +21,7 @@ from .model import (INTEGRATORS, MODES, MOORDYN_SEABED, POWER_LAW_EXPONENT,  # n
                     RANGES, TEARING_STRAIN, WAVE_TYPES, Environment, Line, LineType, MooringConfig,
                     SEABED_CONTACT, Seabed, Solver, Waves, check_size, check_solver, count,
                     defaults, point_vector, pose_vector, quantity, time_step)
+from .model import FRICTION_MODELS
 from .network import DEFAULT_BODY, POINT_KINDS, Body, Failure, Point
 from .schema import (REQUIRED, ConfigError, MooringInputError, boolean, choice,  # noqa: F401
                      integer, number, take, vector)
@@ -43,19 +44,26 @@ def _seabed(value: Any, depth: float = 0.0, base_dir: Path | None = None) -> Sea
     if bed is not None:
         bed = bathymetry.from_config(bed, depth, base_dir)
     contact = choice(s.pop("contact"), "seabed.contact", SEABED_CONTACT)
+    friction_model = choice(s.pop("friction_model"), "seabed.friction_model", FRICTION_MODELS)
     if "stiffness" not in value and "stiffness_per_area" not in value:
         raise ConfigError(f"seabed: gives no stiffness (keys {', '.join(value) or 'none'}): "
                           "give stiffness (Ksc per length, N/m^2) or stiffness_per_area "
                           "(MoorDyn's kBot, N/m^3), 0 or `seabed: none` for no seabed, or leave "
                           "the section out for MoorDyn's default seabed (kBot 3e6, cBot 3e5)")
-    seabed = Seabed(**{k: quantity(v, f"seabed.{k}", "seabed.friction" if k.startswith(
-        "friction_") and k != "friction_stiffness" else f"seabed.{k}") for k, v in s.items()},
-                    bathymetry=bed, contact=contact)
+    seabed = Seabed(**{k: quantity(v, f"seabed.{k}", "seabed.friction" if k in (
+        "friction_tangential", "friction_normal") else f"seabed.{k}") for k, v in s.items()},
+                    bathymetry=bed, contact=contact, friction_model=friction_model)
     if seabed.stiffness > 0.0 and seabed.stiffness_per_area > 0.0:
         raise ConfigError("seabed: give stiffness (per length) or stiffness_per_area, not both")
     if seabed.has_friction and not seabed.has_contact:
         raise ConfigError("seabed.stiffness: friction needs a contact stiffness > 0, got "
                           f"{seabed.stiffness!r}")
+    if (friction_model == "moordyn" and seabed.has_friction
+            and seabed.friction_tangential != seabed.friction_normal):
+        raise ConfigError("seabed.friction_model: 'moordyn' has one friction coefficient (its "
+                          "FrictionCoefficient); friction_tangential "
+                          f"{seabed.friction_tangential!r} and friction_normal "
+                          f"{seabed.friction_normal!r} differ")
     return seabed
 
 

@@ -241,7 +241,7 @@ class LineSet:
         K = sb.stiffness + sb.stiffness_per_area * self.diameter_seg
         D = sb.damping + sb.damping_per_area * self.diameter_seg
         kf = 0.0
-        if sb.has_friction:
+        if sb.has_friction and sb.friction_model != "moordyn":
             kf = sb.friction_stiffness if sb.friction_stiffness > 0.0 else 100.0 * K
         omega = np.sqrt(4.0 * self.EA_stiffest / (self.gamma * self.l0 ** 2) + kf / self.gamma)
         modes = [(omega, 0.5 * (self.cEA / self.EA) * omega)]
@@ -251,6 +251,11 @@ class LineSet:
         if sb.has_contact:
             ws = np.sqrt(K / self.gamma)
             modes.append((ws, D / (2.0 * np.sqrt(np.maximum(K, 1e-300) * self.gamma))))
+            if sb.has_friction and sb.friction_model == "moordyn":
+                # MoorDyn's friction damper mu c_f per node (mu c_f / l0 per length) on the
+                # resting node's spring: its explicit bound 2 m / c, conservatively
+                c = sb.friction_normal * sb.friction_damping / self.l0
+                modes.append((ws, c / (2.0 * np.sqrt(np.maximum(K, 1e-300) * self.gamma))))
         return modes
 
     def _buffers(self):

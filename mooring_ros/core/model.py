@@ -30,6 +30,8 @@ MOORDYN_SEABED = {"stiffness_per_area": 3.0e6, "damping_per_area": 3.0e5}
 #: weight sits on the bed) or "surface" (MoorDyn: the spring starts at the bed surface, a resting
 #: node sinks w / Ksc into it); see core/seabed.py
 SEABED_CONTACT = ("preloaded", "surface")
+#: seabed friction: the thesis' stick springs (4.83-4.86) or MoorDyn's saturated damping
+FRICTION_MODELS = ("stick_slip", "moordyn")
 TEARING_STRAIN = 0.05   # mooring_node's default breaking_strain (its tearing check), and simulate's
 POWER_LAW_EXPONENT = 1.0 / 7.0   # environment.current {surface: ...} without an exponent
 
@@ -50,6 +52,7 @@ RANGES: dict[str, tuple[float, float, str]] = {
     "seabed.damping": (0.0, 1.0e10, "N s/m^2"),
     "seabed.friction": (0.0, 10.0, ""),           # friction_tangential, friction_normal
     "seabed.friction_stiffness": (0.0, 1.0e12, "N/m^2"),
+    "seabed.friction_damping": (0.0, 1.0e12, "N s/m"),   # MoorDyn's FricDamp, per node
     "seabed.stiffness_per_area": (0.0, 1.0e11, "N/m^3"),
     "seabed.damping_per_area": (0.0, 1.0e11, "N s/m^3"),
     "mass_per_length": (1.0e-6, 1.0e5, "kg/m"),
@@ -233,6 +236,8 @@ class Seabed:
     damping_per_area: float = 0.0      # MoorDyn's cBot, Pa s/m: Dsc = cBot D
     bathymetry: Any = None             # a core.bathymetry.Bathymetry (None: flat at -depth)
     contact: str = "preloaded"         # SEABED_CONTACT: where the spring starts (seabed.py)
+    friction_model: str = "stick_slip"  # FRICTION_MODELS: the thesis' springs or MoorDyn's
+    friction_damping: float = 200.0    # MoorDyn's FricDamp, N s/m per node (friction "moordyn")
 
     def stiffness_for(self, diameter: float) -> float:
         """Ksc (N/m^2) of a line of hydrodynamic diameter ``diameter``."""

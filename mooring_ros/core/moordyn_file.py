@@ -29,8 +29,10 @@ next header. What is read and how it maps (MoorDyn's units and conventions):
   -> ``environment``; kBot/kb, cBot/cb (Pa/m, Pa s/m on Diam l) -> ``seabed.stiffness_per_area``
   and ``damping_per_area`` (left out: MoorDyn's defaults 3.0e6 and 3.0e5, as MoorDyn, which
   always has a seabed; kBot 0: none) with MoorDyn's contact (``seabed.contact: surface``: the
-  spring starts at the bed surface); FrictionCoefficient -> both friction coefficients, MU_KT ->
-  ``friction_normal``, MU_KA -> ``friction_tangential``; SeafloorFile (MoorDyn-C's grid) and
+  spring starts at the bed surface); FrictionCoefficient -> both friction coefficients with
+  MoorDyn's friction model (``seabed.friction_model: moordyn``; FricDamp ->
+  ``friction_damping``, StatDynFricScale 1 only), MU_KT -> ``friction_normal``, MU_KA ->
+  ``friction_tangential`` (the stick springs); SeafloorFile (MoorDyn-C's grid) and
   a file name in WtrDpth (MoorDyn-F's) -> ``seabed.bathymetry`` (:mod:`.bathymetry`, inline);
   dtOut -> ``output_dt``; the
   initial-condition options (TmaxIC, threshIC, dtIC, CdScaleIC, ICgenDynamic, MoorDyn-C's

@@ -74,14 +74,23 @@ def options(r: _Reader, sec, env: dict, seabed: dict, solver: dict,
             seabed["stiffness_per_area"] = _num(r, n, value, key, nonneg=True)
         elif k in ("CBOT", "CB"):
             seabed["damping_per_area"] = _num(r, n, value, key, nonneg=True)
-        elif k == "FRICTIONCOEFFICIENT":
+        elif k == "FRICTIONCOEFFICIENT":      # MoorDyn-C's friction: its saturated damping
             mu = _num(r, n, value, key, nonneg=True)
             seabed.setdefault("friction_normal", mu)
             seabed.setdefault("friction_tangential", mu)
-        elif k == "MU_KT":
+            seabed.setdefault("friction_model", "moordyn")
+        elif k == "FRICDAMP":
+            seabed["friction_damping"] = _num(r, n, value, key, nonneg=True)
+        elif k == "STATDYNFRICSCALE":
+            if _num(r, n, value, key, positive=True) != 1.0:
+                raise r.err(n, f"option {key} = {value}: only MoorDyn's default 1 (friction "
+                               "saturated at the Coulomb level) is supported")
+        elif k == "MU_KT":           # MoorDyn-F's coefficients: the stick-slip model here
             seabed["friction_normal"] = _num(r, n, value, key, nonneg=True)
+            seabed["friction_model"] = "stick_slip"
         elif k == "MU_KA":
             seabed["friction_tangential"] = _num(r, n, value, key, nonneg=True)
+            seabed["friction_model"] = "stick_slip"
         elif k == "DTWAVE":
             dt_wave = _num(r, n, value, key, positive=True)
         elif k in WATER_KINEMATICS:

@@ -27,6 +27,11 @@ stick-slip, Fig. 4.8). Origins are history: they are updated once per accepted t
 :meth:`SeabedModel.commit`, never inside integrator stages. A node that leaves the seabed has its
 origin reset to where it is.
 
+MoorDyn's friction instead (``seabed.friction_model: moordyn``, Line.cpp; docs/
+moordyn_internals.md section 3): a damper on the node's horizontal velocity s, saturated at the
+Coulomb level, F_f = min(s mu c_f, mu F_sc) against the horizontal velocity (mu the one friction
+coefficient, c_f FricDamp per node, StatDynFricScale 1), no springs and no history.
+
 On a seabed with bathymetry (:mod:`mooring_ros.core.bathymetry`) z_bed is the bed's elevation
 under the node, z_bed(x, y), queried where the node is (:func:`~.kernel.bed.bed_height`); the
 contact force stays vertical, as MoorDyn's.
@@ -66,6 +71,8 @@ class SeabedModel:
         self.Cfn = seabed.friction_normal
         self.Kf = (np.full_like(self.K, seabed.friction_stiffness)
                    if seabed.friction_stiffness > 0.0 else 100.0 * self.K)
+        if seabed.friction_model == "moordyn":   # the kernel's mark: Kf < 0 is -FricDamp
+            self.Kf = np.full_like(self.K, -seabed.friction_damping)
         self.free = free
         self.p0 = np.zeros((len(length_node), 2))
 

@@ -172,7 +172,10 @@ def moordyn_text(cfg: MooringConfig, *, coupled_world=None, dt: float | None = N
     if tmax_ic is None and thresh_ic is None:
         out += _start_up_options(cfg.start_up)
     out.append("0 writeLog")
-    if friction is None and sb.has_friction:
+    if friction is None and sb.has_friction and sb.friction_model == "moordyn":
+        out += [f"{sb.friction_normal:.10g} FrictionCoefficient",
+                f"{sb.friction_damping:.10g} FricDamp"]       # MoorDyn's own friction model
+    elif friction is None and sb.has_friction:
         if sb.friction_tangential == sb.friction_normal:
             out.append(f"{sb.friction_normal:.10g} FrictionCoefficient")
         else:
@@ -181,6 +184,8 @@ def moordyn_text(cfg: MooringConfig, *, coupled_world=None, dt: float | None = N
                      "(friction_stiffness); the friction forces differ in detail")
     elif friction:
         out.append(f"{friction:.10g} FrictionCoefficient")
+        if sb.friction_model == "moordyn" and sb.friction_damping != 200.0:
+            out.append(f"{sb.friction_damping:.10g} FricDamp")
     if wave_kin:
         out.append(f"{wave_kin} WaveKin")
     out += ["------------------------- OUTPUTS -----------------------------------------"]

@@ -140,7 +140,15 @@ def _line_forces(n0, n1, k0, k1, sel, r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp
             th[n, 1] = hy
             fmax_t[n] = Cft * f_bed[n]                              # eqs. 4.85-4.86
             fmax_n[n] = Cfn * f_bed[n]
-            if f_bed[n] > 0.0 and free[n]:
+            if f_bed[n] > 0.0 and free[n] and Kf[n] < 0.0:
+                # MoorDyn's saturated damping (seabed.py; FricDamp = -Kf): no spring, no origin
+                sx, sy = v[n, 0], v[n, 1]
+                s_h = math.sqrt(sx * sx + sy * sy)
+                if s_h > 0.0:
+                    ff = min(s_h * Cfn * -Kf[n], Cfn * f_bed[n])
+                    fx -= ff * sx / s_h
+                    fy -= ff * sy / s_h
+            elif f_bed[n] > 0.0 and free[n]:
                 on[n] = True
                 ddx = r[n, 0] - p0[n, 0]
                 ddy = r[n, 1] - p0[n, 1]
