@@ -281,15 +281,20 @@ LIKE_DT = {1.58: 5e-5, 3.16: 1e-4, 4.74: 1e-4}     # MoorDyn's dtM (converged: s
 
 def like_job(args):
     """One ECN case (abrupt start) both ways alike: ours with MoorDyn's seabed spring
-    (``seabed.contact: surface``) and MoorDyn's FAIRTEN quantity (the net force on the end
-    node), MoorDyn driven as its drivers drive it (each step from its start's position and
-    velocity); with ``friction`` False both without seabed friction."""
-    name, period, friction = args
+    (``seabed.contact: surface``), MoorDyn's friction model (``friction`` "moordyn", mu 0.5,
+    FricDamp 200 both; False: both without friction) and MoorDyn's FAIRTEN quantity (the net
+    force on the end node). ``drive`` "continuous": each MoorDyn step from its start's position
+    with the step's secant velocity, so that its extrapolation follows the motion as ours does;
+    "driver": with the velocity at the step's start, as MoorDyn's drivers drive it (its coupled
+    point then jumps back by about a dt^2 / 2 at each step)."""
+    name, period, friction, drive = args
     from mooring_ros.io.motion import Harmonic, HarmonicMotion
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "test"))
     from support.moordyn_runner import run_moordyn   # the tests' MoorDyn reference runner
     t0 = time.monotonic()
     cfg = cfg_of(name, friction=friction).with_seabed(contact="surface")
+    if friction == "moordyn":
+        cfg = cfg.with_seabed(friction_model="moordyn")
     motion = HarmonicMotion([Harmonic("surge", A, period)], cfg.initial_pose)
     times = motion.times(NP * period, 0.005)
     system = MooringSystem(cfg)
@@ -299,7 +304,8 @@ def like_job(args):
         system.step(float(t), *motion(float(t)))
         ours.append(float(np.linalg.norm(system.net_forces()[end])))
     ten, _, _ = run_moordyn(cfg, motion, times, dt=LIKE_DT[period],
-                            friction=0.5 if friction is None else 0.0, as_driver=True)
+                            friction=0.5 if friction else 0.0, as_driver=True,
+                            continuous=drive == "continuous")
     x = A * np.sin(2 * np.pi * times / period)
     runs = [tension_loops.HarmonicRun(times, x, f, f, np.zeros((len(times), 6)), period, A)
             for f in (np.array(ours)[:, None], np.asarray(ten)[:, :1])]
@@ -307,18 +313,20 @@ def like_job(args):
 
 
 LIKE_FINDINGS = (
-    "What is left. With the configs' friction, the loops at 3.16 s and 4.74 s agree within 1 % "
-    "in peak and mean but for Conf. 1 at 3.16 s (mean 1.1 % lower here), and the chaotic 1.58 s "
-    "cases by their statistics (mean, standard deviation, peak within 2 %). What differs is the "
-    "laid chain on the soft bed: without friction MoorDyn's loops swing wider (our standard "
-    "deviation 19-24 % below MoorDyn's in Conf. 1, 1.5-6 % in Conf. 2, our peaks 1-3.5 % lower) "
-    "while the means at 3.16 s and 4.74 s stay within 0.15 %, and MoorDyn's Coulomb friction "
-    "(FricDamp) narrows its swing to within 6 % of ours; here the grounded chain hardly slides "
-    "either way (the thesis' stick springs, or none, change our loops at 3.16 s and 4.74 s by "
-    "under 0.1 %), so the two friction models act on different motions and no setting of the "
-    "one reproduces the other. The FAIRTEN at t = 0 differs by 0.25 % (8.332 N here, 8.311 N "
-    "in MoorDyn for Conf. 1, after MoorDyn's 20 s initial-condition stage); that difference is "
-    "not isolated further here.\n")
+    "What is left. The cause of the earlier difference (Conf. 1 at 3.16 s 1.08 % lower in the "
+    "mean, with the thesis' stick springs against MoorDyn's friction, MoorDyn driven as its "
+    "drivers drive it) was not the friction model: ours with MoorDyn's model gives the same "
+    "loop as with the stick springs (peak 10.361 / 10.359 N, mean 8.311 / 8.311 N), and "
+    "neither MoorDyn's 20 s initial-condition stage (TmaxIC 200 s, threshIC 1e-6: the same "
+    "mean 8.402 N) nor the abrupt start (a two-period ramp: 8.402 N) is it. It is the drive: "
+    "given the velocity at a step's start, MoorDyn's coupled point follows x + v tau and jumps "
+    "back by about a tau^2 / 2 (6 micrometres at 5 ms) at the next step, which on this stiff "
+    "tank chain (EA / l = 4.9e5 N/m) kicks the top segment by up to 3 N at 200 Hz: the node "
+    "below the fairlead rings (its net force's standard deviation 0.35 N in MoorDyn, 0.015 N "
+    "here), which widens MoorDyn's frictionless loops and, through its friction, lifts its "
+    "mean. Driven along the same continuous path (the step's secant velocity) MoorDyn's nodes "
+    "follow ours and the rows 'continuous' compare the physics alone; 'driver' is MoorDyn as "
+    "its drivers drive it. The chaotic 1.58 s cases compare by their statistics.\n")
 
 
 def like_section(md, like):
@@ -328,26 +336,29 @@ def like_section(md, like):
               "thesis' preloaded seabed against MoorDyn's spring from the bed surface. Here the "
               "same quantity on both sides: MoorDyn's output-file FAIRTEN, the magnitude of the "
               "net force on the end node (docs/moordyn_internals.md section 0), ours from "
-              "`MooringSystem.net_forces()`; MoorDyn driven as its drivers drive it (each "
-              "`Step(x, v, t, dt)` from the position and velocity at the step's start, which it "
-              "extrapolates over the 5 ms coupling step); the same seabed spring "
-              "(`seabed.contact: surface`, MoorDyn's). Abrupt start, periods 3 to 8, MoorDyn "
-              "at the converged dtM of section 4 (0.1 ms; 0.05 ms at 1.58 s); differences "
-              "ours / MoorDyn - 1. Friction: ours the thesis' stick springs, MoorDyn's its "
-              "Coulomb model with FricDamp (friction 0.5 both); 'no friction': both without.\n")
-    md.append("| case | T (s) | seabed friction | loop peak (N): ours / MoorDyn | mean (N): ours / "
-              "MoorDyn | std (N): ours / MoorDyn | loop min (N): ours / MoorDyn | peak, mean, "
-              "std |")
+              "`MooringSystem.net_forces()`; the same seabed spring (`seabed.contact: surface`, "
+              "MoorDyn's) and the same friction: MoorDyn's model (`seabed.friction_model: "
+              "moordyn`, mu 0.5, FricDamp 200, both; 'none': both without). MoorDyn steps "
+              "`Step(x, v, t, dt)` from the position at the step's start over the 5 ms coupling "
+              "step, with v the step's secant velocity ('continuous': its extrapolation follows "
+              "the motion) or the velocity at the step's start ('driver', as its drivers drive "
+              "it). Abrupt start, periods 3 to 8, MoorDyn at the converged dtM of section 4 "
+              "(0.1 ms; 0.05 ms at 1.58 s); differences ours / MoorDyn - 1 (scripts/"
+              "validation_report.py --only like).\n")
+    md.append("| case | T (s) | friction, MoorDyn's drive | loop peak (N): ours / MoorDyn | "
+              "mean (N): ours / MoorDyn | std (N): ours / MoorDyn | loop min (N): ours / "
+              "MoorDyn | peak, mean, std |")
     md.append("|---|---|---|---|---|---|---|---|")
-    for (name, T, friction), (a, b) in sorted(like.items(), key=lambda kv: (
-            kv[0][0], kv[0][1], kv[0][2] is False)):
+    order = {("moordyn", "continuous"): 0, (False, "continuous"): 1, ("moordyn", "driver"): 2}
+    for (name, T, friction, drive), (a, b) in sorted(like.items(), key=lambda kv: (
+            kv[0][0], kv[0][1], order[kv[0][2:]])):
         va = [tension_loops.loop_peak(a), tension_loops.mean_tension(a),
               float(np.std(a.fairlead_tension[a.settled(3.0), 0])), tension_loops.loop_min(a)]
         vb = [tension_loops.loop_peak(b), tension_loops.mean_tension(b),
               float(np.std(b.fairlead_tension[b.settled(3.0), 0])), tension_loops.loop_min(b)]
         d = [100 * (x / y - 1) for x, y in zip(va[:3], vb[:3])]
-        md.append(f"| Conf. {name[-1]} | {T} | {'no friction' if friction is False else '0.5'} | "
-                  + " | ".join(f"{x:.3f} / {y:.3f}" for x, y in zip(va, vb))
+        md.append(f"| Conf. {name[-1]} | {T} | {'none' if friction is False else 'MoorDyn 0.5'}"
+                  f", {drive} | " + " | ".join(f"{x:.3f} / {y:.3f}" for x, y in zip(va, vb))
                   + " | " + ", ".join(f"{x:+.2f} %" for x in d) + " |")
     md.append("")
     md.append(LIKE_FINDINGS)
@@ -391,7 +402,8 @@ def convergence_section(md, runs):
               "is read here as that numerical mode, not seabed physics.\n")
 
 
-LIKE_JOBS = [(f"ecn_conf{c}", T, f) for c in (1, 2) for T in PERIODS for f in (None, False)]
+LIKE_JOBS = [(f"ecn_conf{c}", T, f, d) for c in (1, 2) for T in PERIODS
+             for f, d in (("moordyn", "continuous"), (False, "continuous"), ("moordyn", "driver"))]
 
 
 def _like_runs(pool) -> dict:

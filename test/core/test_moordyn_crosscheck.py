@@ -49,11 +49,13 @@ def test_platform_static_and_offset_agree_with_moordyn(name):
     assert np.max(np.abs(outs[-1].force - force[-1])) < 0.01 * scale
 
 
-def _like_for_like(conf, period, dtm=1e-4):
+def _like_for_like(conf, period, dtm=1e-4, friction="stick_slip", continuous=False):
     """Both codes alike (docs/validation.md section 4a): ours with MoorDyn's seabed spring
     (seabed.contact surface) and MoorDyn's FAIRTEN quantity (|net force| on the end node);
-    MoorDyn driven as its drivers drive it (each step from the start's position and velocity)."""
-    cfg = load(f"ecn_conf{conf}").with_seabed(contact="surface")
+    MoorDyn driven as its drivers drive it (each step from the start's position and velocity;
+    ``continuous``: with the step's secant velocity, along the same path as ours); ours with
+    the seabed friction model ``friction`` (MoorDyn's: ``moordyn``)."""
+    cfg = load(f"ecn_conf{conf}").with_seabed(contact="surface", friction_model=friction)
     motion = HarmonicMotion([Harmonic("surge", AMPLITUDE, period)], cfg.initial_pose)
     times = motion.times(N_PERIODS * period, 0.005)
     system = MooringSystem(cfg)
@@ -62,7 +64,8 @@ def _like_for_like(conf, period, dtm=1e-4):
     for t in times:
         system.step(float(t), *motion(float(t)))
         ours.append(np.linalg.norm(system.net_forces()[end]))
-    md, _, _ = run_moordyn(cfg, motion, times, dt=dtm, friction=0.5, as_driver=True)
+    md, _, _ = run_moordyn(cfg, motion, times, dt=dtm, friction=0.5, as_driver=True,
+                           continuous=continuous)
     x = AMPLITUDE * np.sin(2 * np.pi * times / period)
     return [tension_loops.HarmonicRun(times, x, f, f, np.zeros((len(times), 6)), period,
                                       AMPLITUDE) for f in (np.array(ours)[:, None], md[:, :1])]
@@ -72,8 +75,20 @@ def _like_for_like(conf, period, dtm=1e-4):
 def test_ecn_loops_agree_with_moordyn_like_for_like(conf, period):
     """The same quantity, the same seabed spring, MoorDyn driven as its driver: loop peak and
     mean within 1 % (docs/validation.md section 4a has all six cases; Conf. 1 at 3.16 s is
-    1.1 % low in the mean, from the two friction models)."""
+    1.1 % low in the mean so driven: test_ecn_conf1_like_for_like_with_equal_friction_and_path)."""
     ours, md = _like_for_like(conf, period)
+    assert tension_loops.loop_peak(ours) == pytest.approx(tension_loops.loop_peak(md), rel=0.01)
+    assert tension_loops.mean_tension(ours) == pytest.approx(tension_loops.mean_tension(md),
+                                                             rel=0.01)
+
+
+def test_ecn_conf1_like_for_like_with_equal_friction_and_path():
+    """Conf. 1 at 3.16 s, MoorDyn's friction model on both sides and MoorDyn stepped along the
+    same continuous path (the step's secant velocity): loop peak and mean within 1 % (measured
+    -0.46 %, -0.34 %). As MoorDyn's drivers drive it (velocity at the step's start, its coupled
+    point jumping back by about a dt^2 / 2 each step) the mean is 1.08 % low whatever the
+    friction model here: the jumps ring the stiff tank chain (docs/validation.md 4a)."""
+    ours, md = _like_for_like(1, 3.16, friction="moordyn", continuous=True)
     assert tension_loops.loop_peak(ours) == pytest.approx(tension_loops.loop_peak(md), rel=0.01)
     assert tension_loops.mean_tension(ours) == pytest.approx(tension_loops.mean_tension(md),
                                                              rel=0.01)

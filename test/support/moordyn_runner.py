@@ -28,7 +28,7 @@ def quiet_stdout():
 def run_moordyn(cfg: MooringConfig, motion, times, dt: float, scheme: str = "RK4",
                 workdir=None, friction: float = 0.0, tmax_ic: float = 20.0, sea=None,
                 per_line: bool = False, thresh_ic: float | None = None,
-                as_driver: bool = False):
+                as_driver: bool = False, continuous: bool = False):
     """Drive MoorDyn (PyPI ``moordyn``, a test and benchmark dependency) through ``motion``.
 
     With ``sea`` (a :class:`~mooring_ros.core.waves.Sea`, sea time zero at ``times[0]``) MoorDyn
@@ -45,7 +45,11 @@ def run_moordyn(cfg: MooringConfig, motion, times, dt: float, scheme: str = "RK4
     ``as_driver`` MoorDyn is driven as its drivers drive it: ``Step`` takes the state at the
     START of the step (MoorDyn-C moves the coupled points as x + v tau within it), and the
     tension is its output file's ``FAIRTEN``: the magnitude of the net force on the end node
-    (``|GetLineNodeForce(l, N)|``, docs/moordyn_internals.md section 0).
+    (``|GetLineNodeForce(l, N)|``, docs/moordyn_internals.md section 0). With ``continuous``
+    too, the velocity given is the step's secant, (x(t1) - x(t0)) / dt, so that MoorDyn's
+    extrapolation ends on the motion's next position: a continuous path (the velocity at the
+    step's start, as MoorDyn's drivers give it, misses it by about a dt^2 / 2, and MoorDyn's
+    coupled point jumps back at the next step: docs/validation.md section 4a).
     """
     import os
     import tempfile
@@ -84,6 +88,9 @@ def run_moordyn(cfg: MooringConfig, motion, times, dt: float, scheme: str = "RK4
         for t0, t1 in zip(times[:-1], times[1:]):
             pose, twist = motion(float(t0 if as_driver else t1))
             fl, vel, _ = fairlead_kinematics(pose, twist, body)
+            if as_driver and continuous:
+                ahead, _, _ = fairlead_kinematics(*motion(float(t1)), body)
+                vel = (ahead - fl) / float(t1 - t0)
             start = time.perf_counter()
             if sea is not None:
                 X = np.asarray(moordyn.ExternalWaveKinGetCoordinates(system), dtype=float)
