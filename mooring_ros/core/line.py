@@ -403,9 +403,10 @@ class LineSet:
             for a, b in zip(keep, saved):
                 a[...] = b
 
-    def accelerations(self, r: np.ndarray, v: np.ndarray) -> np.ndarray:
-        """Nodal accelerations (eq. 4.87); rows of the anchors and fairleads are zero."""
-        F, am, q, _ = self._evaluate(r, v, True)
+    def accelerations(self, r: np.ndarray, v: np.ndarray, friction: bool = True) -> np.ndarray:
+        """Nodal accelerations (eq. 4.87); rows of the anchors and fairleads are zero
+        (``friction`` False: without the seabed friction)."""
+        F, am, q, _ = self._evaluate(r, v, friction)
         acc = np.empty_like(r)
         kernel.solve_mass(F, am, q, self.mass, self.free, self.grp, self.g_ptr, self.g_nodes,
                           self.g_mass, self.Fg, acc, self._every)

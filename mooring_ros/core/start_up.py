@@ -243,7 +243,9 @@ def _stationary(start: StartUp, statics, st) -> str:
 
 def _residual(L, st) -> str:
     """The largest acceleration of a free node (a free point's with its lines) at rest at
-    ``st.r``: how far the start is from equilibrium (MoorDyn's stationary measure)."""
-    a = L.accelerations(st.r, np.zeros_like(st.r))
+    ``st.r`` without seabed friction (the start has no friction preload: the stick springs'
+    origins are set when the run starts): how far the start is from equilibrium (MoorDyn's
+    stationary measure)."""
+    a = L.accelerations(st.r, np.zeros_like(st.r), friction=False)
     return (f"largest node acceleration at rest "
             f"{float(np.max(np.linalg.norm(a[L.free], axis=1), initial=0.0)):.3g} m/s^2")

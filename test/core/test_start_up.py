@@ -91,7 +91,8 @@ def test_unrelaxed_start_is_the_straight_chord_at_rest():
 def test_converged_equilibrium_says_it_with_its_residual():
     """The default start says itself too, once, with how far from rest it is: the largest
     free-node acceleration at rest, tiny against g (Newton's tolerance is 1e-8 of a node's
-    weight); a quasi-static run (catenaries at every step) has no start to say."""
+    weight; without the seabed friction, which the start does not preload); a quasi-static run
+    (catenaries at every step) has no start to say."""
     reports = []
     cfg = config.load(DOUBLED)
     text = DOUBLED.read_text().replace("120.0     40", "55.0      20")     # a plain catenary
@@ -104,6 +105,9 @@ def test_converged_equilibrium_says_it_with_its_residual():
     assert float(reports[0][len(head):-len(" m/s^2")]) < 1e-6 * 9.81
     system.step(0.1, Pose.from_euler(*short.initial_pose))
     assert len(reports) == 1
+    ecn = []       # (seabed friction: not in the residual, the start has no friction preload)
+    _start(config.load(CONFIG_DIR / "ecn_conf1.yaml"), ecn)
+    assert float(ecn[0][len(head):-len(" m/s^2")]) < 1e-6 * 9.81
     quiet = []
     _start(short.overridden(mode="quasi-static"), quiet)
     assert quiet == []
