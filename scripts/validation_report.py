@@ -322,11 +322,14 @@ LIKE_FINDINGS = (
     "given the velocity at a step's start, MoorDyn's coupled point follows x + v tau and jumps "
     "back by about a tau^2 / 2 (6 micrometres at 5 ms) at the next step, which on this stiff "
     "tank chain (EA / l = 4.9e5 N/m) kicks the top segment by up to 3 N at 200 Hz: the node "
-    "below the fairlead rings (its net force's standard deviation 0.35 N in MoorDyn, 0.015 N "
-    "here), which widens MoorDyn's frictionless loops and, through its friction, lifts its "
-    "mean. Driven along the same continuous path (the step's secant velocity) MoorDyn's nodes "
-    "follow ours and the rows 'continuous' compare the physics alone; 'driver' is MoorDyn as "
-    "its drivers drive it. The chaotic 1.58 s cases compare by their statistics.\n")
+    "below the fairlead rings (without friction the standard deviation of its net force is "
+    "0.35 N in MoorDyn so driven, 0.016 N along the continuous path, 0.015 N here), which "
+    "widens MoorDyn's frictionless loops and, through its friction, lifts its mean (the "
+    "nodes' mean positions and ranges agree with ours to 0.1 mm either way: the difference is "
+    "in micrometres of strain). Driven along the same continuous path (the step's secant "
+    "velocity) the rows 'continuous' compare the physics alone; 'driver' is MoorDyn as its "
+    "drivers drive it. The "
+    "chaotic 1.58 s cases compare by their statistics.\n")
 
 
 def like_section(md, like):
