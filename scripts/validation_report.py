@@ -313,7 +313,11 @@ def like_job(args):
 
 
 LIKE_FINDINGS = (
-    "What is left. The cause of the earlier difference (Conf. 1 at 3.16 s 1.08 % lower in the "
+    "What is left. With the friction and the path equal ('continuous'), the loops at 3.16 s "
+    "and 4.74 s agree within 0.5 % in peak and mean (Conf. 1 at 3.16 s: -0.46 %, -0.34 %; "
+    "their standard deviations 0.8-4 % lower here), without friction within 0.15 %; the "
+    "chaotic 1.58 s cases by their statistics (mean and standard deviation within 0.8 %). "
+    "The cause of the earlier difference (Conf. 1 at 3.16 s 1.08 % lower in the "
     "mean, with the thesis' stick springs against MoorDyn's friction, MoorDyn driven as its "
     "drivers drive it) was not the friction model: ours with MoorDyn's model gives the same "
     "loop as with the stick springs (peak 10.361 / 10.359 N, mean 8.311 / 8.311 N), and "
