@@ -22,7 +22,9 @@ moordyn_internals.md section 3).
   reproducing MoorDyn's transients).
 
 :func:`initial_shape` puts the start's node positions into the stepper and returns one line that
-says which start was used and how well it converged.
+says which start was used and how well it converged (every dynamic start, the converged default
+too: it begins with :data:`EQUILIBRIUM`; a quasi-static run has no start to say: its lines are
+their catenaries at every step).
 """
 from __future__ import annotations
 
@@ -37,6 +39,8 @@ from .statics import StaticsError
 
 METHODS = ("equilibrium", "relaxation", "unrelaxed")
 RELAXATIONS = ("dynamic", "stationary")
+#: the head of the converged default start's report line
+EQUILIBRIUM = "start: the static equilibrium (Newton-Raphson from each line's catenary)"
 
 
 @dataclass(frozen=True)
@@ -81,8 +85,7 @@ def _fallback(exc: Exception) -> bool:
 def initial_shape(start: StartUp, statics, st, fl: np.ndarray, sweeps: int, t: float, pose,
                   arm: np.ndarray) -> str:
     """The start's node positions into ``st.r`` (the stepper, not started: its ``start`` follows)
-    with the moving nodes at ``fl``; returns the report line (empty for a converged default
-    equilibrium: the start of every run before this option, said nowhere)."""
+    with the moving nodes at ``fl``; returns the report line (empty in quasi-static mode)."""
     if start.method == "equilibrium" or st.mode != "dynamic":
         try:
             statics.equilibrium(st, fl, sweeps)
@@ -91,7 +94,9 @@ def initial_shape(start: StartUp, statics, st, fl: np.ndarray, sweeps: int, t: f
                 raise
             why = f"the static equilibrium failed ({exc}); "
         else:
-            return ""
+            if st.mode != "dynamic":
+                return ""
+            return f"{EQUILIBRIUM} converged: {_residual(statics.lines, st)}"
     else:
         why = ""
     profiles(statics, st, fl)
@@ -238,7 +243,9 @@ def _stationary(start: StartUp, statics, st) -> str:
 
 def _residual(L, st) -> str:
     """The largest acceleration of a free node (a free point's with its lines) at rest at
-    ``st.r``: how far the start is from equilibrium (MoorDyn's stationary measure)."""
-    a = L.accelerations(st.r, np.zeros_like(st.r))
+    ``st.r`` without seabed friction (the start has no friction preload: the stick springs'
+    origins are set when the run starts): how far the start is from equilibrium (MoorDyn's
+    stationary measure)."""
+    a = L.accelerations(st.r, np.zeros_like(st.r), friction=False)
     return (f"largest node acceleration at rest "
             f"{float(np.max(np.linalg.norm(a[L.free], axis=1), initial=0.0)):.3g} m/s^2")
