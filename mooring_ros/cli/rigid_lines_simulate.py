@@ -13,26 +13,14 @@ import re
 import sys
 from pathlib import Path
 
-from ..core.config import config_path
 from ..io.motion import MotionError
 from .rigid_simulate import NOT_HERE, check_options
 
 
 def is_rigid_lines_file(spec) -> Path | None:
     """The path of ``spec`` when it is a MoorDyn file with lines and rods or free bodies."""
-    from ..core.moordyn_file import looks_like_moordyn, parse
-    try:
-        p = config_path(spec)
-        text = p.read_text()
-        if not looks_like_moordyn(text):
-            return None
-        heads = [ln for ln in text.upper().splitlines() if ln.strip().startswith("---")]
-        if not any(k in ln for ln in heads for k in ("ROD TYPE", "RODS", "BODIES")):
-            return None
-        parsed = parse(text, p.name, folder=p.parent, rigid=True)
-    except Exception:              # (the usual path names what is wrong with it)
-        return None
-    return p if parsed.rigid is not None else None
+    from ..core.rigid_lines_driven import rigid_lines_file
+    return rigid_lines_file(spec)
 
 
 def _rigid_channel(name: str, system) -> bool:

@@ -12,3 +12,35 @@ def mooring_system(cfg):
         return QuasiStaticNetwork(cfg)
     from .system import MooringSystem
     return MooringSystem(cfg)
+
+
+def node_system(spec, mode: str | None = None, integrator: str | None = None,
+                dt: float | None = None, start_up: str | None = None):
+    """The config and the system of ``mooring_node`` and ``replay`` for ``spec`` (a path or a
+    shipped config's name) with the node's solver options (None or '': the config's): a
+    :class:`~.rigid_lines_driven.DrivenRigidLineSystem` for a MoorDyn file with lines and rods
+    or free bodies, else a :class:`~.system.MooringSystem`."""
+    from .rigid_lines_driven import build, rigid_lines_file
+    path = rigid_lines_file(spec)
+    if path is not None:
+        system = build(path, mode, integrator, dt, start_up)
+        return system.cfg, system
+    from .config import load_config
+    from .system import MooringSystem
+    cfg = load_config(spec).overridden(mode=mode or None, integrator=integrator or None, dt=dt)
+    if start_up:
+        cfg = cfg.with_start_up(method=start_up)
+    return cfg, MooringSystem(cfg)
+
+
+def node_config(spec):
+    """The config ``mooring_node`` runs for ``spec`` (:func:`node_system`'s, not built)."""
+    from .rigid_lines_driven import rigid_lines_file
+    path = rigid_lines_file(spec)
+    if path is None:
+        from .config import load_config
+        return load_config(spec)
+    from .config import from_dict
+    from .moordyn_file import parse
+    return from_dict(parse(path.read_text(), path.name, folder=path.parent,
+                           rigid=True).config, source=path.name)

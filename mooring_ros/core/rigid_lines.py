@@ -40,9 +40,11 @@ _NO_KIN = np.zeros((4, 0, 7))
 _NONE = np.zeros((0, 3))
 
 
-def load(path: str | Path, environment: dict | None = None, dt: float | None = None):
-    """A :class:`RigidLineSystem` of the MoorDyn file ``path`` (lines with rods or free
-    bodies); ``environment`` and ``dt`` as the command line gives them."""
+def load(path: str | Path, environment: dict | None = None, dt: float | None = None,
+         start_up: str | None = None, system=None):
+    """A :class:`RigidLineSystem` (or the subclass ``system``) of the MoorDyn file ``path``
+    (lines with rods or free bodies); ``environment``, ``dt`` and the start-up method
+    ``start_up`` as the command line or the node gives them."""
     from .config import from_dict
     from .moordyn_file import parse
     from .rigid import load_model
@@ -52,6 +54,8 @@ def load(path: str | Path, environment: dict | None = None, dt: float | None = N
     parsed = parse(path.read_text(), path.name, environment=environment, folder=path.parent,
                    rigid=True)
     cfg = from_dict(parsed.config, source=path.name)
+    if start_up:
+        cfg = cfg.with_start_up(method=start_up)
     free = [o.name for o in (*model.rods, *model.bodies) if o.kind in ("free", "pinned")]
     if free and cfg.start_up.method != "unrelaxed":
         logging.getLogger("mooring_ros.config").warning(
@@ -66,7 +70,7 @@ def load(path: str | Path, environment: dict | None = None, dt: float | None = N
             "no motion input)")
     if dt:
         cfg = cfg.overridden(dt=dt)
-    return RigidLineSystem(cfg, model, parsed.attachments, dt=cfg.solver.dt or None)
+    return (system or RigidLineSystem)(cfg, model, parsed.attachments, dt=cfg.solver.dt or None)
 
 
 class RigidLineSystem:

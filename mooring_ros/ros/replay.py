@@ -16,6 +16,7 @@ from pathlib import Path
 
 from ..core import config as cfgmod
 from ..core.config import config_path
+from ..core.choose_system import node_config
 from ..io.results import CsvSink, Progress, wrench_in_axes
 from ..bag import RECORD_ATTACHMENT, BagError, ReadReport, read_attachment, topics_of
 from ..bag.topics import MOTION_TYPES, pick_topics  # noqa: F401  (replay's own names)
@@ -61,7 +62,7 @@ def replay_offline(bag, config: str | None, topic: str | None, output: str | Non
 def _replay(bag, spec: str, topic: str | None, output: str | None, csv: str | None,
             quiet: bool, wrench_axes: str, breaking_strain: float | None,
             skip_bad_chunks: bool) -> int:
-    cfg = cfgmod.load_config(spec)
+    cfg = node_config(spec)
     inputs = [b.name for b in cfg.bodies[1:]] + [p.name for p in cfg.points
                                                  if p.kind == "coupled"]
     others = [f"/{n}/{t}" for n in inputs for t in ("odom", "pose", "twist")]

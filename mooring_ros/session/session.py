@@ -24,7 +24,8 @@ from ..core import config as cfgmod
 from ..core import plausibility
 from ..core.catenary import CatenaryError
 from ..core.kinematics import Pose, Twist, fairlead_kinematics
-from ..core.system import MooringSystem, Outputs, SolverDiverged
+from ..core.choose_system import node_system
+from ..core.system import Outputs, SolverDiverged
 from ..io.message_fields import Stamp, finite_difference_twist, stamp_to_sec, twist_from_values
 from .body_inputs import MISSING, WAIT, BodyInput, BodyInputs
 from .checks import Checks, Counters
@@ -69,13 +70,10 @@ class Session(Checks):
         self.last_input_at: float | None = None
         self.first_input_at: float | None = None
         self.gaps: dict[str, SequenceGaps] = {}
-        cfg = cfgmod.load_config(p["config"])
-        cfg = cfg.overridden(mode=p["mode"] or None, integrator=p["integrator"] or None,
-                             dt=p["dt"])
-        if p["start_up"]:
-            cfg = cfg.with_start_up(method=p["start_up"])
+        # the one choice of the system: lines with rods or free bodies (a MoorDyn file) or not
+        cfg, self.system = node_system(p["config"], p["mode"], p["integrator"], p["dt"],
+                                       p["start_up"])
         self.cfg = cfg
-        self.system = MooringSystem(cfg)
         self.system.set_start_reporter(warn)    # a relaxed or unrelaxed start is said
         self.names = self.system.names
         warm = self._warm_up()

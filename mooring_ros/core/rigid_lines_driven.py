@@ -1,0 +1,200 @@
+"""Lines with rods and free bodies driven by platform motion: the system ``mooring_node`` and
+``mooring_ros replay`` run for a MoorDyn file with lines and rods or free bodies (issue 23
+item 4).
+
+:class:`DrivenRigidLineSystem` is a :class:`~.rigid_lines.RigidLineSystem` (one state of the
+line nodes and the objects, the compiled RK4 scheme :func:`.kernel.advance_rk4`) with the
+interface the session uses of :class:`~.system.MooringSystem`: ``initialize(t, pose, twist,
+bodies=, coupled=)`` (the file's start: the objects at rest at their input poses, the lines
+from the file's start-up around them, with the coupled bodies' points and the coupled points
+at their inputs), ``step(t, pose, twist, substeps=, bodies=, coupled=)`` (the lines and the
+free rods and bodies together, the coupled bodies' points and the coupled points on the cubic
+Hermite path through the two inputs' positions and velocities, as MooringSystem's compiled
+schemes: :func:`.kernel.schemes._boundary` with the path's coefficients c0..c3), ``reset``,
+``started``, ``time``, ``dt``, the lines' ``names``, ``body_names``, ``topology``, ``sea`` and
+``body_state``, and the read API of the rods and free bodies.
+
+What it lacks against MooringSystem: the step is fixed (RK4 at the file's dtM, or the ``dt``
+given; no step control: the accuracy check (``solver.tolerance``) is not run, ``tolerance``
+reads 0), no other integrator, no quasi-static mode, no automatic step (dt 0), no snapshot or
+restore, no one-call compiled tick or step blocks; coupled rods (``Coupled``/``CoupledPinned``
+rods) take no motion input here (refused). :func:`build` refuses these options naming them.
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+from . import kernel
+from .kinematics import Hermite, Pose, Twist
+from .moordyn_file import looks_like_moordyn
+from .rigid_lines import _NO_KIN, RigidLineSystem
+from .schema import ConfigError
+from .stepping import SolverDiverged
+
+#: what the node's options may not ask of a file with lines and rods or free bodies
+_WHAT = "lines with rods or free bodies (a MoorDyn file; core.rigid_lines_driven)"
+
+
+def rigid_lines_file(spec) -> Path | None:
+    """The path of ``spec`` (a path or a shipped config's name) when it is a MoorDyn file with
+    lines and rods or free bodies (None else, also when it cannot be read: the usual loader
+    then says what is wrong with it)."""
+    from .config import config_path
+    from .moordyn_file import parse
+    try:
+        p = config_path(spec)
+        text = p.read_text()
+        if not looks_like_moordyn(text):
+            return None
+        heads = [ln for ln in text.upper().splitlines() if ln.strip().startswith("---")]
+        if not any(k in ln for ln in heads for k in ("ROD TYPE", "RODS", "BODIES")):
+            return None
+        parsed = parse(text, p.name, folder=p.parent, rigid=True)
+    except Exception:              # (the usual path names what is wrong with it)
+        return None
+    return p if parsed.rigid is not None else None
+
+
+def build(path, mode: str | None = None, integrator: str | None = None,
+          dt: float | None = None, start_up: str | None = None) -> "DrivenRigidLineSystem":
+    """The system of the MoorDyn file ``path`` (lines with rods or free bodies) with the node's
+    solver options (None or '': the file's); what it cannot do is refused naming the option."""
+    from . import rigid_lines
+    if mode and mode != "dynamic":
+        raise ConfigError(f"mode: {mode!r} is not supported for {_WHAT}: dynamic only")
+    if integrator and integrator != "rk4":
+        raise ConfigError(f"integrator: {integrator!r} is not supported for {_WHAT}: rk4 only "
+                          "(MoorDyn's default scheme)")
+    if dt is not None and not dt > 0.0:
+        raise ConfigError(f"dt: {dt!r} (automatic) is not supported for {_WHAT}: give a step "
+                          "> 0 s or leave it unset (the file's dtM)")
+    system = rigid_lines.load(path, dt=dt or None, start_up=start_up or None,
+                              system=DrivenRigidLineSystem)
+    coupled = [r.name for r in system.rs.model.rods if r.kind.startswith("coupled")]
+    if coupled:
+        raise ConfigError(f"rods: {', '.join(coupled)}: coupled rods take no motion input in "
+                          f"the node or replay (not supported for {_WHAT})")
+    return system
+
+
+class DrivenRigidLineSystem(RigidLineSystem):
+    """:class:`~.rigid_lines.RigidLineSystem` stepped to input times (see the module doc)."""
+
+    def __init__(self, cfg, model, attachments: dict, dt: float | None = None):
+        super().__init__(cfg, model, attachments, dt=dt)
+        n = self.n
+        self._objects0 = (self.r[n:].copy(), self.v[n:].copy())   # the objects' start
+        self._flv = np.zeros_like(np.asarray(self._fl).reshape(-1, 3))
+        self._started = False
+        self.t_init = 0.0
+        self.steps = 0
+        self.cfg = cfg
+
+    # ------------------------------------------------------------------ MooringSystem's API
+    names = property(lambda self: self.system.names, doc="The lines' names.")
+    body_names = property(lambda self: self.system.body_names, doc="The coupled bodies.")
+    body_fairleads = property(lambda self: self.system.body_fairleads,
+                              doc="The lines' end B points (body frame).")
+    topology = property(lambda self: self.system.topology, doc="The lines' topology.")
+    sea = property(lambda self: self.system.sea, doc="The sea (still water here).")
+    tolerance = 0.0                 # no accuracy control (fixed step)
+    error_estimate = 0.0
+    accuracy_exceeded = 0
+
+    @property
+    def started(self) -> bool:
+        """Whether there is a state (False after construction or :meth:`reset`)."""
+        return self._started
+
+    @property
+    def time(self) -> float | None:
+        """The time of the state, s (None before the first step)."""
+        return self.t if self._started else None
+
+    def body_state(self, name: str) -> tuple[Pose, Twist]:
+        return self.system.body_state(name)
+
+    def set_start_reporter(self, callback) -> None:
+        self.system.set_start_reporter(callback)
+
+    def reset(self) -> None:
+        """Back to "not started" (the next step is the start at its pose); steps from zero."""
+        self._started = False
+        self.steps = 0
+
+    def initialize(self, t: float, pose: Pose, twist: Twist | None = None,
+                   bodies: dict | None = None, coupled=None):
+        """The file's start at time ``t``: the rods and free bodies at rest at their input
+        poses, the lines from the file's start-up with the coupled bodies at ``pose`` (and
+        ``bodies``) and the coupled points at ``coupled``; its outputs."""
+        s = self.system
+        s.initialize(t, pose, twist, bodies=bodies, coupled=coupled)
+        st = s.stepper
+        arm = s._moving(pose, twist, bodies, coupled)[2]
+        self._fl, self._flv, self._arm = st.fl, st.flv, arm
+        self.r = np.vstack([st.r, self._objects0[0]])
+        self.v = np.vstack([st.v, self._objects0[1]])
+        self.acc = np.zeros_like(self.r)
+        self.t = self.t_init = float(t)
+        self._started = True
+        self._link()
+        return self._outputs(np.zeros_like(self._flv), pose)
+
+    def step(self, t: float, pose: Pose, twist: Twist | None = None,
+             substeps: int | None = None, bodies: dict | None = None, coupled=None):
+        """Advance to ``t``: RK4 steps of at most dt (or ``substeps`` steps when that is more)
+        with the coupled bodies' points and the coupled points on the cubic Hermite path from
+        the last input's positions and velocities to these; failures due happen at the end."""
+        if not self._started:
+            return self.initialize(t, pose, twist, bodies, coupled)
+        t = float(t)
+        if not math.isfinite(t) or t <= self.t:
+            raise ValueError(f"t: {t!r} does not advance past the previous time {self.t!r}")
+        fl, vel, arm = self.system._moving(pose, twist, bodies, coupled)
+        t0, t1 = self.t - self.t_init, t - self.t_init
+        path = Hermite(t0, np.asarray(self._fl, dtype=float).reshape(-1, 3),
+                       np.asarray(self._flv, dtype=float).reshape(-1, 3), t1, fl, vel)
+        m = max(1, int(math.ceil((t1 - t0) / self.dt - 1e-9)), substeps or 0)
+        r0, v0 = self.r.copy(), self.v.copy()
+        kernel.advance_rk4(m, (t1 - t0) / m, t0, self.r, self.v, path.c0, path.c1, path.c2,
+                           path.c3, path.t0, path.h, self._fair, self.anch_fixed,
+                           self.anch_fixed_pos, self.data, False, _NO_KIN, 0.0, 1.0)
+        if not math.isfinite(float(self.r.sum()) + float(self.v.sum())):
+            self.r[:], self.v[:] = r0, v0
+            self._views()
+            raise SolverDiverged(f"solver: non-finite state between t={self.t:.6g} s and "
+                                 f"t={t:.6g} s; rolled back to t={self.t:.6g} s")
+        self.steps += m
+        self.t, self._fl, self._flv, self._arm = t, fl, vel, arm
+        self._views()
+        return self._outputs(path.end_acceleration(), pose)
+
+    # ------------------------------------------------------------------ the shared arrays
+    def _link(self) -> None:
+        """As RigidLineSystem's, with the moving nodes (coupled bodies' points, coupled points)
+        on the Hermite path, the held fixed nodes apart."""
+        super()._link()
+        L = self.system.lines
+        k = len(self.anch) - len(L.moving)
+        self._fair = np.ascontiguousarray(L.moving, dtype=np.int64)
+        self.anch_fixed = np.ascontiguousarray(self.anch[:k])
+        self.anch_fixed_pos = np.ascontiguousarray(self.anch_pos[:k])
+
+    def _outputs(self, acc: np.ndarray, pose: Pose):
+        """The lines' outputs with the moving nodes' velocities and accelerations (failures
+        that are due first: a released end becomes a free node)."""
+        s = self.system
+        st = s.stepper
+        st.fl, st.flv, st.acc, st.pose = self._fl, self._flv, acc, pose
+        out = s.out.outputs(st, self._arm)
+        if s.out.failures:
+            moving, failed = s.lines.moving.copy(), len(s.out.failed)
+            out = s.out.check_failures(st, out, self._arm)
+            if len(s.out.failed) > failed:          # released ends: free nodes now
+                keep = np.isin(moving, s.lines.moving)
+                self._fl, self._flv, self._arm = st.fl, st.flv, self._arm[keep]
+                self._link()
+        return out
