@@ -275,7 +275,11 @@ def config_names_depth(text: bytes | str | None, source: str = "mooring_config.y
             try:
                 cfg = cfgmod.from_dict(moordyn_file.parse(text, source).config, source)
             except MooringInputError:     # (its tables' files are not in the bag)
-                return None, None
+                try:                      # lines with rods or free bodies (issue 23)
+                    cfg = cfgmod.from_dict(moordyn_file.parse(text, source, rigid=True)
+                                           .config, source)
+                except MooringInputError:
+                    return None, None
         else:
             cfg = cfgmod.from_dict(yaml.safe_load(text), source)
     except UnicodeDecodeError:

@@ -31,3 +31,10 @@ def test_replay_of_a_bag_recorded_on_a_free_body_file_steps_as_simulate(tmp_path
     tension = ref.advance(0.5).fairlead_tension
     cols = [header.index(f"{n}.fairlead_tension") for n in ref.system.names]
     np.testing.assert_allclose([float(last[c]) for c in cols], tension, rtol=1e-9)
+
+
+def test_the_view_reads_the_lines_and_depth_of_such_a_recorded_file():
+    """``view`` of a bag the node recorded on such a file: the recorded MoorDyn text gives the
+    lines' names and the depth (WtrDpth 100) as for a file of lines alone."""
+    from mooring_ros.viz.rerun_view import config_names_depth
+    assert config_names_depth(BODY.read_bytes()) == (["line1", "line2", "line3"], 100.0)
