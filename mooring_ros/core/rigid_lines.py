@@ -40,9 +40,11 @@ _NO_KIN = np.zeros((4, 0, 7))
 _NONE = np.zeros((0, 3))
 
 
-def load(path: str | Path, environment: dict | None = None, dt: float | None = None):
-    """A :class:`RigidLineSystem` of the MoorDyn file ``path`` (lines with rods or free
-    bodies); ``environment`` and ``dt`` as the command line gives them."""
+def load(path: str | Path, environment: dict | None = None, dt: float | None = None,
+         start_up: str | None = None, system=None):
+    """A :class:`RigidLineSystem` (or the subclass ``system``) of the MoorDyn file ``path``
+    (lines with rods or free bodies); ``environment``, ``dt`` and the start-up method
+    ``start_up`` as the command line or the node gives them."""
     from .config import from_dict
     from .moordyn_file import parse
     from .rigid import load_model
@@ -57,6 +59,8 @@ def load(path: str | Path, environment: dict | None = None, dt: float | None = N
         raise MoorDynFileError(f"{path.name}: waves or a current profile (WaveKin/Currents) with "
                                "lines on rods or bodies are not supported yet (rods alone take "
                                "them; lines alone take them)")
+    if start_up:
+        cfg = cfg.with_start_up(method=start_up)
     free = [o.name for o in (*model.rods, *model.bodies) if o.kind in ("free", "pinned")]
     if free and cfg.start_up.method != "unrelaxed":
         logging.getLogger("mooring_ros.config").warning(
@@ -71,7 +75,7 @@ def load(path: str | Path, environment: dict | None = None, dt: float | None = N
             "no motion input)")
     if dt:
         cfg = cfg.overridden(dt=dt)
-    return RigidLineSystem(cfg, model, parsed.attachments, dt=cfg.solver.dt or None)
+    return (system or RigidLineSystem)(cfg, model, parsed.attachments, dt=cfg.solver.dt or None)
 
 
 class RigidLineSystem:
