@@ -20,8 +20,12 @@ held there as the fixed ends. Failures (FAILURE rows, also at rod ends ``R<n>A``
 line end from its object as a point failure does (:meth:`.outputs.OutputAssembler.check_failures`).
 
 Coupled points and bodies of such a file are held at their input positions (no motion input
-here); waves and depth-varying currents are refused (the rods alone take them,
-:class:`~.rigid.RigidSystem`).
+here). Waves and a current profile (``model.sea``, the file's WaveKin/Currents) act on the line
+nodes and the rod nodes alike through one set of kinematics windows
+(:class:`~.rod_fluid.LineRodKinematics`: the lines' rule at the line nodes, the rods' at the rod
+nodes): the lines' fluid arrays are sized line nodes plus rod nodes, the rods' ``node_Uf``,
+``node_Af``, ``node_eta`` views of their tail, so the scheme's fill
+(:func:`.kernel.forces.fluid_at`, every stage) sets both; the steps end at the windows' edges.
 """
 from __future__ import annotations
 
@@ -34,6 +38,7 @@ import numpy as np
 from . import kernel
 from .kinematics import Pose, Twist
 from .rigid import RigidSystem
+from .rod_fluid import LineRodKinematics
 from .system import MooringSystem
 
 _NO_KIN = np.zeros((4, 0, 7))
@@ -54,11 +59,6 @@ def load(path: str | Path, environment: dict | None = None, dt: float | None = N
     parsed = parse(path.read_text(), path.name, environment=environment, folder=path.parent,
                    rigid=True)
     cfg = from_dict(parsed.config, source=path.name)
-    if model.sea is not None:
-        from .moordyn_text import MoorDynFileError
-        raise MoorDynFileError(f"{path.name}: waves or a current profile (WaveKin/Currents) with "
-                               "lines on rods or bodies are not supported yet (rods alone take "
-                               "them; lines alone take them)")
     if start_up:
         cfg = cfg.with_start_up(method=start_up)
     free = [o.name for o in (*model.rods, *model.bodies) if o.kind in ("free", "pinned")]
@@ -98,7 +98,28 @@ class RigidLineSystem:
         self.v = np.vstack([st.v, self.rs.v])
         self.acc = np.zeros_like(self.r)
         self.t = 0.0
+        self.kin = None
         self._link()
+        self._start_sea(0.0)
+
+    def _start_sea(self, t_zero: float) -> None:
+        """The kinematics windows from the state (the lines' time 0; the sea's time is the
+        lines' less ``t_zero``), None in still water or a uniform current."""
+        self.kin = None
+        sea = self.rs.model.sea
+        if sea is None:
+            return
+        self.kin = k = LineRodKinematics(sea, self.n, len(self.rs.arrays["node_r"]),
+                                         self.rs.model.kinematics_dt, t_zero)
+        k.start(0.0, self._nodes()[0])
+        kernel.forces.fluid_at(0.0, k.coef, k.t0, 1e-300, *self._fluid)
+        self._views()
+
+    def _nodes(self) -> tuple[np.ndarray, np.ndarray]:
+        """The line nodes' and the rod nodes' positions and velocities (the windows' rows)."""
+        A = self.rs.arrays
+        return (np.vstack([self.r[:self.n], A["node_r"]]),
+                np.vstack([self.v[:self.n], A["node_v"]]))
 
     # ------------------------------------------------------------------ the shared arrays
     def _link(self) -> None:
@@ -128,14 +149,27 @@ class RigidLineSystem:
         A["att_local"] = np.array(local, dtype=float).reshape(-1, 3)
         A["att_F"] = np.zeros((len(node), 3))
         self.att_node = A["att_node"]
+        self._fluid = fluid = None
+        if rs.model.sea is not None:
+            # one set of fluid arrays, the line nodes' rows first, the rod nodes' after them
+            fluid = [np.concatenate([a, A[k]]) for a, k in ((L.fluid_U, "node_Uf"),
+                                                            (L.fluid_A, "node_Af"),
+                                                            (L.fluid_eta, "node_eta"))]
+            for a, k in zip(fluid, ("node_Uf", "node_Af", "node_eta")):
+                A[k] = rs.arrays[k] = a[n:]
+            self._fluid = fluid
         rigid = kernel.new_rigid_arrays(*(A[f] for f in kernel.rigid.RIGID_FIELDS))
         # the lines' own arrays (shared) with the objects; the LineSet keeps its own (None):
         # its end loads and net forces are the lines' alone
         L.rigid, L._kargs = rigid, None
+        if fluid is not None:
+            L.fluid_U, L.fluid_A, L.fluid_eta = fluid
         try:
             self.data = L.kernel_args()
         finally:
             L.rigid, L._kargs = None, None
+            if fluid is not None:
+                L.fluid_U, L.fluid_A, L.fluid_eta = (a[:n] for a in fluid)
         held = ~np.isin(L.fixed, self.att_node)
         self.anch = np.concatenate([L.fixed[held], L.moving]).astype(np.int64)
         self.anch_pos = np.ascontiguousarray(np.vstack([L.fixed_pos[held],
@@ -148,6 +182,8 @@ class RigidLineSystem:
         kernel.forces._accel(self.r, self.v, self.data, self.acc)
         st.r, st.v, st.t = self.r[:n], self.v[:n], self.t
         st.acc = np.zeros((len(self.system.lines.moving), 3))
+        if self.kin is not None:
+            st.kin = self.kin.lines()
         rs.r, rs.v, rs.acc, rs.t = self.r[n:], self.v[n:], self.acc[n:], self.t
 
     # ------------------------------------------------------------------ stepping
@@ -156,12 +192,36 @@ class RigidLineSystem:
         end (:class:`~.outputs.Outputs`), after the failures that are due."""
         m = max(1, int(math.ceil(duration / self.dt - 1e-9)))
         i0 = np.zeros(0, dtype=np.int64)
-        kernel.advance_rk4(m, duration / m, self.t, self.r, self.v, _NONE, _NONE, _NONE, _NONE,
-                           self.t, 1.0, i0, self.anch, self.anch_pos, self.data, False, _NO_KIN,
-                           0.0, 1.0)
+        self._rk4(m, self.t, duration, (_NONE, _NONE, _NONE, _NONE, self.t, 1.0), i0,
+                  self.anch, self.anch_pos)
         self.t += duration
         self._views()
         return self.outputs()
+
+    def _rk4(self, m: int, t0: float, duration: float, path, fair, anch, anch_pos) -> None:
+        """m RK4 steps from t0 over ``duration`` (the lines' time) with the moving nodes ``fair`` on
+        ``path`` (c0, c1, c2, c3, t0, h); with waves, in pieces that end at the kinematics
+        windows' edges (steps of at most duration / m), the fluid interpolated at every
+        stage."""
+        kin = self.kin
+        if kin is None:
+            kernel.advance_rk4(m, duration / m, t0, self.r, self.v, *path, fair, anch, anch_pos,
+                               self.data, False, _NO_KIN, 0.0, 1.0)
+            return
+        h, t1 = duration / m, t0 + duration
+        tk, tol = t0, 1e-6 * h
+        while tk < t1 - tol:
+            if tk >= kin.t1 - tol:
+                kin.advance(*self._nodes())
+            tb = t1 if kin.t1 >= t1 - tol else kin.t1
+            k = max(1, int(math.ceil((tb - tk) / h - 1e-6)))
+            kernel.advance_rk4(k, (tb - tk) / k, tk, self.r, self.v, *path, fair, anch,
+                               anch_pos, self.data, True, kin.coef, kin.t0,
+                               max(kin.t1 - kin.t0, 1e-300))
+            tk = tb
+            # the rod nodes at tb (rigid kinematics) for the next window's sample
+            kernel.forces._accel(self.r, self.v, self.data, self.acc)
+        kin.forget()
 
     def outputs(self):
         """The lines' outputs at the state (failures that are due happen first)."""

@@ -27,10 +27,9 @@ from pathlib import Path
 
 import numpy as np
 
-from . import kernel
 from .kinematics import Hermite, Pose, Twist
 from .moordyn_file import looks_like_moordyn
-from .rigid_lines import _NO_KIN, RigidLineSystem
+from .rigid_lines import RigidLineSystem
 from .schema import ConfigError
 from .stepping import SolverDiverged
 
@@ -92,6 +91,7 @@ class DrivenRigidLineSystem(RigidLineSystem):
         self.t_init = 0.0
         self.steps = 0
         self.cfg = cfg
+        self.system.reset()         # the sea's time zero: the first initialize's time
 
     # ------------------------------------------------------------------ MooringSystem's API
     names = property(lambda self: self.system.names, doc="The lines' names.")
@@ -99,7 +99,7 @@ class DrivenRigidLineSystem(RigidLineSystem):
     body_fairleads = property(lambda self: self.system.body_fairleads,
                               doc="The lines' end B points (body frame).")
     topology = property(lambda self: self.system.topology, doc="The lines' topology.")
-    sea = property(lambda self: self.system.sea, doc="The sea (still water here).")
+    sea = property(lambda self: self.system.sea, doc="The lines' sea (waves, current).")
     tolerance = 0.0                 # no accuracy control (fixed step)
     error_estimate = 0.0
     accuracy_exceeded = 0
@@ -121,9 +121,11 @@ class DrivenRigidLineSystem(RigidLineSystem):
         self.system.set_start_reporter(callback)
 
     def reset(self) -> None:
-        """Back to "not started" (the next step is the start at its pose); steps from zero."""
+        """Back to "not started" (the next step is the start at its pose, the sea's time zero
+        as MooringSystem's); steps from zero."""
         self._started = False
         self.steps = 0
+        self.system.reset()
 
     def initialize(self, t: float, pose: Pose, twist: Twist | None = None,
                    bodies: dict | None = None, coupled=None):
@@ -140,7 +142,9 @@ class DrivenRigidLineSystem(RigidLineSystem):
         self.acc = np.zeros_like(self.r)
         self.t = self.t_init = float(t)
         self._started = True
+        self.kin = None
         self._link()
+        self._start_sea(st.sea_t0 - self.t_init)
         return self._outputs(np.zeros_like(self._flv), pose)
 
     def step(self, t: float, pose: Pose, twist: Twist | None = None,
@@ -159,11 +163,14 @@ class DrivenRigidLineSystem(RigidLineSystem):
                        np.asarray(self._flv, dtype=float).reshape(-1, 3), t1, fl, vel)
         m = max(1, int(math.ceil((t1 - t0) / self.dt - 1e-9)), substeps or 0)
         r0, v0 = self.r.copy(), self.v.copy()
-        kernel.advance_rk4(m, (t1 - t0) / m, t0, self.r, self.v, path.c0, path.c1, path.c2,
-                           path.c3, path.t0, path.h, self._fair, self.anch_fixed,
-                           self.anch_fixed_pos, self.data, False, _NO_KIN, 0.0, 1.0)
+        k0 = self.kin.state() if self.kin is not None else None
+        self._rk4(m, t0, t1 - t0, (path.c0, path.c1, path.c2, path.c3, path.t0, path.h),
+                  self._fair, self.anch_fixed, self.anch_fixed_pos)
         if not math.isfinite(float(self.r.sum()) + float(self.v.sum())):
             self.r[:], self.v[:] = r0, v0
+            if k0 is not None:                  # the kinematics windows as at the start
+                self.kin.restore(k0)
+                self.kin.forget()
             self._views()
             raise SolverDiverged(f"solver: non-finite state between t={self.t:.6g} s and "
                                  f"t={t:.6g} s; rolled back to t={self.t:.6g} s")

@@ -23,3 +23,29 @@ class RodKinematics(NodeKinematics):
         p = np.array(r, dtype=float)
         p[:, 2] = np.minimum(p[:, 2], eta)
         return super()._sample(p, tau)
+
+
+class LineRodKinematics(RodKinematics):
+    """One set of windows for the ``n_lines`` line nodes (rows first, sampled as the lines':
+    :class:`~.waves.NodeKinematics`) and the rod nodes after them (as :class:`RodKinematics`),
+    for a file with lines and rods or bodies (:mod:`.rigid_lines`)."""
+
+    def __init__(self, sea, n_lines: int, n_rod_nodes: int, dt: float, t_zero: float):
+        super().__init__(sea, n_lines + n_rod_nodes, dt, t_zero)
+        self.n_lines = int(n_lines)
+
+    def _sample(self, r: np.ndarray, tau: float) -> tuple[np.ndarray, np.ndarray]:
+        n = self.n_lines
+        a = NodeKinematics._sample(self, r[:n], tau)
+        b = RodKinematics._sample(self, r[n:], tau)
+        return tuple(np.vstack([x, y]) for x, y in zip(a, b))
+
+    def lines(self):
+        """The lines' part of the current window (``coef``, ``t0``, ``t1``), as the lines'
+        outputs read a window (:meth:`.line.LineSet.fluid_at`)."""
+        return _Window(np.ascontiguousarray(self.coef[:, :self.n_lines]), self.t0, self.t1)
+
+
+class _Window:
+    def __init__(self, coef, t0, t1):
+        self.coef, self.t0, self.t1 = coef, t0, t1

@@ -210,9 +210,15 @@ def test_line_ends_move_with_their_body_and_the_read_api_names_the_objects():
     assert names == ["rod1", "rod2"]
 
 
-def test_waves_with_lines_on_rods_are_refused_naming_them(tmp_path, capsys):
-    """Waves reach rods alone and lines alone, not yet a file of lines on rods: refused by name
-    (exit 2), never simulated in still water silently; so is a motion input on this path."""
+def test_waves_reach_the_lines_and_the_rods_of_a_file_of_lines_on_rods(tmp_path, capsys):
+    """A regular wave (WaveKin 7, 1 m, 0.6 rad/s) on the tethered buoy rod's file runs (exit 0;
+    a motion input on this path is still refused by name): after 0.2 s the fluid velocity,
+    acceleration and elevation at every line node and every rod node are the sea's Airy
+    kinematics there (:meth:`.waves.Sea.kinematics`, an independent evaluation: the windows
+    interpolate samples at predicted positions), and they are waves, not still water; so
+    for the node's system 0.2 s after its start at t = 3 s (the sea's time zero)."""
+    from mooring_ros.core import rigid_lines, rigid_lines_driven
+    from mooring_ros.core.kinematics import Pose
     from support import cli_main
 
     p = tmp_path / "t.dat"
@@ -220,8 +226,23 @@ def test_waves_with_lines_on_rods_are_refused_naming_them(tmp_path, capsys):
     eol = rest.index("\n") + 1
     p.write_text(head + "OPTIONS" + rest[:eol] + "7 WaveKin\n" + rest[eol:])
     (tmp_path / "wave_frequencies.txt").write_text("0.0 0.0 0.0\n0.6 0.0 1.0 0.0\n")
-    assert cli_main("simulate", p, "--duration", 0.2, "--output", tmp_path / "o.csv") == 2
-    assert "waves or a current profile" in capsys.readouterr().err
+    s = rigid_lines.load(p)
+    s.advance(0.2)
+    node = rigid_lines_driven.build(p)          # the node's and replay's: sea time from its start
+    node.initialize(3.0, Pose())
+    node.step(3.2, Pose())
+    for x in (s, node):
+        L = x.system.lines
+        for r, U, A, eta in ((x.r[:x.n], L.fluid_U, L.fluid_A, L.fluid_eta),
+                             (x.rs.arrays["node_r"], x.rs.arrays["node_Uf"],
+                              x.rs.arrays["node_Af"], x.rs.arrays["node_eta"])):
+            k = x.system.sea.kinematics(r, 0.2)
+            assert np.abs(k.u).max() > 0.05 and np.abs(k.a).max() > 0.02
+            # (the window's end sample is at the predicted position r + v dt: within 1e-3 m/s)
+            np.testing.assert_allclose(U, k.u, atol=1e-3)
+            np.testing.assert_allclose(A, k.a, atol=1e-3)
+            np.testing.assert_allclose(eta, k.eta, atol=1e-3)
+    assert cli_main("simulate", p, "--duration", 0.2, "--output", tmp_path / "o.csv") == 0
     m = tmp_path / "m.dat"
     m.write_text("Time x\n0 0\n1 0\n")
     p.write_text(TETHER)
