@@ -14,7 +14,10 @@ into a stable time step.
   region does not contain the imaginary axis: an undamped oscillator grows slowly at any step
   (by 1.2x over 20,000 steps at omega h = 0.2, 7x at 0.3, 7e4x at 0.41), while the slightest
   damping (the lines' structural damping) makes it stable to about 0.6. Its limit is set at 0.3;
-- ``rk4``: classic Runge-Kutta on the first-order system (X, X').
+- ``rk4``: classic Runge-Kutta on the first-order system (X, X');
+- ``generalized_alpha``: the implicit generalised-alpha scheme (Chung and Hulbert 1993),
+  linearly implicit, the stiff terms through their Jacobian (:mod:`.kernel.implicit`), one
+  evaluation per step: unconditionally stable, so its step is set by the accuracy control alone.
 """
 from __future__ import annotations
 
@@ -29,6 +32,8 @@ class Integrator:
     #: the last acceleration of a step is evaluated at the accepted state, so the friction
     #: state can be committed from it (RK4 and RKN end on a trial state: re-evaluated)
     ends_on_accepted_state = True
+    #: unconditionally stable (no stable-step limit on a fixed ``solver.dt``)
+    implicit = False
 
     def damped_factor(self, zeta: np.ndarray) -> np.ndarray:
         """Stable omega h on a damped oscillator, as a fraction of ``stability``.
@@ -119,7 +124,48 @@ class AdamsBashforthMoulton(Integrator):
         self._hist = [(hv[k].copy(), ha[k].copy()) for k in range(count)]
 
 
-_SCHEMES = {c.name: c for c in (CentralDifference, RungeKuttaNystrom, AdamsBashforthMoulton, RK4)}
+class GeneralizedAlpha(Integrator):
+    """Generalised-alpha (Chung and Hulbert 1993) with the spectral radius ``RHO_INF`` at an
+    infinite step, linearly implicit (:mod:`.kernel.implicit`); second order, one evaluation per
+    step (two with seabed friction: the commit at the accepted state), its history the last
+    acceleration variable like central difference's.
+
+    It has no stability limit: ``stability`` is the largest step the accuracy control starts
+    from, as omega h on the stiffest axial mode (``damped_factor`` 1: damping does not lower
+    it), and the control halves it where a tick needs it (:mod:`.stepping`). On an undamped
+    oscillator the scheme's dissipation per cycle is set by ``RHO_INF``: none at 1 (the
+    trapezoidal rule), 1 - rho(omega h) at any step below 1.
+
+    Lines only: free points and rigid objects (rods, bodies) are refused, their couplings are not
+    in the block-tridiagonal system.
+    """
+
+    name = "generalized_alpha"
+    #: the spectral radius at an infinite step: 1 keeps every mode undamped (no numerical
+    #: dissipation), below 1 the unresolved axial modes are damped
+    RHO_INF = 0.9
+    stability = 16.0
+    evaluations = 1
+    order = 2
+    implicit = True
+
+    def __init__(self):
+        rho = self.RHO_INF
+        self.alpha_m = (2.0 * rho - 1.0) / (rho + 1.0)
+        self.alpha_f = rho / (rho + 1.0)
+        self.gamma = 0.5 - self.alpha_m + self.alpha_f
+        self.beta = 0.25 * (1.0 - self.alpha_m + self.alpha_f) ** 2
+        self._a = None
+
+    def damped_factor(self, zeta):
+        return np.ones_like(np.asarray(zeta, dtype=float))
+
+    def reset(self) -> None:
+        self._a = None
+
+
+_SCHEMES = {c.name: c for c in (CentralDifference, RungeKuttaNystrom, AdamsBashforthMoulton, RK4,
+                                GeneralizedAlpha)}
 
 
 def create(name: str) -> Integrator:

@@ -20,7 +20,7 @@ from .network import Body, Failure, Point
 from .schema import ConfigError
 from .start_up import StartUp
 
-INTEGRATORS = ("central_difference", "rkn", "abm", "rk4")
+INTEGRATORS = ("central_difference", "rkn", "abm", "rk4", "generalized_alpha")
 MODES = ("dynamic", "quasi-static")
 # MoorDyn's own seabed when its input file sets none (MoorDyn input file documentation, Options:
 # kBot (3.0e6) Pa/m and cBot (3.0e5) Pa s/m, a pressure on the line's d l): the seabed of a config

@@ -3,6 +3,7 @@ path, in pieces that end at the kinematics windows' edges (:class:`~.waves.NodeK
 the substep loops compiled (kernel.advance_*)."""
 from __future__ import annotations
 
+import copy
 import math
 
 import numpy as np
@@ -34,7 +35,15 @@ def advance(lines, kin, start, path: Hermite, t0: float, t: float, n: int, integ
     if kin is not None:
         kin.restore(start[5])
     cd = isinstance(integrator, integrators.CentralDifference)
-    if cd:
+    ga = isinstance(integrator, integrators.GeneralizedAlpha)
+    if ga:
+        # the implicit scheme (kernel.advance_generalized_alpha), its history as central
+        # difference's: the last acceleration variable
+        have = integrator._a is not None
+        a = integrator._a.copy() if have else np.zeros_like(r)
+        integrator = copy.copy(integrator)
+        data = lines.kernel_args()
+    elif cd:
         # the same scheme, its substep loop compiled (kernel.advance_central_difference)
         have = integrator._a is not None
         a = integrator._a.copy() if have else np.zeros_like(r)
@@ -54,7 +63,15 @@ def advance(lines, kin, start, path: Hermite, t0: float, t: float, n: int, integ
         tb = t if kin is None or kin.t1 >= t - tol else kin.t1
         m = max(1, int(math.ceil((tb - tk) / h - 1e-6)))
         hp = (tb - tk) / m
-        if cd:
+        if ga:
+            a = kernel.advance_generalized_alpha(
+                m, hp, tk, r, v, a, have, path.c0, path.c1, path.c2, path.c3, path.t0,
+                path.h, fair, anch, anchor_pos, data, kin is not None,
+                kin.coef if kin is not None else _NO_KIN, kin.t0 if kin else 0.0,
+                max(kin.t1 - kin.t0, 1e-300) if kin else 1.0, integrator.alpha_m,
+                integrator.alpha_f, integrator.beta, integrator.gamma)
+            have = True
+        elif cd:
             a = kernel.advance_central_difference(
                 m, hp, tk, r, v, a, have, path.c0, path.c1, path.c2, path.c3, path.t0,
                 path.h, fair, anch, anchor_pos, data, kin is not None,
@@ -76,7 +93,7 @@ def advance(lines, kin, start, path: Hermite, t0: float, t: float, n: int, integ
                      max(kin.t1 - kin.t0, 1e-300) if kin else 1.0)
         tk = tb
         count += m
-    if cd:
+    if cd or ga:
         integrator._a = a
     new_p0 = lines.seabed.p0.copy()
     lines.seabed.p0[:] = p0

@@ -132,7 +132,7 @@ class MooringSystem:
         self.mode = cfg.solver.mode
         self.dt_limit = self.stable_dt(cfg.solver.integrator)
         dt = cfg.solver.dt
-        if dt > self.dt_limit:
+        if dt > self.dt_limit and not integrators.create(cfg.solver.integrator).implicit:
             k = self._governing_segment(cfg.solver.integrator)
             ln = cfg.lines[int(self.lines.seg_line[k])]
             c = math.sqrt(ln.type.EA / ln.type.mass_per_length)

@@ -103,7 +103,46 @@ class AdamsBashforthMoulton(integrators.AdamsBashforthMoulton):
         return r1, v1
 
 
-SCHEMES = {c.name: c for c in (CentralDifference, RungeKuttaNystrom, AdamsBashforthMoulton, RK4)}
+class GeneralizedAlpha(integrators.GeneralizedAlpha):
+    """Generalised-alpha (Chung and Hulbert 1993) solved fully: Newton on A_{n+1} with a
+    finite-difference Jacobian of ``accel`` to round-off (the package's compiled scheme is
+    linearly implicit with the analytic Jacobian of the stiff terms: one iteration). For small
+    systems (the oscillators of test_implicit)."""
+
+    def step(self, t, h, r, v, accel):
+        am, af, b, g = self.alpha_m, self.alpha_f, self.beta, self.gamma
+        if self._a is None:
+            self._a = accel(t, r.copy(), v.copy())
+        a0 = self._a
+
+        def state(a1):
+            r1 = r + h * v + h * h * ((0.5 - b) * a0 + b * a1)
+            v1 = v + h * ((1.0 - g) * a0 + g * a1)
+            return r1, v1
+
+        def residual(a1):
+            r1, v1 = state(a1)
+            ra, va = (1.0 - af) * r1 + af * r, (1.0 - af) * v1 + af * v
+            return (1.0 - am) * a1 + am * a0 - accel(t + (1.0 - af) * h, ra, va)
+
+        a1 = a0.copy()
+        for _ in range(50):
+            R = residual(a1)
+            J = np.empty((R.size, R.size))
+            for k in range(R.size):
+                d = np.zeros(R.size)
+                d[k] = 1e-6 * max(1.0, float(np.max(np.abs(a1))))
+                J[:, k] = (residual(a1 + d.reshape(a1.shape)) - R).ravel() / d[k]
+            step = np.linalg.solve(J, -R.ravel()).reshape(a1.shape)
+            a1 = a1 + step
+            if np.max(np.abs(step)) <= 1e-13 * max(1.0, float(np.max(np.abs(a1)))):
+                break
+        self._a = a1
+        return state(a1)
+
+
+SCHEMES = {c.name: c for c in (CentralDifference, RungeKuttaNystrom, AdamsBashforthMoulton, RK4,
+                               GeneralizedAlpha)}
 
 
 def create(name: str):

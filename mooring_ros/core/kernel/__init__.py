@@ -6,6 +6,8 @@
 - :mod:`.forces`: the nodal forces and the mass solve (thesis eqs. 4.4-4.11, 4.80-4.87), the
   friction commit, the fluid at the nodes, the static Jacobian;
 - :mod:`.schemes`: the time schemes, each written once (central difference, RK4, RKN, ABM);
+- :mod:`.implicit`: the implicit scheme (generalised-alpha, linearly implicit), its system
+  solved along the lines by :mod:`.banded` (block tridiagonal, 3x3 blocks);
 - :mod:`.tick`: the one-call tick, the body's points (the one quaternion rotation), the motion
   check, the end loads and the outputs' compiled parts.
 """
@@ -16,6 +18,7 @@ from .forces import (commit_friction, empty_like_nodes, fluid_at, nodal_forces, 
                      solve_mass, static_jacobian)
 from .schemes import (advance_abm, advance_central_difference, advance_rk4,  # noqa: F401
                       advance_rkn)
+from .implicit import advance_generalized_alpha  # noqa: F401
 from .tick import (TICK_BAD_MOTION, TICK_DONE, TICK_NON_FINITE, TickResult,  # noqa: F401
                    assemble_ends, end_loads, line_ends, max_relative_change, motion_ok,
                    rigid_points, rigid_points_of_poses, rotation,
