@@ -21,7 +21,9 @@ One step, with the constant-acceleration predictor and one linearised correction
 - the state at the alpha point, X_a = (1 - alpha_f) X* + alpha_f X_n (and V_a), where the
   forces, the mass blocks and the Jacobian are evaluated (the fluid at t + (1 - alpha_f) h);
 - [(1 - alpha_m) M + (1 - alpha_f)(beta h^2 K + gamma h C)] Delta a = M (a(X_a, V_a) - A_n);
-- X_{n+1} = X* + beta h^2 Delta a, V_{n+1} = V* + gamma h Delta a, A_{n+1} = A_n + Delta a.
+- X_{n+1} = X* + beta h^2 Delta a, V_{n+1} = V* + gamma h Delta a, A_{n+1} = A_n + Delta a;
+- repeated from the corrected state (Newton) only where the correction turned a segment taut
+  or slack or moved a node onto or off the seabed (:func:`_switched`).
 """
 from __future__ import annotations
 
@@ -34,6 +36,10 @@ from .banded import block_tridiagonal_solve
 from .schemes import _boundary, _commit_at, _fluid, _stage
 from .forces import _accel
 from .tables import axial_force
+from .bed import bed_height
+
+#: the most force evaluations of a step's Newton iteration (see advance_generalized_alpha)
+ITERATIONS = 4
 
 
 @njit(cache=True, error_model="numpy")
@@ -60,8 +66,8 @@ def _segment_slopes(k, eps, eps_dot, data):
 def _assemble(r, v, acc, a, data, ck, cc, mfac, A, B, y):
     """The step's system (see the module's doc) at the state (r, v) the forces ``acc`` were
     evaluated at: ``A`` the diagonal blocks, ``B`` the couplings (n, n + 1), ``y`` the right-hand
-    side; ``ck`` = (1 - alpha_f) beta h^2, ``cc`` = (1 - alpha_f) gamma h, ``mfac`` =
-    1 - alpha_m."""
+    side M (acc - a), ``a`` the iterate's (1 - alpha_m) A_{n+1} + alpha_m A_n; ``ck`` =
+    (1 - alpha_f) beta h^2, ``cc`` = (1 - alpha_f) gamma h, ``mfac`` = 1 - alpha_m."""
     N = r.shape[0]
     mass, am, q, free = data.mass, data.am, data.q, data.free
     for n in range(N):
@@ -147,21 +153,60 @@ def _node_terms(r, v, data, ck, cc, A):
 
 
 @njit(cache=True, error_model="numpy")
+def _switched(r0, r1, data):
+    """Whether a segment goes from taut to slack or back, or a node onto or off the seabed,
+    between the states r0 and r1: the step's Jacobian at r0 is not the one at r1 then."""
+    a_idx, l0, comp = data.a_idx, data.l0, data.comp
+    for k in range(a_idx.shape[0]):
+        if comp[k]:
+            continue
+        i = a_idx[k]
+        j = i + 1
+        s0 = 0.0
+        s1 = 0.0
+        for c in range(3):
+            s0 += (r0[j, c] - r0[i, c]) ** 2
+            s1 += (r1[j, c] - r1[i, c]) ** 2
+        L2 = l0[k] * l0[k]
+        if (s0 > L2) != (s1 > L2):
+            return True
+    K, free, zc = data.K, data.free, data.z_contact
+    flat = data.bed.shape[0] <= 1
+    for n in range(r0.shape[0]):
+        if K[n] > 0.0 and free[n]:
+            z0 = zc[n]
+            z1 = zc[n]
+            if not flat:
+                z0 += bed_height(data.bed, r0[n, 0], r0[n, 1])
+                z1 += bed_height(data.bed, r1[n, 0], r1[n, 1])
+            if (r0[n, 2] < z0) != (r1[n, 2] < z1):
+                return True
+    return False
+
+
+@njit(cache=True, error_model="numpy")
 def advance_generalized_alpha(n, h, t, r, v, a, have_a, c0, c1, c2, c3, t0, H, fair, anch,
                               anchor_pos, data, fluid, coef, kt0, kH, alpha_m, alpha_f, beta,
                               gamma):
     """n steps of integrators.GeneralizedAlpha (see the module's doc) with the prescribed nodes
     on the Hermite path, in place; ``a`` (N, 3) is the scheme's acceleration history A_n (zero
-    on prescribed nodes; ``have_a`` False: evaluated at the start). Returns ``a``. With friction
-    the stick springs are committed from the forces at the accepted state (one evaluation more
-    per step)."""
+    on prescribed nodes; ``have_a`` False: evaluated at the start). Returns ``a``.
+
+    The correction is iterated (Newton, at most ``ITERATIONS`` evaluations) only while a segment
+    turns taut or slack or a node touches or leaves the seabed between the state the Jacobian
+    was taken at and the corrected one (:func:`_switched`): a single linearised correction
+    across such a kink is not stable at large steps. With friction the stick springs are
+    committed from the forces at the accepted state (one evaluation more per step)."""
     N = r.shape[0]
     acc = np.empty_like(r)
     rp = np.empty_like(r)
     vp = np.empty_like(r)
     ra = np.empty_like(r)
     va = np.empty_like(r)
+    rb = np.empty_like(r)
     da = np.empty_like(r)
+    d = np.empty_like(r)
+    ae = np.empty_like(r)
     A = np.empty((N, 3, 3))
     B = np.empty((N, 3, 3))
     Dinv = np.empty((N, 3, 3))
@@ -172,25 +217,41 @@ def advance_generalized_alpha(n, h, t, r, v, a, have_a, c0, c1, c2, c3, t0, H, f
                kH, a)
     ck = (1.0 - alpha_f) * beta * h * h
     cc = (1.0 - alpha_f) * gamma * h
+    bh2, gh = beta * h * h, gamma * h
     for _ in range(n):
         for i in range(N):
             for c in range(3):
                 rp[i, c] = r[i, c] + h * v[i, c] + 0.5 * h * h * a[i, c]
                 vp[i, c] = v[i, c] + h * a[i, c]
+                d[i, c] = 0.0
         _boundary(rp, vp, t + h, c0, c1, c2, c3, t0, H, fair, anch, anchor_pos)
         for i in range(N):
             for c in range(3):
                 ra[i, c] = (1.0 - alpha_f) * rp[i, c] + alpha_f * r[i, c]
                 va[i, c] = (1.0 - alpha_f) * vp[i, c] + alpha_f * v[i, c]
         _fluid(fluid, t + (1.0 - alpha_f) * h, coef, kt0, kH, data)
-        _accel(ra, va, data, acc)
-        _assemble(ra, va, acc, a, data, ck, cc, 1.0 - alpha_m, A, B, y)
-        block_tridiagonal_solve(A, B, y, da, Dinv, W)
+        for it in range(ITERATIONS):
+            _accel(ra, va, data, acc)
+            for i in range(N):
+                for c in range(3):
+                    ae[i, c] = a[i, c] + (1.0 - alpha_m) * d[i, c]
+            _assemble(ra, va, acc, ae, data, ck, cc, 1.0 - alpha_m, A, B, y)
+            block_tridiagonal_solve(A, B, y, da, Dinv, W)
+            for i in range(N):
+                for c in range(3):
+                    d[i, c] += da[i, c]
+                    rb[i, c] = ra[i, c] + (1.0 - alpha_f) * bh2 * da[i, c]
+            if it + 1 == ITERATIONS or not _switched(ra, rb, data):
+                break
+            for i in range(N):
+                for c in range(3):
+                    ra[i, c] = rb[i, c]
+                    va[i, c] += (1.0 - alpha_f) * gh * da[i, c]
         for i in range(N):
             for c in range(3):
-                r[i, c] = rp[i, c] + beta * h * h * da[i, c]
-                v[i, c] = vp[i, c] + gamma * h * da[i, c]
-                a[i, c] += da[i, c]
+                r[i, c] = rp[i, c] + bh2 * d[i, c]
+                v[i, c] = vp[i, c] + gh * d[i, c]
+                a[i, c] += d[i, c]
         t += h
         _boundary(r, v, t, c0, c1, c2, c3, t0, H, fair, anch, anchor_pos)
         _fluid(fluid, t, coef, kt0, kH, data)

@@ -1,0 +1,164 @@
+"""Benchmark of the implicit scheme (issue 30: ``solver.integrator: generalized_alpha``) against
+central difference and MoorDyn RK4, side by side in one run.
+
+    .venv/bin/python bench/implicit.py [--quick] [--out bench/results]
+
+Writes ``implicit.md`` in --out. Not part of the test suite.
+
+Cases: run.py's OC4 semi (3 x 80, its prescribed motion, 200 s) and ECN Conf. 2 (1.58 s
+stroke, 20 periods), and the UMaine TLP (3 taut tendons x 40, EA 7.7 GN; surge 5 m at 100 s +
+0.5 m at 8 s, heave 0.05 m at 17.5 s, 200 s: the tendons stay taut). Every code at the 0.01 s
+coupling step, through the same motion. Accuracy as run.py's: the peak and mean fairlead tension
+after the start transient against a converged reference of the same code (central difference
+at 1/16 of its stable step; MoorDyn RK4 at a small step). Speed: real-time factor of the
+stepping alone, best of ``--repeats`` interleaved rounds (the machine is shared and its speed
+drifts: compare the ratios within one run). Then the cost per node-step of both schemes from
+6 to 100,000 nodes (run.py's OC4 lines with more elements, a fixed step, 10 steps per output).
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import run as base  # noqa: E402
+from run import ROOT, config, Harmonic, HarmonicMotion, MooringSystem, run_moordyn  # noqa: E402
+
+GA, CD = "generalized_alpha", "central_difference"
+MD_STEPS = {"oc4": [6e-3, 5e-3, 3e-3], "tlp": [1e-3, 8e-4, 5e-4, 2.5e-4],
+            "ecn": [2e-4, 1e-4, 5e-5]}
+MD_REF = {"oc4": 2.5e-4, "tlp": 5e-5, "ecn": 2.5e-5}
+
+
+def case(name: str, quick: bool):
+    if name != "tlp":
+        return base.case(name, quick)
+    cfg = config.load(ROOT / "config" / "umaine_tlp.yaml")
+    motion = HarmonicMotion([Harmonic("surge", 5, 100), Harmonic("surge", 0.5, 8),
+                             Harmonic("heave", 0.05, 17.5)])
+    duration = 40.0 if quick else 200.0
+    times = np.arange(0, int(round(duration / base.COUPLING)) + 1) * base.COUPLING
+    return cfg, motion, times, 20.0
+
+
+def rows_of(name: str, quick: bool):
+    """(label, integrator or MoorDyn scheme, dt (0: the step control's), code) of a case."""
+    cfg, _, _, _ = case(name, quick)
+    lim = MooringSystem(cfg.with_solver(integrator=CD)).dt_limit
+    rows = [("mooring_ros default central_difference", CD, 0.0, "ours"),
+            ("mooring_ros central_difference 0.9 x stable", CD, 0.9 * lim, "ours"),
+            ("mooring_ros default generalized_alpha", GA, 0.0, "ours")]
+    for f in ((1, 2, 4) if quick else (1, 2, 4, 8)):
+        rows.append((f"mooring_ros generalized_alpha {f} x CD stable", GA, f * lim, "ours"))
+    for dt in MD_STEPS[name][:2] if quick else MD_STEPS[name]:
+        rows.append((f"MoorDyn RK4 {dt:g}", "RK4", dt, "md"))
+    return rows, lim
+
+
+def run_row(row, cfg, motion, times):
+    label, scheme, dt, code = row
+    if code == "md":
+        T, _, wall = run_moordyn(cfg, motion, times, dt, scheme)
+        return T, wall
+    tol = 1e-3 if dt == 0.0 else 0.0
+    warm = MooringSystem(cfg.with_solver(integrator=scheme, dt=dt, tolerance=tol))
+    warm.step(0.0, *motion(0.0))
+    warm.step(0.01, *motion(0.01))                   # (compiled code loaded before the clock)
+    return base.ours(cfg, motion, times, scheme, dt, tol)
+
+
+def bench_case(name: str, quick: bool, repeats: int):
+    cfg, motion, times, settle = case(name, quick)
+    rows, lim = rows_of(name, quick)
+    print(f"{name}: references", file=sys.stderr)
+    ref = {"ours": base.metrics(base.ours(cfg, motion, times, CD, lim / 16)[0], times, settle),
+           "md": base.metrics(run_moordyn(cfg, motion, times, MD_REF[name], "RK4")[0], times,
+                              settle)}
+    res = []
+    best = [0.0] * len(rows)
+    for rnd in range(repeats):
+        for j, row in enumerate(rows):
+            try:
+                T, wall = run_row(row, cfg, motion, times)
+            except Exception as exc:           # unstable or refused: reported, not hidden
+                if rnd == 0:
+                    res.append((row[0], row[2], math.nan, math.nan, type(exc).__name__))
+                continue
+            best[j] = max(best[j], (times[-1] - times[0]) / wall)
+            if rnd == 0:
+                if not np.all(np.isfinite(T)):
+                    res.append((row[0], row[2], math.nan, math.nan, "non-finite"))
+                    continue
+                pk, mn = base.metrics(T, times, settle)
+                r = ref[row[3]]
+                res.append((row[0], row[2], 100 * (pk / r[0] - 1), 100 * (mn / r[1] - 1), ""))
+            print(f"  {row[0]:48s} RTF {best[j]:8.2f}  peak {res[j][2]:+7.3f} %  mean "
+                  f"{res[j][3]:+7.3f} %", file=sys.stderr)
+    return [(r[0], r[1], b, r[2], r[3], r[4]) for r, b in zip(res, best)], lim
+
+
+def scaling(quick: bool):
+    """Cost per node-step and memory per node of both schemes (run.py's _cost: a fixed step,
+    0.8 of the scheme's limit, generalized_alpha's its starting step), one thread."""
+    cfg0 = config.load(ROOT / "config" / "oc4_semisubmersible.yaml")
+    motion = HarmonicMotion([Harmonic("surge", 5, 100), Harmonic("heave", 3, 17.5)])
+    segs = [1, 10, 100, 1000] if quick else [1, 10, 100, 1000, 10000, 33333]
+    out = []
+    for s in segs:
+        cfg = cfg0.with_segments(s)
+        row = [f"OC4, {s} per line"]
+        for integ in (CD, GA):
+            system, dt, per_step, memory = base._cost(cfg, motion, 1.0 if quick else 2.0,
+                                                      integ, ticks_of=10, parallel=False)
+            n = system.topology.n_nodes
+            row += [n, dt, per_step * 1e6 / n, memory / n]
+        out.append(row)
+        print(f"  {row[0]}: {row[1]} nodes, CD {row[3]:.3f} us/node-step, GA {row[7]:.3f}",
+              file=sys.stderr)
+    return out
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true", help="shorter runs, fewer steps")
+    ap.add_argument("--repeats", type=int, default=2)
+    ap.add_argument("--cases", default="oc4,tlp,ecn")
+    ap.add_argument("--no-scaling", action="store_true")
+    ap.add_argument("--out", default=str(ROOT / "bench" / "results"))
+    args = ap.parse_args()
+    lines = ["# The implicit scheme against central difference and MoorDyn RK4 (issue 30)", "",
+             f"bench/implicit.py{' --quick' if args.quick else ''}, {time.strftime('%Y-%m-%d')}"
+             ": real-time factors of the stepping alone, best of "
+             f"{args.repeats} interleaved rounds on a shared machine (compare ratios within a "
+             "table); errors of the peak and mean fairlead tension after the start transient "
+             "against the same code's converged reference.", ""]
+    for name in args.cases.split(","):
+        rows, lim = bench_case(name, args.quick, args.repeats)
+        lines += [f"## {name} (central difference's stable step {lim * 1e3:.3f} ms)", "",
+                  "| run | dt (s) | real-time factor | peak error (%) | mean error (%) | note |",
+                  "|---|---|---|---|---|---|"]
+        for r in rows:
+            lines.append(f"| {r[0]} | {r[1]:.3g} | {r[2]:.1f} | {r[3]:+.3f} | {r[4]:+.3f} | "
+                         f"{r[5]} |")
+        lines.append("")
+    if not args.no_scaling:
+        lines += ["## Cost per node-step", "",
+                  "| system | nodes | CD dt (s) | CD us/node-step | CD B/node | GA dt (s) | "
+                  "GA us/node-step | GA B/node |", "|---|---|---|---|---|---|---|---|"]
+        for r in scaling(args.quick):
+            lines.append(f"| {r[0]} | {r[1]} | {r[2]:.3g} | {r[3]:.3f} | {r[4]:.0f} | "
+                         f"{r[6]:.3g} | {r[7]:.3f} | {r[8]:.0f} |")
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "implicit.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
