@@ -123,12 +123,50 @@ def scaling(quick: bool):
     return out
 
 
+VALIDATION = ("oc4_semisubmersible", "oc3_hywind", "umaine_spar", "umaine_tlp", "ecn_conf1",
+              "ecn_conf2")
+
+
+def validation(quick: bool):
+    """docs/validation.md section 8: every shipped config the implicit scheme takes (lines
+    between fixed and moving ends) through a prescribed motion, generalized_alpha at the explicit
+    stable step and at its default (the step control) against central difference converged (1/16
+    of its stable step), central difference's default beside it. Platforms: surge 4 m at 30 s +
+    0.5 m at 8 s, heave 0.2 m at 12 s (the TLP 0.02 m), 60 s, after 20 s; ECN: run.py's stroke
+    at 1.58 s, 10 periods, the loop peak after 3 (the snap case: chaotic, about +-1.3 %)."""
+    out = []
+    for name in VALIDATION:
+        cfg = config.load(ROOT / "config" / f"{name}.yaml")
+        if name.startswith("ecn"):
+            motion = HarmonicMotion([Harmonic("surge", 0.125, base.ECN_PERIOD)])
+            duration, settle = (6 if quick else 10) * base.ECN_PERIOD, 3 * base.ECN_PERIOD
+        else:
+            heave = 0.02 if name == "umaine_tlp" else 0.2
+            motion = HarmonicMotion([Harmonic("surge", 4, 30), Harmonic("surge", 0.5, 8),
+                                     Harmonic("heave", heave, 12)])
+            duration, settle = (30.0 if quick else 60.0), 20.0
+        times = np.arange(0, int(round(duration / base.COUPLING)) + 1) * base.COUPLING
+        lim = MooringSystem(cfg.with_solver(integrator=CD)).dt_limit
+        ref = base.metrics(base.ours(cfg, motion, times, CD, lim / 16)[0], times, settle)
+        row = [name, lim, ref[0], ref[1]]
+        for integ, dt in ((CD, 0.0), (GA, lim), (GA, 0.0)):
+            T, _ = base.ours(cfg, motion, times, integ, dt, 1e-3 if dt == 0.0 else 0.0)
+            pk, mn = base.metrics(T, times, settle)
+            row += [100 * (pk / ref[0] - 1), 100 * (mn / ref[1] - 1)]
+        out.append(row)
+        print("  " + " ".join(f"{x:.4g}" if isinstance(x, float) else str(x) for x in row),
+              file=sys.stderr)
+    return out
+
+
 def main() -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="shorter runs, fewer steps")
     ap.add_argument("--repeats", type=int, default=2)
-    ap.add_argument("--cases", default="oc4,tlp,ecn")
+    ap.add_argument("--cases", default="oc4,tlp,ecn", help="comma-separated; '' none")
     ap.add_argument("--no-scaling", action="store_true")
+    ap.add_argument("--validation", action="store_true",
+                    help="only the shipped configs' table (docs/validation.md section 8)")
     ap.add_argument("--out", default=str(ROOT / "bench" / "results"))
     args = ap.parse_args()
     lines = ["# The implicit scheme against central difference and MoorDyn RK4 (issue 30)", "",
@@ -137,7 +175,17 @@ def main() -> int:
              f"{args.repeats} interleaved rounds on a shared machine (compare ratios within a "
              "table); errors of the peak and mean fairlead tension after the start transient "
              "against the same code's converged reference.", ""]
-    for name in args.cases.split(","):
+    if args.validation:
+        lines = ["| config | CD stable dt (ms) | reference peak (N) | reference mean (N) | CD "
+                 "default peak / mean (%) | GA at the CD stable dt peak / mean (%) | GA default "
+                 "peak / mean (%) |", "|---|---|---|---|---|---|---|"]
+        for r in validation(args.quick):
+            lines.append(f"| {r[0]} | {r[1] * 1e3:.3f} | {r[2]:.6g} | {r[3]:.6g} | "
+                         f"{r[4]:+.3f} / {r[5]:+.3f} | {r[6]:+.3f} / {r[7]:+.3f} | "
+                         f"{r[8]:+.3f} / {r[9]:+.3f} |")
+        print("\n".join(lines))
+        return 0
+    for name in filter(None, args.cases.split(",")):
         rows, lim = bench_case(name, args.quick, args.repeats)
         lines += [f"## {name} (central difference's stable step {lim * 1e3:.3f} ms)", "",
                   "| run | dt (s) | real-time factor | peak error (%) | mean error (%) | note |",

@@ -156,6 +156,9 @@ class GeneralizedAlpha(Integrator):
         self.gamma = 0.5 - self.alpha_m + self.alpha_f
         self.beta = 0.25 * (1.0 - self.alpha_m + self.alpha_f) ** 2
         self._a = None
+        #: force evaluations of the steps' Newton iterations so far (a diagnostic: one per
+        #: step where no segment turns taut or slack and no node touches or leaves the bed)
+        self.newton_evaluations = 0
 
     def damped_factor(self, zeta):
         return np.ones_like(np.asarray(zeta, dtype=float))

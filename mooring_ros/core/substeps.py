@@ -64,12 +64,13 @@ def advance(lines, kin, start, path: Hermite, t0: float, t: float, n: int, integ
         m = max(1, int(math.ceil((tb - tk) / h - 1e-6)))
         hp = (tb - tk) / m
         if ga:
-            a = kernel.advance_generalized_alpha(
+            a, evals = kernel.advance_generalized_alpha(
                 m, hp, tk, r, v, a, have, path.c0, path.c1, path.c2, path.c3, path.t0,
                 path.h, fair, anch, anchor_pos, data, kin is not None,
                 kin.coef if kin is not None else _NO_KIN, kin.t0 if kin else 0.0,
                 max(kin.t1 - kin.t0, 1e-300) if kin else 1.0, integrator.alpha_m,
                 integrator.alpha_f, integrator.beta, integrator.gamma)
+            integrator.newton_evaluations += evals
             have = True
         elif cd:
             a = kernel.advance_central_difference(

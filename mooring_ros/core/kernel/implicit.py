@@ -43,18 +43,12 @@ ITERATIONS = 4
 
 
 @njit(cache=True, error_model="numpy")
-def _segment_slopes(k, eps, eps_dot, data):
-    """dT/d(eps) and dT/d(eps_dot) of segment k: EA and cEA (when it carries the strain), or a
-    table's slopes by central differences (:mod:`.tables`)."""
-    if data.seg_tab.shape[0] == 0:
-        if data.comp[k] or eps > 0.0:
-            return data.EA[k], data.cEA[k]
-        return 0.0, data.cEA[k]
+def _table_slopes(k, eps, eps_dot, tab, ptr, st, EA, cEA, comp):
+    """dT/d(eps) and dT/d(eps_dot) of segment k from its table (:mod:`.tables`), by central
+    differences."""
     de = 1e-7
     dv = 1e-6
     f = axial_force
-    tab, ptr, st = data.tab, data.tab_ptr, data.seg_tab
-    EA, cEA, comp = data.EA, data.cEA, data.comp
     ke = (f(tab, ptr, st, k, eps + de, eps_dot, EA[k], cEA[k], comp[k])
           - f(tab, ptr, st, k, eps - de, eps_dot, EA[k], cEA[k], comp[k])) / (2.0 * de)
     kv = (f(tab, ptr, st, k, eps, eps_dot + dv, EA[k], cEA[k], comp[k])
@@ -84,6 +78,9 @@ def _assemble(r, v, acc, a, data, ck, cc, mfac, A, B, y):
             y[n, i] = mt * (acc[n, i] - a[n, i]) - am[n] * q[n, i] * qd
     t = np.empty(3)
     a_idx, l0, T = data.a_idx, data.l0, data.T
+    EA, cEA, comp = data.EA, data.cEA, data.comp
+    tab, ptr, st = data.tab, data.tab_ptr, data.seg_tab
+    tables = st.shape[0] > 0
     for k in range(a_idx.shape[0]):
         i = a_idx[k]
         j = i + 1
@@ -95,7 +92,10 @@ def _assemble(r, v, acc, a, data, ck, cc, mfac, A, B, y):
         eps = ln / l0[k] - 1.0
         eps_dot = (t[0] * (v[j, 0] - v[i, 0]) + t[1] * (v[j, 1] - v[i, 1])
                    + t[2] * (v[j, 2] - v[i, 2])) / l0[k]
-        ke, kv = _segment_slopes(k, eps, eps_dot, data)
+        if tables:
+            ke, kv = _table_slopes(k, eps, eps_dot, tab, ptr, st, EA, cEA, comp)
+        else:                                   # EA and cEA where the segment carries strain
+            ke, kv = (EA[k] if (comp[k] or eps > 0.0) else 0.0), cEA[k]
         geo = max(T[k], 0.0) / ln               # geometric stiffness across the tangent
         mat = ke / l0[k]
         dmp = kv / l0[k]
@@ -190,7 +190,8 @@ def advance_generalized_alpha(n, h, t, r, v, a, have_a, c0, c1, c2, c3, t0, H, f
                               gamma):
     """n steps of integrators.GeneralizedAlpha (see the module's doc) with the prescribed nodes
     on the Hermite path, in place; ``a`` (N, 3) is the scheme's acceleration history A_n (zero
-    on prescribed nodes; ``have_a`` False: evaluated at the start). Returns ``a``.
+    on prescribed nodes; ``have_a`` False: evaluated at the start). Returns ``a`` and the
+    number of Newton evaluations taken (n without any iteration).
 
     The correction is iterated (Newton, at most ``ITERATIONS`` evaluations) only while a segment
     turns taut or slack or a node touches or leaves the seabed between the state the Jacobian
@@ -218,6 +219,7 @@ def advance_generalized_alpha(n, h, t, r, v, a, have_a, c0, c1, c2, c3, t0, H, f
     ck = (1.0 - alpha_f) * beta * h * h
     cc = (1.0 - alpha_f) * gamma * h
     bh2, gh = beta * h * h, gamma * h
+    evaluations = 0
     for _ in range(n):
         for i in range(N):
             for c in range(3):
@@ -232,6 +234,7 @@ def advance_generalized_alpha(n, h, t, r, v, a, have_a, c0, c1, c2, c3, t0, H, f
         _fluid(fluid, t + (1.0 - alpha_f) * h, coef, kt0, kH, data)
         for it in range(ITERATIONS):
             _accel(ra, va, data, acc)
+            evaluations += 1
             for i in range(N):
                 for c in range(3):
                     ae[i, c] = a[i, c] + (1.0 - alpha_m) * d[i, c]
@@ -256,4 +259,4 @@ def advance_generalized_alpha(n, h, t, r, v, a, have_a, c0, c1, c2, c3, t0, H, f
         _boundary(r, v, t, c0, c1, c2, c3, t0, H, fair, anch, anchor_pos)
         _fluid(fluid, t, coef, kt0, kH, data)
         _commit_at(r, v, data, acc)
-    return a
+    return a, evaluations
