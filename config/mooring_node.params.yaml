@@ -15,7 +15,7 @@ mooring_node:
     rate: 20.0
     # dynamic or quasi-static ('' = the config's solver.mode)
     mode: ""
-    # central_difference, rkn, abm or rk4 ('' = the config's)
+    # central_difference, rkn, abm, rk4 or generalized_alpha ('' = the config's)
     integrator: ""
     # equilibrium, relaxation or unrelaxed: how the lines start (at the first input and after a reset or a restart; '' = the config's start_up.method)
     start_up: ""

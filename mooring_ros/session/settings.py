@@ -25,7 +25,8 @@ PARAMS = {
                       "timer: advance at `rate` Hz on the node clock from the latest input"),
     "rate": (20.0, "timer tick rate, Hz"),
     "mode": ("", "dynamic or quasi-static ('' = the config's solver.mode)"),
-    "integrator": ("", "central_difference, rkn, abm or rk4 ('' = the config's)"),
+    "integrator": ("", "central_difference, rkn, abm, rk4 or generalized_alpha "
+                       "('' = the config's)"),
     "start_up": ("", "equilibrium, relaxation or unrelaxed: how the lines start (at the first "
                      "input and after a reset or a restart; '' = the config's start_up.method)"),
     "dt": (None, "internal solver step, s (unset = the config's solver.dt; 0 = automatic, "
