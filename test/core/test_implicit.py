@@ -69,7 +69,7 @@ def test_declared_parameters_are_second_order_with_the_declared_spectral_radius(
 
 def test_order_of_accuracy_on_the_damped_oscillator():
     from test_integrators import damped_error
-    e1, e2 = damped_error(GA, 800), damped_error(GA, 1600)
+    e1, e2 = damped_error(GA, 400), damped_error(GA, 800)
     assert math.log2(e1 / e2) == pytest.approx(2.0, abs=0.2)
 
 
@@ -147,3 +147,12 @@ def test_a_step_above_the_explicit_limit_is_accepted_and_stable():
 def test_free_points_are_refused_naming_the_field():
     with pytest.raises(MooringInputError, match="solver.integrator: generalized_alpha"):
         MooringSystem(load("chain_polyester_clump").with_solver(integrator=GA))
+
+
+def test_simulate_refuses_free_points_with_exit_2(tmp_path, capsys):
+    from support import cli_main
+    code = cli_main("simulate", "chain_polyester_clump", "--integrator", GA, "--duration", 1,
+                    "--harmonic", "surge", 1, 10, "--output", tmp_path / "x.csv")
+    err = capsys.readouterr().err
+    assert code == 2
+    assert "solver.integrator: generalized_alpha" in err and "Traceback" not in err

@@ -33,7 +33,7 @@ from mooring_ros.core.schema import ConfigError, MooringInputError
     (lambda: schema.vector([1, 2], "anchor"), "anchor: expected a list of 3 numbers, got [1, 2]"),
     (lambda: schema.vector([1, "x", 3], "anchor"), "anchor[1]: expected a number, got 'x'"),
     (lambda: schema.choice("rk5", "solver.integrator", config.INTEGRATORS),
-     "solver.integrator: must be one of central_difference, rkn, abm, rk4, got 'rk5'"),
+     "solver.integrator: must be one of central_difference, rkn, abm, rk4, generalized_alpha, got 'rk5'"),
     (lambda: schema.boolean("false", "solver.static_friction"),
      "solver.static_friction: expected true or false, got 'false'"),
     (lambda: schema.row("1 x", "f.txt:3"), "f.txt:3: expected numbers, got '1 x'"),
