@@ -423,6 +423,17 @@ def _accel_any(r, v, data, acc, lines):
 
 
 @njit(cache=True)
+def segment_tangent(r, i, j, t):
+    """The unit tangent ``t`` (3,) from node i to node j and their distance (eq. 4.4)."""
+    for a in range(3):
+        t[a] = r[j, a] - r[i, a]
+    ln = math.sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2])
+    for a in range(3):
+        t[a] /= ln
+    return ln
+
+
+@njit(cache=True)
 def static_jacobian(r, a_idx, l0, EA, comp, Lf, z_contact, K, free, D, U, Lo):
     """Jacobian of the static nodal forces (at rest, no friction), block tridiagonal:
     D[n] = dF_n/dx_n, U[n] = dF_n/dx_{n+1}, Lo[n] = dF_n/dx_{n-1}.
@@ -443,11 +454,7 @@ def static_jacobian(r, a_idx, l0, EA, comp, Lf, z_contact, K, free, D, U, Lo):
     for k in range(a_idx.shape[0]):
         i = a_idx[k]
         j = i + 1
-        for a in range(3):
-            t[a] = r[j, a] - r[i, a]
-        ln = math.sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2])
-        for a in range(3):
-            t[a] /= ln
+        ln = segment_tangent(r, i, j, t)
         eps = ln / l0[k] - 1.0
         taut = comp[k] or eps > 0.0
         dT = EA[k] / l0[k] if taut else 0.0

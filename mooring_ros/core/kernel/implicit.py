@@ -34,7 +34,7 @@ from numba import njit
 
 from .banded import block_tridiagonal_solve
 from .schemes import _boundary, _commit_at, _fluid, _stage
-from .forces import _accel
+from .forces import _accel, segment_tangent
 from .tables import axial_force
 from .bed import bed_height
 
@@ -84,11 +84,7 @@ def _assemble(r, v, acc, a, data, ck, cc, mfac, A, B, y):
     for k in range(a_idx.shape[0]):
         i = a_idx[k]
         j = i + 1
-        for c in range(3):
-            t[c] = r[j, c] - r[i, c]
-        ln = math.sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2])
-        for c in range(3):
-            t[c] /= ln
+        ln = segment_tangent(r, i, j, t)
         eps = ln / l0[k] - 1.0
         eps_dot = (t[0] * (v[j, 0] - v[i, 0]) + t[1] * (v[j, 1] - v[i, 1])
                    + t[2] * (v[j, 2] - v[i, 2])) / l0[k]
