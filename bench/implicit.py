@@ -124,7 +124,7 @@ def scaling(quick: bool):
 
 
 VALIDATION = ("oc4_semisubmersible", "oc3_hywind", "umaine_spar", "umaine_tlp", "ecn_conf1",
-              "ecn_conf2")
+              "ecn_conf2", "shared_line")
 
 
 def validation(quick: bool):
