@@ -136,8 +136,8 @@ class GeneralizedAlpha(Integrator):
     oscillator the scheme's dissipation per cycle is set by ``RHO_INF``: none at 1 (the
     trapezoidal rule), 1 - rho(omega h) at any step below 1.
 
-    Lines only: free points and rigid objects (rods, bodies) are refused, their couplings are not
-    in the block-tridiagonal system.
+    Lines only: free points and rigid objects (rods, free bodies) are refused, their couplings
+    are not in the block-tridiagonal system.
     """
 
     name = "generalized_alpha"

@@ -58,8 +58,8 @@ class Stepper:
         if self.integrator.implicit and (lines.free_points or lines.rigid is not None):
             raise MooringInputError(
                 f"solver.integrator: {cfg.solver.integrator} integrates lines between fixed "
-                "and moving ends only, not free points, rods or bodies; use central_difference "
-                "or rk4 for this system")
+                "and moving ends only, not free points, rods or free bodies; use "
+                "central_difference or rk4 for this system")
         #: the substeps of the general path (tests put a Python reference in its place)
         self.substeps = advance
         dt = cfg.solver.dt
