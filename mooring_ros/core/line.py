@@ -36,6 +36,7 @@ from numba import njit
 from .config import MooringConfig
 from . import kernel
 from . import line_tables
+from . import viscoelastic
 from .seabed import SeabedModel
 from .statics import StaticsError
 
@@ -93,6 +94,11 @@ class LineSet:
                                          if t.EA_table else t.EA for t in st])
             self.cEA = np.where(self.seg_tab[:, 1] >= 0, np.array(
                 [math.pi * t.diameter ** 2 / 4.0 for t in st]), self.cEA)
+        self.vis = viscoelastic.pack([cfg.lines[j].type for j in seg_line], self.n_nodes,
+                                     self.cEA)          # (kernel.visco; no rows: none)
+        self.n_vis = viscoelastic.n_rows(self.vis)
+        if self.n_vis:
+            self.EA_stiffest = np.maximum(self.EA_stiffest, self.vis[:, 1])
         self.C2 = per_seg(lambda ln: 0.5 * ln.type.Cdt * ln.type.diameter * env.rho_w)   # eq. 4.9
         self.C3 = per_seg(lambda ln: 0.5 * ln.type.Cdn * ln.type.diameter * env.rho_w)   # eq. 4.10
         self.C4 = per_seg(lambda ln: ln.type.Cmn * math.pi * ln.type.diameter ** 2 / 4 * env.rho_w)
@@ -244,7 +250,13 @@ class LineSet:
         if sb.has_friction and sb.friction_model != "moordyn":
             kf = sb.friction_stiffness if sb.friction_stiffness > 0.0 else 100.0 * K
         omega = np.sqrt(4.0 * self.EA_stiffest / (self.gamma * self.l0 ** 2) + kf / self.gamma)
-        modes = [(omega, 0.5 * (self.cEA / self.EA) * omega)]
+        beta = self.cEA / self.EA
+        if len(self.vis):         # viscoelastic (kernel.visco): EA_d, its dashpots in series
+            beta = viscoelastic.fast_beta(self.vis, beta)
+        modes = [(omega, 0.5 * beta * omega)]
+        if len(self.vis):         # ... and the static branch's relaxation, as a mode
+            modes.append((np.maximum(viscoelastic.relaxation_rate(self.vis, len(self.l0)),
+                                     1e-300), np.zeros_like(self.l0)))
         if len(self.EI):          # the bending zigzag mode, omega^2 = 16 EI / (gamma l0^4)
             modes.append((4.0 * np.sqrt(self.EI / self.gamma) / self.l0 ** 2,
                           np.zeros_like(self.l0)))
@@ -279,7 +291,7 @@ class LineSet:
                             friction and sb.friction, sb.Kf, sb.Cft, sb.Cfn, sb.p0, self.g_ptr,
                             self.g_nodes, self.g_load, F, am, q, T, f_bed, th, fmax_t, fmax_n,
                             on, self.Fg, self._ct, self._cn, self._every, sb.bed, self.tab,
-                            self.tab_ptr, self.seg_tab, self.EI)
+                            self.tab_ptr, self.seg_tab, self.EI, self.vis)
         return F, am, q, T
 
     def kernel_args(self) -> kernel.LineArrays:
@@ -299,7 +311,7 @@ class LineSet:
                 am, q, T, f_bed, th, fmax_t, fmax_n, on, self.mass, self._ct, self._cn,
                 self._every, self._buoy, self.dsub, self.grp, self.g_ptr, self.g_nodes,
                 self.g_load, self.g_mass, self.Fg, self.fluid_A, self.fluid_eta, self.rhoV,
-                sb.bed, self.tab, self.tab_ptr, self.seg_tab, self.EI, self.rigid)
+                sb.bed, self.tab, self.tab_ptr, self.seg_tab, self.EI, self.rigid, self.vis)
         return self._kargs
 
     def _banded_step(self, r, F, residual, free, reg: float) -> np.ndarray:

@@ -281,6 +281,8 @@ class LineType:
     EA_table: tuple | None = None    # nonlinear stiffness: rows (strain, tension N) (line_tables)
     BA_table: tuple | None = None    # nonlinear damping: rows (strain rate 1/s, stress Pa)
     EI: float = 0.0                  # bending stiffness, N m^2 (MoorDyn's, Hall et al. 2021)
+    EA_d: float = 0.0                # viscoelastic dynamic stiffness, N (0: none)
+    BA_d: float = 0.0                # viscoelastic: the dynamic branch's damping, N s
 
     @property
     def rho_c(self) -> float:

@@ -53,7 +53,7 @@ and the Free/Fixed BODIES are read by :mod:`.moordyn_rods` (``parse(..., rigid=T
 and on points of those bodies become fixed points that the objects carry, ``Parsed.attachments``,
 :mod:`.moordyn_attach`); without ``rigid`` they stop with an error naming the section.
 Sections this model has no counterpart for (EXTERNAL LOADS, CONTROL, WaveKin 4 to 6, dynamic
-and 4D currents, viscoelastic EA) stop
+and 4D currents, the mean-load dependent viscoelastic EA) stop
 with an error that names the section (or option) and the line number. A file written for
 OpenFAST has no g, water density or depth (the glue code supplies them): g and the density take
 MoorDyn's defaults (9.80665, 1025) with a note; the depth must come from the command line, the
@@ -69,7 +69,7 @@ from pathlib import Path
 
 import yaml
 
-from . import line_tables, moordyn_attach
+from . import line_tables, moordyn_attach, viscoelastic
 from .model import MOORDYN_SEABED
 from .schema import ConfigError
 from .moordyn_options import ENV_FLAGS, MOORDYN_DEFAULTS, options as _options
@@ -289,6 +289,9 @@ def _line_types(r: _Reader, sec, folder: Path | None = None) -> dict:
         p = f"line type {name!r}"
         d = _num(r, n, vals["Diam"], f"{p} Diam", positive=True)
         w = _num(r, n, vals[cols[1]], f"{p} {cols[1]}", positive=True)
+        visco = viscoelastic.parse(r, n, vals["EA"], vals["BA/-zeta"], p, _num)
+        if visco:
+            vals = dict(vals, EA=visco["EA"], **{"BA/-zeta": visco["BA"]})
         ea_table = _table(r, n, vals["EA"], f"{p} EA", folder)
         ba_table = _table(r, n, vals["BA/-zeta"], f"{p} BA/-zeta", folder, damping=True)
         EA = (line_tables.last_secant(ea_table) if ea_table else
@@ -325,6 +328,8 @@ def _line_types(r: _Reader, sec, folder: Path | None = None) -> dict:
             lt["BA_table"] = ba_table
         if EI != 0.0:
             lt["EI"] = EI
+        if visco:
+            lt["EA_d"], lt["BA_d"] = visco["EA_d"], visco["BA_d"]
         out[name] = lt
     if not out:
         raise r.err(n0, "LINE TYPES: no line types")

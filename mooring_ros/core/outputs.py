@@ -162,7 +162,7 @@ class OutputAssembler:
         return self._finish(Outputs(
             t=st.t, fairlead_tension=fair_t, anchor_tension=anch_t, fairlead_force=f_fair,
             anchor_force=f_anchor, force=wrench[0, :3].copy(), moment=wrench[0, 3:].copy(),
-            nodes=st.r.copy(), segment_tension=tension.copy(), body_force=wrench[:, :3],
+            nodes=st.r[:L.n_nodes].copy(), segment_tension=tension.copy(), body_force=wrench[:, :3],
             body_moment=wrench[:, 3:], wave_elevation=self.wave_elevation(st, st.pose)), st.r)
 
     def of_tick(self, t: float, res) -> Outputs:

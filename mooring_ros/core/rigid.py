@@ -92,7 +92,7 @@ def _empty_lines(rigid, Uf, Af, eta_f) -> kernel.LineArrays:
                                   np.zeros((1, 1)), np.zeros((1, 2)),       # flat bed, no
                                   np.array([0, 1], dtype=np.int64),         # EA/BA tables
                                   np.zeros((0, 2), dtype=np.int64), f0,     # nor EI
-                                  rigid)
+                                  rigid, np.zeros((0, 6)))                  # nor viscoelastic
 
 
 class RigidSystem:

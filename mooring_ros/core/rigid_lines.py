@@ -52,8 +52,11 @@ def load(path: str | Path, environment: dict | None = None, dt: float | None = N
     parsed = parse(path.read_text(), path.name, environment=environment, folder=path.parent,
                    rigid=True)
     cfg = from_dict(parsed.config, source=path.name)
+    from .moordyn_text import MoorDynFileError
+    if any(ln.type.EA_d for ln in cfg.lines):
+        raise MoorDynFileError(f"{path.name}: viscoelastic lines (EA as EAs|EAd) with rods or "
+                               "bodies are not supported yet (lines alone take them)")
     if model.sea is not None:
-        from .moordyn_text import MoorDynFileError
         raise MoorDynFileError(f"{path.name}: waves or a current profile (WaveKin/Currents) with "
                                "lines on rods or bodies are not supported yet (rods alone take "
                                "them; lines alone take them)")

@@ -16,7 +16,7 @@ import math
 import numba
 import numpy as np
 
-from . import integrators, kernel
+from . import integrators, kernel, viscoelastic
 from .kinematics import Hermite, Pose
 from .schema import MooringInputError
 from .substeps import advance
@@ -117,6 +117,8 @@ class Stepper:
         """The static state ``self.r`` (just solved) at time ``t`` as the state of the lines,
         at rest but for the moving nodes (at ``fl`` moving with ``vel``). Returns its outputs."""
         L = self.lines
+        if L.n_vis:                 # (a restart: the nodes' rows alone)
+            self.r, self.v = self.r[:L.n_nodes], np.zeros((L.n_nodes, 3))
         self.v[:] = 0.0
         self.v[L.moving] = vel
         L.seabed.reset(self.r)
@@ -133,6 +135,8 @@ class Stepper:
                                       self.sea_t0 - self.t)
             self.kin.start(0.0, self.r)
             L.fluid_at(0.0, self.kin)
+        if L.n_vis and self.mode == "dynamic":   # the viscoelastic state rows, relaxed
+            self.r, self.v = viscoelastic.extend(L.vis, L.a, L.l0, self.r, self.v)
         self.level = 0
         self.t_init, self.next_check = self.t, 1
         out = self.out.outputs(self, arm)
@@ -176,7 +180,7 @@ class Stepper:
     def one_call_ready(self) -> bool:
         """Whether the next tick may run in one compiled call (:meth:`one_call_tick`)."""
         return (self.nodes.one_call and self.compiled and not self.parallel
-                and self.kin is None
+                and self.kin is None and not self.lines.n_vis
                 and isinstance(self.integrator, integrators.CentralDifference))
 
     def one_call_tick(self, t: float, pose: Pose, twist, substeps: int | None):

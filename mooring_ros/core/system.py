@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
-from . import catenary, integrators, kernel, start_up
+from . import catenary, integrators, kernel, start_up, viscoelastic
 from .model import MooringConfig
 from .schema import ConfigError
 from .initial_state import InitialState
@@ -156,6 +156,7 @@ class MooringSystem:
         # waves or a depth-varying current are evaluated at the nodes per kinematics window
         self._sea = cfg.environment.sea()
         fluid_varies = self._sea.has_waves or len(self._sea.current.z) > 1
+        viscoelastic.check(cfg, self.lines.n_vis, fluid_varies)
         self._sweeps = 2 if fluid_varies and self.mode == "dynamic" else 1
         self.statics = InitialState(cfg, self.lines, self.anchors, on_bed, self._sea)
         released = np.zeros((self.lines.n_lines, 2), dtype=bool)
@@ -473,7 +474,7 @@ class MooringSystem:
             raise RuntimeError("node_velocities: the system has not been stepped yet")
         if self.mode == "quasi-static" or st.v is None:
             return np.zeros_like(st.r)
-        return st.v.copy()
+        return st.v[:self.lines.n_nodes].copy()
 
     def net_forces(self) -> np.ndarray:
         """The net force on every line node at the current state, inertia excluded (N, 3):

@@ -81,7 +81,10 @@ def moordyn_text(cfg: MooringConfig, *, coupled_world=None, dt: float | None = N
                              f"written as {'its EA' if key == 'EA_table' else 'BA 0'}")
         if lt.BA_table is not None:
             BA = 0.0
-        out.append(f"{name} {d:.10g} {lt.mass_per_length:.10g} {lt.EA:.10g} {BA:.10g} "
+        EA, BA = f"{lt.EA:.10g}", f"{BA:.10g}"
+        if lt.EA_d:                 # viscoelastic (ElasticMod 2): EAs|EAd, BAs|BAd
+            EA, BA = f"{EA}|{lt.EA_d:.10g}", f"{BA}|{lt.BA_d:.10g}"
+        out.append(f"{name} {d:.10g} {lt.mass_per_length:.10g} {EA} {BA} "
                    f"{lt.EI:.10g} "
                    f"{lt.Cdn * lt.diameter / d:.10g} {lt.Cmn * lt.diameter ** 2 / d ** 2:.10g} "
                    f"{lt.Cdt * lt.diameter / (math.pi * d):.10g} 0")

@@ -19,7 +19,9 @@ The fields (thesis section 4.4 for the physics, :func:`~.forces.nodal_forces` fo
 - the free points: ``g_ptr``/``g_nodes`` (their nodes), ``g_load``, ``g_mass``, ``Fg``;
 - ``rigid``: the rods and free bodies (:class:`~.rigid.RigidArrays`; None for lines alone,
   which prunes their terms at compile time), whose state rows follow the line nodes' in the
-  arrays the schemes advance.
+  arrays the schemes advance;
+- ``vis``: the viscoelastic segments (:mod:`.visco`; no rows: none), their state rows after
+  the nodes' too.
 
 The arrays are shared with the LineSet (not copies): what the kernel writes, the LineSet sees.
 """
@@ -32,7 +34,7 @@ FIELDS = ("a_idx", "l0", "EA", "cEA", "C2", "C3", "C4", "comp", "weight_z", "Uf"
           "z_contact", "K", "D", "free", "friction", "Kf", "Cft", "Cfn", "p0", "F", "am", "q", "T",
           "f_bed", "th", "fmax_t", "fmax_n", "on", "mass", "ct_n", "cn_n", "every", "buoy", "dsub",
           "grp", "g_ptr", "g_nodes", "g_load", "g_mass", "Fg", "Af", "eta_f", "rhoV", "bed",
-          "tab", "tab_ptr", "seg_tab", "EI", "rigid")
+          "tab", "tab_ptr", "seg_tab", "EI", "rigid", "vis")
 
 
 @structref.register
@@ -52,13 +54,13 @@ structref.define_proxy(LineArrays, LineArraysType, list(FIELDS))
 def new_line_arrays(a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, Uf, Lf, z_contact, K, D, free,
                     friction, Kf, Cft, Cfn, p0, F, am, q, T, f_bed, th, fmax_t, fmax_n, on, mass,
                     ct_n, cn_n, every, buoy, dsub, grp, g_ptr, g_nodes, g_load, g_mass, Fg, Af,
-                    eta_f, rhoV, bed, tab, tab_ptr, seg_tab, EI, rigid):
+                    eta_f, rhoV, bed, tab, tab_ptr, seg_tab, EI, rigid, vis):
     """A :class:`LineArrays` of these arrays, in the order of :data:`FIELDS` (compiled and
     cached: the proxy's own constructor would be compiled again in every process)."""
     return LineArrays(a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, Uf, Lf, z_contact, K, D,
                       free, friction, Kf, Cft, Cfn, p0, F, am, q, T, f_bed, th, fmax_t, fmax_n, on,
                       mass, ct_n, cn_n, every, buoy, dsub, grp, g_ptr, g_nodes, g_load, g_mass, Fg,
-                      Af, eta_f, rhoV, bed, tab, tab_ptr, seg_tab, EI, rigid)
+                      Af, eta_f, rhoV, bed, tab, tab_ptr, seg_tab, EI, rigid, vis)
 
 
 #: where the line ends are, for the one-call tick and the end loads (MooringSystem._map_nodes,

@@ -16,6 +16,7 @@ from numba import njit, prange
 from .bed import bed_height
 from .bending import bending_forces
 from .tables import axial_force
+from .visco import visco_force, visco_rates
 from .rigid import rigid_accel, rigid_kinematics
 
 
@@ -23,7 +24,7 @@ from .rigid import rigid_accel, rigid_kinematics
 def _line_forces(n0, n1, k0, k1, sel, r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, buoy,
                  dsub, Uf, Af, eta_f, rhoV, Lf, z_contact, K, D, free, friction, Kf, Cft, Cfn, p0,
                  F, am, q, T, f_bed, th, fmax_t, fmax_n, on, ct_n, cn_n, bed, tab, tab_ptr,
-                 seg_tab, EI):
+                 seg_tab, EI, vis):
     """:func:`nodal_forces` on the nodes n0..n1-1 and the segments k0..k1-1 (whole lines: their
     segments join only their nodes), free points aside."""
     for n in range(n0, n1):
@@ -54,6 +55,10 @@ def _line_forces(n0, n1, k0, k1, sel, r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp
             Tt = Tk + cEA[k] * eps_dot                              # eq. 4.6
         else:                                   # nonlinear tables (:mod:`.tables`)
             Tt = axial_force(tab, tab_ptr, seg_tab, k, eps, eps_dot, EA[k], cEA[k], comp[k])
+        if vis.shape[0] > 0:                    # viscoelastic (:mod:`.visco`)
+            row = int(vis[k, 0])
+            if 0 <= row < v.shape[0]:
+                Tt = visco_force(vis, k, row, v, ln, l0[k], eps_dot * l0[k])
         T[k] = Tt
         fx, fy, fz = Tt * tx, Tt * ty, Tt * tz
         F[i, 0] += fx
@@ -192,7 +197,7 @@ def _point_loads(r, v, Uf, Af, eta_f, g_ptr, g_nodes, g_load, Fg):
 def nodal_forces(r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, buoy, dsub, Uf, Af,
                  eta_f, rhoV, Lf, z_contact, K, D, free, friction, Kf, Cft, Cfn, p0, g_ptr,
                  g_nodes, g_load, F, am, q, T, f_bed, th, fmax_t, fmax_n, on, Fg, ct_n, cn_n, sel,
-                 bed, tab, tab_ptr, seg_tab, EI):
+                 bed, tab, tab_ptr, seg_tab, EI, vis):
     """Forces on every node (F), added-mass coefficient (am), tangent (q), segment force (T).
 
     Only the nodes ``sel`` get their own loads (the others keep only their segments' forces):
@@ -224,7 +229,8 @@ def nodal_forces(r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, buoy, dsu
     table: flat). A segment with a nonlinear stiffness or damping table (``seg_tab``, rows of
     ``tab``, :mod:`.tables`; no rows: none) takes its axial force from it. ``ct_n`` and
     ``cn_n`` are scratch arrays (N,): the drag coefficients lumped to the nodes. ``EI``
-    (per segment; no rows: none) adds the bending forces.
+    (per segment; no rows: none) adds the bending forces. ``vis`` (no rows: none) has the
+    viscoelastic segments (:mod:`.visco`), whose state rows follow the nodes' in (r, v).
 
     Morison drag (eqs. 4.9-4.10) acts at the nodes, on each node's own relative velocity and
     its tangent q, over half of each adjacent stretched segment. Evaluated at the segment
@@ -240,7 +246,7 @@ def nodal_forces(r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, buoy, dsu
     _line_forces(0, F.shape[0], 0, a_idx.shape[0], sel, r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp,
                  weight_z, buoy, dsub, Uf, Af, eta_f, rhoV, Lf, z_contact, K, D, free, friction,
                  Kf, Cft, Cfn, p0, F, am, q, T, f_bed, th, fmax_t, fmax_n, on, ct_n, cn_n, bed,
-                 tab, tab_ptr, seg_tab, EI)
+                 tab, tab_ptr, seg_tab, EI, vis)
     _point_loads(r, v, Uf, Af, eta_f, g_ptr, g_nodes, g_load, Fg)
 
 
@@ -385,8 +391,9 @@ def _accel_sel(r, v, data, acc, sel):
     nodal_forces(r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, buoy, dsub, Uf, Af,
                  eta_f, rhoV, Lf, z_contact, K, D, free, friction, Kf, Cft, Cfn, p0, g_ptr,
                  g_nodes, g_load, F, am, q, T, f_bed, th, fmax_t, fmax_n, on, Fg, ct_n, cn_n,
-                 sel, data.bed, data.tab, data.tab_ptr, data.seg_tab, data.EI)
+                 sel, data.bed, data.tab, data.tab_ptr, data.seg_tab, data.EI, data.vis)
     solve_mass(F, am, q, mass, free, grp, g_ptr, g_nodes, g_mass, Fg, acc, sel)
+    visco_rates(data.vis, acc)
 
 
 @njit(cache=True, parallel=True)
@@ -411,12 +418,13 @@ def _accel_lines(r, v, data, acc, node_ptr, seg_ptr):
                      C2, C3, C4, comp, weight_z, buoy, dsub, Uf, Af, eta_f, rhoV, Lf, z_contact,
                      K, D, free, friction, Kf, Cft, Cfn, p0, F, am, q, T, f_bed, th, fmax_t,
                      fmax_n, on, ct_n, cn_n, data.bed, data.tab, data.tab_ptr, data.seg_tab,
-                     data.EI)
+                     data.EI, data.vis)
     _point_loads(r, v, Uf, Af, eta_f, g_ptr, g_nodes, g_load, Fg)
     for j in prange(node_ptr.shape[0] - 1):
         n0, n1 = node_ptr[j], node_ptr[j + 1]
         _solve_nodes(n0, n1, every[n0:n1], F, am, q, mass, free, grp, acc)
     _solve_points(F, am, q, mass, g_ptr, g_nodes, g_mass, Fg, acc)
+    visco_rates(data.vis, acc)
 
 
 @njit(cache=True)
