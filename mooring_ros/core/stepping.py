@@ -54,6 +54,7 @@ class Stepper:
         self.lines, self.out, self.nodes = lines, out, out.nodes
         self.sea, self.kinematics_dt = out.sea, cfg.environment.waves.kinematics_dt
         self.mode = cfg.solver.mode
+        self.unrelaxed = cfg.start_up.method == "unrelaxed"     # (the viscoelastic rows')
         self.integrator = integrators.create(cfg.solver.integrator)
         #: the substeps of the general path (tests put a Python reference in its place)
         self.substeps = advance
@@ -135,8 +136,9 @@ class Stepper:
                                       self.sea_t0 - self.t)
             self.kin.start(0.0, self.r)
             L.fluid_at(0.0, self.kin)
-        if L.n_vis and self.mode == "dynamic":   # the viscoelastic state rows, relaxed
-            self.r, self.v = viscoelastic.extend(L.vis, L.a, L.l0, self.r, self.v)
+        if L.n_vis and self.mode == "dynamic":   # the viscoelastic state rows
+            self.r, self.v = viscoelastic.extend(L.vis, L.a, L.l0, self.r, self.v,
+                                                 relaxed=not self.unrelaxed)
         self.level = 0
         self.t_init, self.next_check = self.t, 1
         out = self.out.outputs(self, arm)

@@ -9,7 +9,8 @@ the static branch's stretch dl_1 per segment, is one state row per segment after
 nodes' (velocity column 0), advanced with the nodes by the dynamic schemes. The statics, the
 start and the quasi-static mode see the static law EAs (the tension of a held line); the
 dynamic start is the relaxed state of the start's node positions (dl_1 with zero rate, as
-MoorDyn-C's initial relaxation leaves it).
+MoorDyn-C's initial relaxation leaves it), or with MoorDyn's unrelaxed start (TmaxIC 0) the
+whole stretch on the static branch, as MoorDyn-C 2.7.2 starts it then.
 """
 from __future__ import annotations
 
@@ -78,17 +79,21 @@ def fast_beta(vis: np.ndarray, beta: np.ndarray) -> np.ndarray:
     return np.where(on, c / np.maximum(vis[:, 1], 1e-300), beta)
 
 
-def extend(vis: np.ndarray, a: np.ndarray, l0: np.ndarray, r: np.ndarray, v: np.ndarray):
+def extend(vis: np.ndarray, a: np.ndarray, l0: np.ndarray, r: np.ndarray, v: np.ndarray,
+           relaxed: bool = True):
     """The state (r, v) of the nodes with the viscoelastic rows after them, at the relaxed
     state of the nodes' positions: dl_1 = EA_d dl / (EA_d + EA_1), dl the segment's stretch
-    (the static branch carries the static tension EAs dl / l0)."""
+    (the static branch carries the static tension EAs dl / l0), as MoorDyn-C's initial
+    relaxation leaves it; not ``relaxed`` (MoorDyn's unrelaxed start, TmaxIC 0): dl_1 = dl,
+    the whole stretch on the static branch, the dynamic spring unstretched (MoorDyn-C 2.7.2's
+    start, measured: its first tensions EA_1 dl / l0 BAd / (BAd + BAs) to 0.2 %)."""
     m = n_rows(vis)
     n = r.shape[0]
     R, V = np.zeros((n + m, 3)), np.zeros((n + m, 3))
     R[:n], V[:n] = r, v
     for k in np.nonzero(vis[:, 0] >= 0)[0]:
         dl = float(np.linalg.norm(r[a[k] + 1] - r[a[k]])) - l0[k]
-        V[int(vis[k, 0]), 0] = vis[k, 1] * dl / (vis[k, 1] + vis[k, 2])
+        V[int(vis[k, 0]), 0] = vis[k, 1] * dl / (vis[k, 1] + vis[k, 2]) if relaxed else dl
     return R, V
 
 

@@ -1,7 +1,8 @@
 """MoorDyn-C's viscoelastic line model (issue 24 item 4: ``EA`` as ``EAs|EAd``, ``BA`` as
 ``BAs|BAd``): the file's pairs, the refusals, the closed form of a one-segment line after a
 fast stretch (an instantaneous stiffness EAd relaxing to the static EAs at the rate
-(EAd + EA_1) / BAs) and MoorDyn-C 2.7.2 on a polyester line driven at its fairlead."""
+(EAd + EA_1) / BAs) and MoorDyn-C 2.7.2 on a polyester line driven at its fairlead, from its
+unrelaxed start (TmaxIC 0) on."""
 import math
 
 import numpy as np
@@ -129,3 +130,6 @@ def test_a_polyester_line_driven_at_its_fairlead_follows_moordyn_c(tmp_path):
     late = times[::25] >= 10.0
     assert ours[late].mean() == pytest.approx(ref[late].mean(), rel=0.01)
     assert np.ptp(ours[late]) == pytest.approx(np.ptp(ref[late]), rel=0.01)
+    # from the start on (MoorDyn's TmaxIC 0: the whole stretch on the static branch; its
+    # first row is before any force evaluation)
+    assert np.max(np.abs(ours[1:] - ref[1:])) <= 0.01 * np.ptp(ref[late])
