@@ -42,13 +42,13 @@ def test_unsupported_viscoelastic_input_is_refused_by_name(ea, ba, message):
         _type(f"l  0.2  30.0  {ea}  {ba}  0  1.2  1.0  0.2  0")
 
 
-def _segment(mode="dynamic", **env):
+def _segment(mode="dynamic", integrator="rk4", **env):
     """One nearly neutrally buoyant segment without fluid loads, 99 m, between an anchor and a
     fairlead 100.005 m apart (1 % strain): its force is the segment law alone."""
     d = math.sqrt(4.0 * 100.0 / (math.pi * 1030.0))
     return config.from_dict({
         "name": "v", "environment": dict({"g": 9.81, "rho_w": 1025.0, "depth": 200.0}, **env),
-        "seabed": "none", "solver": {"mode": mode, "integrator": "rk4"},
+        "seabed": "none", "solver": {"mode": mode, "integrator": integrator},
         "line_types": {"p": {"mass_per_length": 100.0, "diameter": d, "density": 1030.0,
                              "EA": EAS, "EA_d": EAD, "beta": BAS / EAS,
                              "Cdn": 0.0, "Cdt": 0.0, "Cmn": 0.0}},
@@ -56,8 +56,12 @@ def _segment(mode="dynamic", **env):
                    "anchor": [-100.0, 0.0, -51.0], "fairlead": [0.0, 0.0, -50.0]}]})
 
 
-def test_a_fast_stretch_meets_ead_and_relaxes_to_eas_as_the_closed_form():
-    s = MooringSystem(_segment())
+@pytest.mark.parametrize("integrator, rel", [("rk4", 2e-4), ("rkn", 2e-4), ("abm", 2e-5),
+                                             ("central_difference", 2e-3)])
+def test_a_fast_stretch_meets_ead_and_relaxes_to_eas_as_the_closed_form(integrator, rel):
+    """Each scheme advances the state rows by its own rule (the central difference's second
+    order at its stable step, a twentieth of the relaxation time, within 0.1 %)."""
+    s = MooringSystem(_segment(integrator=integrator))
     D0 = math.hypot(100.0, 1.0)
     T0 = s.step(0.0, Pose.from_euler(0, 0, 0, 0, 0, 0)).segment_tension[0]
     assert T0 == pytest.approx(EAS * (D0 - 99.0) / 99.0, rel=1e-9)  # relaxed: the static law
@@ -71,7 +75,7 @@ def test_a_fast_stretch_meets_ead_and_relaxes_to_eas_as_the_closed_form():
         # the dynamic spring's stretch EAd (dl - dl_1) / l0, dl_1 relaxing from the step's
         # middle: T_inf + (EAd - EAs) dl / l0 exp(-rate (t - tau / 2))
         closed = T_inf + (EAD - EAS) * dl / 99.0 * math.exp(-lam * (t - tau / 2))
-        assert T == pytest.approx(closed, rel=2e-4), t
+        assert T == pytest.approx(closed, rel=rel), t
     T = s.step(2.0, held, Twist()).segment_tension[0]
     assert T - T0 == pytest.approx(EAS * dl / 99.0, rel=1e-6)   # relaxed again: EAs
 
