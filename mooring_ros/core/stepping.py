@@ -119,7 +119,7 @@ class Stepper:
         at rest but for the moving nodes (at ``fl`` moving with ``vel``). Returns its outputs."""
         L = self.lines
         if L.n_vis:                 # (a restart: the nodes' rows alone)
-            self.r, self.v = self.r[:L.n_nodes], np.zeros((L.n_nodes, 3))
+            self.v = np.zeros((L.n_nodes, 3))
         self.v[:] = 0.0
         self.v[L.moving] = vel
         L.seabed.reset(self.r)

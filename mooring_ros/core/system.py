@@ -397,6 +397,8 @@ class MooringSystem:
         st = self.stepper
         if st.t is None:
             st.sea_t0 = float(t)
+        if len(st.r) > self.lines.n_nodes:   # (a started state's viscoelastic rows)
+            st.r = st.r[:self.lines.n_nodes]
         #: which start was used and how well it converged ('' in quasi-static mode)
         self.start_report = start_up.initial_shape(self.cfg.start_up, self.statics, st, fl,
                                                    self._sweeps, t, pose, arm)

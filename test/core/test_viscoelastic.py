@@ -80,6 +80,16 @@ def test_a_fast_stretch_meets_ead_and_relaxes_to_eas_as_the_closed_form(integrat
     assert T - T0 == pytest.approx(EAS * dl / 99.0, rel=1e-6)   # relaxed again: EAs
 
 
+def test_a_new_start_of_a_stepped_line_is_relaxed_again():
+    s = MooringSystem(_segment())
+    rest = Pose.from_euler(0, 0, 0, 0, 0, 0)
+    T0 = s.step(0.0, rest).segment_tension[0]
+    s.step(0.01, Pose.from_euler(0.05, 0, 0, 0, 0, 0), Twist())
+    out = s.initialize(0.02, rest)
+    assert out.segment_tension[0] == pytest.approx(T0, rel=1e-12)
+    assert out.nodes.shape == (2, 3) and s.node_velocities().shape == (2, 3)
+
+
 def test_the_viscoelastic_line_refuses_the_quasi_static_mode_and_waves():
     with pytest.raises(ConfigError, match="quasi-static.*viscoelastic"):
         MooringSystem(_segment(mode="quasi-static"))
