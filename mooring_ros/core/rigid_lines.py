@@ -59,6 +59,10 @@ def load(path: str | Path, environment: dict | None = None, dt: float | None = N
     parsed = parse(path.read_text(), path.name, environment=environment, folder=path.parent,
                    rigid=True)
     cfg = from_dict(parsed.config, source=path.name)
+    if any(ln.type.EA_d for ln in cfg.lines):
+        from .moordyn_text import MoorDynFileError
+        raise MoorDynFileError(f"{path.name}: viscoelastic lines (EA as EAs|EAd) with rods or "
+                               "bodies are not supported yet (lines alone take them)")
     if start_up:
         cfg = cfg.with_start_up(method=start_up)
     free = [o.name for o in (*model.rods, *model.bodies) if o.kind in ("free", "pinned")]

@@ -16,7 +16,7 @@ import math
 import numba
 import numpy as np
 
-from . import integrators, kernel
+from . import integrators, kernel, viscoelastic
 from .kinematics import Hermite, Pose
 from .schema import MooringInputError
 from .substeps import advance
@@ -54,12 +54,17 @@ class Stepper:
         self.lines, self.out, self.nodes = lines, out, out.nodes
         self.sea, self.kinematics_dt = out.sea, cfg.environment.waves.kinematics_dt
         self.mode = cfg.solver.mode
+        self.unrelaxed = cfg.start_up.method == "unrelaxed"     # (the viscoelastic rows')
         self.integrator = integrators.create(cfg.solver.integrator)
         if self.integrator.implicit and (lines.free_points or lines.rigid is not None):
             raise MooringInputError(
                 f"solver.integrator: {cfg.solver.integrator} integrates lines between fixed "
                 "and moving ends only, not free points, rods or free bodies; use "
                 "central_difference or rk4 for this system")
+        if self.integrator.implicit and lines.n_vis:
+            raise MooringInputError(
+                f"solver.integrator: {cfg.solver.integrator} does not integrate viscoelastic "
+                "lines (EA as EAs|EAd) yet; use central_difference or rk4 for this system")
         #: the substeps of the general path (tests put a Python reference in its place)
         self.substeps = advance
         dt = cfg.solver.dt
@@ -122,6 +127,8 @@ class Stepper:
         """The static state ``self.r`` (just solved) at time ``t`` as the state of the lines,
         at rest but for the moving nodes (at ``fl`` moving with ``vel``). Returns its outputs."""
         L = self.lines
+        if L.n_vis:                 # (a restart: the nodes' rows alone)
+            self.v = np.zeros((L.n_nodes, 3))
         self.v[:] = 0.0
         self.v[L.moving] = vel
         L.seabed.reset(self.r)
@@ -138,6 +145,9 @@ class Stepper:
                                       self.sea_t0 - self.t)
             self.kin.start(0.0, self.r)
             L.fluid_at(0.0, self.kin)
+        if L.n_vis and self.mode == "dynamic":   # the viscoelastic state rows
+            self.r, self.v = viscoelastic.extend(L.vis, L.a, L.l0, self.r, self.v,
+                                                 relaxed=not self.unrelaxed)
         self.level = 0
         self.t_init, self.next_check = self.t, 1
         out = self.out.outputs(self, arm)
@@ -181,7 +191,7 @@ class Stepper:
     def one_call_ready(self) -> bool:
         """Whether the next tick may run in one compiled call (:meth:`one_call_tick`)."""
         return (self.nodes.one_call and self.compiled and not self.parallel
-                and self.kin is None
+                and self.kin is None and not self.lines.n_vis
                 and isinstance(self.integrator, integrators.CentralDifference))
 
     def one_call_tick(self, t: float, pose: Pose, twist, substeps: int | None):
