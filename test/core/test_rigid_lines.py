@@ -210,9 +210,24 @@ def test_line_ends_move_with_their_body_and_the_read_api_names_the_objects():
     assert names == ["rod1", "rod2"]
 
 
-def test_waves_reach_the_lines_and_the_rods_of_a_file_of_lines_on_rods(tmp_path, capsys):
-    """A regular wave (WaveKin 7, 1 m, 0.6 rad/s) on the tethered buoy rod's file runs (exit 0;
-    a motion input on this path is still refused by name): after 0.2 s the fluid velocity,
+def test_a_motion_input_for_lines_on_rods_is_refused_by_name(tmp_path, capsys):
+    """``simulate`` holds the coupled objects of a file of lines on rods (no motion input on
+    that path): ``--motion`` is refused naming it (exit 2), before anything is built."""
+    from support import cli_main
+
+    p = tmp_path / "t.dat"
+    p.write_text(TETHER)
+    m = tmp_path / "m.dat"
+    m.write_text("Time x\n0 0\n1 0\n")
+    assert cli_main("simulate", p, "--duration", 0.2, "--motion", m,
+                    "--output", tmp_path / "o.csv") == 2
+    assert "--motion" in capsys.readouterr().err
+
+
+@pytest.mark.slow          # (its first compilation of the rods' wave terms: about a minute)
+def test_waves_reach_the_lines_and_the_rods_of_a_file_of_lines_on_rods(tmp_path):
+    """A regular wave (WaveKin 7, 1 m, 0.6 rad/s) on the tethered buoy rod's file runs (exit
+    0): after 0.2 s the fluid velocity,
     acceleration and elevation at every line node and every rod node are the sea's Airy
     kinematics there (:meth:`.waves.Sea.kinematics`, an independent evaluation: the windows
     interpolate samples at predicted positions), and they are waves, not still water; so
@@ -243,9 +258,3 @@ def test_waves_reach_the_lines_and_the_rods_of_a_file_of_lines_on_rods(tmp_path,
             np.testing.assert_allclose(A, k.a, atol=1e-3)
             np.testing.assert_allclose(eta, k.eta, atol=1e-3)
     assert cli_main("simulate", p, "--duration", 0.2, "--output", tmp_path / "o.csv") == 0
-    m = tmp_path / "m.dat"
-    m.write_text("Time x\n0 0\n1 0\n")
-    p.write_text(TETHER)
-    assert cli_main("simulate", p, "--duration", 0.2, "--motion", m,
-                    "--output", tmp_path / "o.csv") == 2
-    assert "--motion" in capsys.readouterr().err
