@@ -38,6 +38,9 @@ PARAMS = {
     "wait_for_subscriber": (True, "hold the motion at its start until platform/odom has a "
                                   "subscriber (and, with publish_clock, /clock one too, for "
                                   "up to 2 s more), so that nothing is lost"),
+    "clock_subscribers": (1, "wait_for_subscriber with publish_clock: the /clock subscriptions "
+                             "to wait for (a node recording its bag on sim time has two: its "
+                             "time source's and its recorder's)"),
     "publish_clock": (False, "publish /clock with the motion time (use with use_sim_time)"),
     "world_frame": ("world", "frame id of the pose"),
     "platform_frame": ("platform", "child frame id (the twist is in it)"),
@@ -99,7 +102,8 @@ class PlatformMotion(Node):
         matched apart from its platform/odom one, often a little later)."""
         if self.pub.get_subscription_count() == 0:
             return False
-        if self.pub_clock is None or self.pub_clock.get_subscription_count() > 0:
+        n = max(1, int(self.p["clock_subscribers"]))
+        if self.pub_clock is None or self.pub_clock.get_subscription_count() >= n:
             return True
         now = time.monotonic()
         if self._odom_matched is None:
