@@ -16,6 +16,7 @@ from mooring_ros.core import rigid_lines  # noqa: E402
 BODY = Path(__file__).resolve().parents[1] / "moordyn_cases" / "body_three_lines.dat"
 
 
+@pytest.mark.slow          # (the first compilation of the lines-with-rods scheme: 20-40 s)
 def test_replay_of_a_bag_recorded_on_a_free_body_file_steps_as_simulate(tmp_path):
     bag = tmp_path / "still"
     # 0.5 s from t = 10 s, the platform still (stamps on the epoch are resolved to 2.4e-7 s as

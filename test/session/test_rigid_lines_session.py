@@ -37,6 +37,7 @@ def send(s, t, x=(0.0, 0.0, 0.0), v=(0.0, 0.0, 0.0)):
     s.odometry(stamp(t), "world", "platform", (*x, 0.0, 0.0, 0.0, 1.0), (*v, 0.0, 0.0, 0.0))
 
 
+@pytest.mark.slow          # (the first compilation of the lines-with-rods scheme: 20-40 s)
 def test_the_session_on_a_free_body_steps_as_simulate_does():
     """body_three_lines.dat (a free body on three chains) tick by tick through the session
     (inputs every 10 ms from t = 100 s, a still platform) equals RigidLineSystem.advance over
@@ -89,6 +90,7 @@ def coupled_file(tmp_path):
     return path
 
 
+@pytest.mark.slow          # (the first compilation of the lines-with-rods scheme: 20-40 s)
 def test_the_coupled_bodys_line_end_follows_the_platform_input(tmp_path):
     """A coupled body in surge (0.5 m amplitude, 2 s period) carrying the chain's end B, with a
     free buoy rod on the other line: at every tick the end node is at the input position and
