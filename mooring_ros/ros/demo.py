@@ -149,10 +149,11 @@ def graph(args: argparse.Namespace) -> list[tuple[str, dict]]:
                   {"publish_clock": True, "rate": args.rate,
                    "real_time_factor": args.real_time_factor, "ramp": 20.0,
                    "duration": args.duration,
-                   # the node's recorder subscribes to /clock beside its time source: the
-                   # motion waits for both, so the bag loses no first /clock message
-                   "clock_subscribers": 2 if args.record else 1,
                    "harmonics": ["surge 5 100", "surge 0.5 8", "heave 3 17.5"]})
+        if args.record:
+            # the node's recorder subscribes to /clock beside its time source: the motion
+            # waits for both, so the bag loses no first /clock message
+            second[1]["clock_subscribers"] = 2
     else:
         second = ("floating_platform",
                   {"platform": args.platform, "config": config, "publish_clock": True,

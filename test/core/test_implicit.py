@@ -111,7 +111,8 @@ def test_dissipation_per_cycle_on_an_undamped_oscillator(wh):
 
 
 @pytest.mark.parametrize("name,amplitude,period,ticks,dt_out,fraction,tol", [
-    ("oc4_semisubmersible", 2.0, 10.0, 40, 0.05, 0.25, 2e-3),
+    pytest.param("oc4_semisubmersible", 2.0, 10.0, 40, 0.05, 0.25, 2e-3,
+                 marks=pytest.mark.slow),                # (8 s; ECN's below is the fast one)
     ("ecn_conf1", 0.1, 1.58, 80, 0.01, 0.25, 3e-3),           # seabed friction
 ])
 def test_implicit_equals_the_explicit_scheme_at_converged_steps(name, amplitude, period, ticks,

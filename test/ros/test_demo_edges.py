@@ -76,3 +76,13 @@ def test_platform_motion_exits_at_the_end_of_its_motion_file(ros_env, tmp_path):
     p, _ = _run_motion(ros_env, tmp_path, f"motion_csv:={csv}")
     assert p.returncode == 0, p.stderr
     assert "motion done: 11 messages to t = 0.5 s; exiting" in p.stderr
+
+
+def test_a_recording_demo_waits_for_the_recorders_clock_subscription(tmp_path):
+    """The node that records its bag on sim time subscribes to /clock twice (its time source,
+    then its recorder): the prescribed motion waits for both, or the bag may lose the first
+    /clock message; without a recording it waits for one, as before."""
+    rec = demo.graph(demo.parse(["--motion", "prescribed", "--record", str(tmp_path / "b")]))
+    assert rec[1][0] == "platform_motion" and rec[1][1]["clock_subscribers"] == 2
+    plain = demo.graph(demo.parse(["--motion", "prescribed"]))
+    assert "clock_subscribers" not in plain[1][1]

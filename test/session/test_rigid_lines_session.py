@@ -116,6 +116,7 @@ def test_the_coupled_bodys_line_end_follows_the_platform_input(tmp_path):
     assert np.ptp(np.array(rows)[:, 2]) > 1e-4          # the free buoy moves
 
 
+@pytest.mark.slow          # (it builds the systems it refuses: the scheme's first compilation)
 def test_what_the_node_cannot_run_on_such_files_is_refused_naming_the_option(tmp_path):
     refused = ((dict(mode="quasi-static"), "mode"), (dict(integrator="rkn"), "integrator"),
                (dict(dt=0.0), "dt"))
