@@ -81,6 +81,7 @@ def test_one_call_tick_equals_the_python_central_difference(name, dt, tolerance,
     assert np.allclose(sf.r, sr.r, rtol=0, atol=1e-9 * np.max(np.abs(sr.r)))
 
 
+@pytest.mark.slow          # (threads on a 2-core machine: 15 s for OC4)
 @pytest.mark.parametrize("name", ["oc4_semisubmersible", "chain_polyester_clump"])
 def test_parallel_lines_equal_one_thread(name):
     """Issue 12.5: the force kernel with the lines in parallel threads (kernel._accel_lines,

@@ -42,6 +42,7 @@ def _statics(name):
     return cfg, system, out, pts
 
 
+@pytest.mark.slow          # (a MoorDyn cross-check: 10-13 s each)
 @pytest.mark.parametrize("name", CASES)
 def test_network_statics_match_moordyn(name, tmp_path):
     """Static FAIRTEN and ANCHTEN of every line within 1 % of MoorDyn on the same file, and the

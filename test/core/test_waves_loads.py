@@ -37,6 +37,7 @@ def steady(cfg, duration=40.0):
     return out
 
 
+@pytest.mark.slow          # (14 s)
 def test_sheared_current_against_taut_string():
     """Linear shear u = U0 (z + h) / h (h the depth) on a taut string of span b from the
     seabed: T x'' = -f, f = c u^2 with c = rho Cdn D / 2, pinned at both ends. The platform's
@@ -81,6 +82,7 @@ IRREGULAR = {"type": "jonswap", "hs": 8.0, "tp": 12.0, "seed": 1, "components": 
              "ramp": 20.0}
 
 
+@pytest.mark.slow          # (11 s)
 def test_windowed_kinematics_match_evaluation_at_every_step():
     """The default kinematics_dt (0.2 s, Hermite in between) against the sea evaluated at the
     nodes at every solver step (kinematics_dt = dt): fairlead tension within 0.5 % of its
