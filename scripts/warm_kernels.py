@@ -4,12 +4,14 @@ numba compiles each kernel on its first call and keeps it next to the source (ca
 fresh clone that first call costs tens of seconds of CPU in whichever process meets it first
 (the first test, the demo's node). This walks every kernel a shipped config reaches: each
 integrator on a classic and a network config, the quasi-static catenary, waves on the lines,
-the lines in parallel, the node's plausibility checks.
+the lines in parallel, the node's plausibility checks, the implicit scheme, and MoorDyn files'
+rods and free bodies, alone and with lines (the reference cases of test/moordyn_cases).
 """
 from __future__ import annotations
 
 import sys
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -30,6 +32,22 @@ def _run(cfg, ticks: int = 3) -> None:
         system.step(0.01 * k, pose, Twist(linear=np.array([0.1, 0.0, 0.0])))
 
 
+def _rigid(cases: Path) -> None:
+    """Rods alone, lines on rods and bodies (simulate's and the node's systems)."""
+    import logging
+
+    from mooring_ros.core import rigid, rigid_lines, rigid_lines_driven
+
+    if not cases.is_dir():
+        return
+    logging.getLogger("mooring_ros").setLevel(logging.ERROR)    # (the files' start warnings)
+    rigid.RigidSystem(rigid.load_model(cases / "rod_sinking.dat")).advance(0.01)
+    rigid_lines.load(cases / "body_three_lines.dat").advance(0.01)
+    node = rigid_lines_driven.build(cases / "body_three_lines.dat")
+    node.initialize(0.0, Pose())
+    node.step(0.01, Pose())
+
+
 def main() -> int:
     began = time.monotonic()
     for name in ("oc4_semisubmersible", "chain_polyester_clump"):
@@ -41,7 +59,9 @@ def main() -> int:
     _run(oc4.with_solver(mode="quasi-static"))
     _run(oc4.with_solver(threads=2))
     _run(oc4.with_environment(waves=Waves(type="regular", height=2.0, period=10.0)))
+    _run(oc4.with_solver(integrator="generalized_alpha"))
     Session(defaults(config="oc4_semisubmersible"), lambda *a: None)   # the node's checks
+    _rigid(Path(__file__).resolve().parent.parent / "test" / "moordyn_cases")
     print(f"warm_kernels: numba kernels compiled in {time.monotonic() - began:.0f} s",
           file=sys.stderr)
     return 0
