@@ -129,4 +129,7 @@ def parse(r, n: int, ea: str, ba: str, p: str, num) -> dict | None:
     if BAs == 0.0 and BAd == 0.0:
         raise r.err(n, f"{p} BA/-zeta {ba!r}: the viscoelastic model needs damping "
                        "(BAs + BAd > 0)")
+    if BAd == 0.0:          # (MoorDyn-C says so too, and goes on)
+        r.warn(n, f"{p} BA/-zeta {ba!r}: the viscoelastic model with no damping on the "
+                  "dynamic stiffness (BAd = 0)")
     return {"EA": parts[0], "BA": bs[0], "EA_d": EAd, "BA_d": BAd}

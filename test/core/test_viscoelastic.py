@@ -23,12 +23,20 @@ def _type(text):
                      .values()))
 
 
+def _warnings(text):
+    return " ".join(moordyn_file.parse(one_line_file(text), "v.dat").warnings)
+
+
 def test_moordyns_pairs_are_the_static_and_dynamic_stiffness_and_damping():
     lt = _type("l  0.2  30.0  1.0e8|3.0e8  1.0e7|2.0e7  0  1.2  1.0  0.2  0")
+    assert "no damping" not in _warnings("l  0.2  30.0  1.0e8|3.0e8  1.0e7|2.0e7  0  1.2  1.0  "
+                                         "0.2  0")
     assert (lt["EA"], lt["EA_d"], lt["BA_d"]) == (1e8, 3e8, 2e7)
     assert lt["beta"] * lt["EA"] == pytest.approx(1e7)           # BAs: the static branch's
     lt = _type("l  0.2  30.0  1.0e8|3.0e8  -0.8  0  1.2  1.0  0.2  0")
     assert (lt["EA_d"], lt["BA_d"], lt["damping_ratio"]) == (3e8, 0.0, 0.4)
+    assert "no damping on the dynamic stiffness (BAd = 0)" in _warnings(   # (as MoorDyn-C)
+        "l  0.2  30.0  1.0e8|3.0e8  -0.8  0  1.2  1.0  0.2  0")
 
 
 @pytest.mark.parametrize("ea, ba, message", [
