@@ -13,7 +13,7 @@ import gc
 import os
 import sys
 
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PointStamped, Vector3Stamped, WrenchStamped
 from nav_msgs.msg import Odometry
 from rclpy._rclpy_pybind11 import RCLError
@@ -239,6 +239,13 @@ class MooringNode(Node):
             except BagError as exc:
                 self._recording_failed(f"{exc}; recording stopped, the simulation goes on")
         msg = self.pipe.diagnostics(self.get_clock().now().to_msg())
+        # which outputs this node has a subscriber on, as its own publishers see them: DDS
+        # matches each side apart, and a message published before the node has matched a
+        # subscription (a volatile topic) never reaches it, even if that subscriber already
+        # sees the node's publisher
+        taken = sorted(t for t, pub in self.pubs.items() if pub.get_subscription_count() > 0)
+        msg.status[0].values.append(KeyValue(key="outputs_subscribed",
+                                             value=", ".join(taken) or "none"))
         if self.pipe.p["record_path"]:
             msg.status.append(self._recorder_status())
         self.pub_diag.publish(msg)

@@ -21,7 +21,7 @@ from mooring_ros.core.config import config_path  # noqa: E402
 from mooring_ros.io.motion import HarmonicMotion  # noqa: E402
 from mooring_ros.ros import conversions as cv  # noqa: E402
 from mooring_ros.ros.motion_publisher import odometry  # noqa: E402
-from support.ros_graph import HUNG, ROOT, spin_until, start, stop  # noqa: E402
+from support.ros_graph import HUNG, ROOT, spin_until, start, stop, wait_outputs_matched  # noqa: E402
 
 SOLVER = "mooring_ros: solver"          # mooring_node's status on /diagnostics
 OUTPUT_TOPICS = ["/platform/odom", "/mooring/wrench", "/mooring/tensions", "/mooring/nodes", "/mooring/fairlead_force/line1",
@@ -186,6 +186,7 @@ def test_kill_minus_9_keeps_everything_up_to_the_last_chunk(rclpy_node, ros_env,
     try:
         assert spin_until(rclpy_node, lambda: pub.get_subscription_count() > 0
                           and subs[0].get_publisher_count() > 0, HUNG)
+        wait_outputs_matched(rclpy_node, ["mooring/wrench"], tmp_path / "k.log")
         _feed(rclpy_node, pub, HarmonicMotion([]), 100.0, 60, 0.01, wait=0.05)
         assert spin_until(rclpy_node, lambda: len(got) >= 60, 120.0)
         # the node flushes the bag just before each report: the first report after the last
@@ -218,6 +219,7 @@ def test_sigterm_finalises_and_unwritable_path_keeps_running(rclpy_node, ros_env
     try:
         assert spin_until(rclpy_node, lambda: pub.get_subscription_count() > 0, HUNG)
         assert spin_until(rclpy_node, lambda: sub.get_publisher_count() > 0, HUNG)
+        wait_outputs_matched(rclpy_node, ["mooring/wrench"], tmp_path / "g.log")
         _feed(rclpy_node, pub, HarmonicMotion([]), 10.0, 20, 0.01, wait=0.05)
         assert spin_until(rclpy_node, lambda: len(got) >= 20, 120.0), \
             (tmp_path / "g.log").read_text()
@@ -230,6 +232,7 @@ def test_sigterm_finalises_and_unwritable_path_keeps_running(rclpy_node, ros_env
                                              "record_path": "/proc/no_such_dir/bag"},
                     ros_env, tmp_path / "b.log")
         assert spin_until(rclpy_node, lambda: pub.get_subscription_count() > 0, HUNG)
+        wait_outputs_matched(rclpy_node, ["mooring/wrench"], tmp_path / "b.log")
         n = len(got)
         _feed(rclpy_node, pub, HarmonicMotion([]), 20.0, 5, 0.01, wait=0.1)
         assert spin_until(rclpy_node, lambda: len(got) >= n + 5, 120.0)
@@ -323,6 +326,7 @@ def test_mooring_node_logs_live_to_rerun(rclpy_node, ros_env, tmp_path):
     try:
         assert spin_until(rclpy_node, lambda: pub.get_subscription_count() > 0
                           and sub.get_publisher_count() > 0, HUNG), (tmp_path / "rr.log").read_text()
+        wait_outputs_matched(rclpy_node, ["mooring/wrench"], tmp_path / "rr.log")
         _feed(rclpy_node, pub, HarmonicMotion([]), 5.0, 10, 0.01, wait=0.05)
         assert spin_until(rclpy_node, lambda: len(got) >= 10, 120.0)
         proc.send_signal(signal.SIGINT)
@@ -364,6 +368,7 @@ def test_live_replay_drives_mooring_node_on_bag_time(rclpy_node, ros_env, tmp_pa
                                           "qos_depth": 2000}, ros_env, tmp_path / "n.log")
     try:
         assert spin_until(rclpy_node, lambda: sub.get_publisher_count() > 0, HUNG)
+        wait_outputs_matched(rclpy_node, ["mooring/wrench"], tmp_path / "n.log")
         rep = subprocess.Popen([sys.executable, "-m", "mooring_ros.cli", "replay", str(bag),
                                 "--publish", "--rate", "4"], env=ros_env,
                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)

@@ -300,7 +300,8 @@ def test_node_process_takes_each_body_on_its_own_topic(rclpy_node, ros_env, tmp_
     from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
     from geometry_msgs.msg import WrenchStamped
     from nav_msgs.msg import Odometry
-    from support.ros_graph import HUNG, spin_until, start, stop, wait_report
+    from support.ros_graph import (HUNG, spin_until, start, stop, wait_outputs_matched,
+                                   wait_report)
     node = rclpy_node
     proc = start("mooring_ros.ros.node", {"config": str(SHARED)}, ros_env, tmp_path / "n.log")
     got, diags = [], []
@@ -312,6 +313,7 @@ def test_node_process_takes_each_body_on_its_own_topic(rclpy_node, ros_env, tmp_
             return (all(p.get_subscription_count() > 0 for p in pubs.values())
                     and subs[0].get_publisher_count() > 0)
         assert spin_until(node, ready, HUNG), (tmp_path / "n.log").read_text()
+        wait_outputs_matched(node, ["mooring/wrench/body2"], tmp_path / "n.log")
         cfg = config.load(SHARED)
         m1 = HarmonicMotion([Harmonic("surge", 0.5, 5.0)], cfg.bodies[0].initial_pose)
         m2 = HarmonicMotion([Harmonic("heave", 0.4, 4.0)], cfg.bodies[1].initial_pose)

@@ -6,7 +6,7 @@ import signal
 
 import yaml
 
-from support.ros_graph import HUNG, spin_until, start, stop
+from support.ros_graph import HUNG, spin_until, start, stop, wait_outputs_matched
 
 import pytest
 
@@ -33,6 +33,7 @@ def test_the_node_bag_has_the_inputs_time_base(rclpy_node, ros_env, tmp_path):
     try:
         assert spin_until(node, lambda: pub.get_subscription_count() > 0
                           and subs[0].get_publisher_count() > 0, HUNG)
+        wait_outputs_matched(node, ["mooring/wrench"], tmp_path / "n.log")
         for k in range(20):
             pub.publish(odometry(HarmonicMotion([]), 0.0, cv.sec_to_stamp(10.0 + 0.02 * k),
                                  "world", "platform"))

@@ -4,7 +4,7 @@ rclpy's parameter service of the node process (a parameter client in the test gr
 Reference: a 1 cm move in 0.02 s is a fairlead speed of 0.5 m/s, beyond a limit of 1 mm/s."""
 import pytest
 
-from support.ros_graph import HUNG, spin_until, start, stop, wait_report
+from support.ros_graph import HUNG, spin_until, start, stop, wait_outputs_matched, wait_report
 
 rclpy = pytest.importorskip("rclpy", reason="ROS 2 wheels: requirements/ros.txt")
 from diagnostic_msgs.msg import DiagnosticArray  # noqa: E402
@@ -73,6 +73,7 @@ def test_set_parameters_on_the_running_node(rclpy_node, ros_env, tmp_path):
         assert client.wait_for_services(timeout_sec=HUNG), log.read_text()
         assert spin_until(node, lambda: pub.get_subscription_count() > 0
                           and subs[0].get_publisher_count() > 0, HUNG), log.read_text()
+        wait_outputs_matched(node, ["mooring/wrench"], log)
 
         def set_(name, value):
             fut = client.set_parameters([Parameter(name, value=value)])

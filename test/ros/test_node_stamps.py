@@ -6,7 +6,7 @@ frozen, "OK running")."""
 import pytest
 from builtin_interfaces.msg import Time as TimeMsg
 
-from support.ros_graph import HUNG, spin_until, start, stop, wait_report
+from support.ros_graph import HUNG, spin_until, start, stop, wait_outputs_matched, wait_report
 
 rclpy = pytest.importorskip("rclpy", reason="ROS 2 wheels: requirements/ros.txt")
 from diagnostic_msgs.msg import DiagnosticArray  # noqa: E402
@@ -34,6 +34,7 @@ class Probe:
         self.clock = node.create_publisher(Clock, "/clock", 100)
         assert spin_until(node, lambda: self.pub.get_subscription_count() > 0
                           and self.subs[0].get_publisher_count() > 0, HUNG), self.log.read_text()
+        wait_outputs_matched(node, ["mooring/wrench"], self.log)
 
     def odom(self, t):
         self.pub.publish(odometry(HarmonicMotion([]), 0.0, cv.sec_to_stamp(t), "world",

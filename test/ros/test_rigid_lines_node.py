@@ -17,7 +17,7 @@ def test_node_publishes_the_free_bodys_odometry_and_the_rods_nodes(rclpy_node, r
     pytest.importorskip("rclpy")
     from nav_msgs.msg import Odometry
     from sensor_msgs.msg import PointCloud2
-    from support.ros_graph import HUNG, spin_until, start, stop
+    from support.ros_graph import HUNG, spin_until, start, stop, wait_outputs_matched
     from mooring_ros.core import rigid_lines
     from mooring_ros.core.kinematics import Pose, Twist
     from mooring_ros.io.message_fields import cloud_to_array
@@ -36,6 +36,7 @@ def test_node_publishes_the_free_bodys_odometry_and_the_rods_nodes(rclpy_node, r
             return (pub.get_subscription_count() > 0
                     and all(s.get_publisher_count() > 0 for s in subs))
         assert spin_until(node, ready, HUNG), log.read_text()
+        wait_outputs_matched(node, ["mooring/bodies/Body1/odom", "mooring/nodes"], log)
         t0, n = 10.0, 6
         for k in range(n + 1):
             t = t0 + 0.05 * k

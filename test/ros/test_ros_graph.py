@@ -11,7 +11,8 @@ import numpy as np
 import pytest
 
 from support import load
-from support.ros_graph import HUNG, ROOT, report, spin_until, start, stop, wait_report
+from support.ros_graph import (HUNG, ROOT, report, spin_until, start, stop, wait_outputs_matched,
+                               wait_report)
 
 rclpy = pytest.importorskip("rclpy", reason="ROS 2 wheels: requirements/ros.txt")
 from diagnostic_msgs.msg import DiagnosticArray  # noqa: E402
@@ -33,6 +34,7 @@ from mooring_ros.ros.motion_publisher import odometry  # noqa: E402
 
 SOLVER = "mooring_ros: solver"          # mooring_node's status on /diagnostics
 RECORDER = "mooring_ros: recorder"
+OUTPUTS = ("mooring/wrench", "mooring/tensions", "mooring/markers", "mooring/nodes")
 
 
 class Graph:
@@ -72,6 +74,7 @@ class Graph:
                           or self.input_kind != "odometry", HUNG)
         assert spin_until(node, lambda: all(s.get_publisher_count() > 0 for s in self.subs[:4]),
                           HUNG), self.log.read_text()
+        wait_outputs_matched(node, OUTPUTS, self.log)
 
     def close(self):
         if self.subs is None:

@@ -72,6 +72,29 @@ def wait_report(node, diags, name: str, predicate=lambda values: True, level=Non
     return report(diags, name, predicate, level)
 
 
+def wait_outputs_matched(probe, topics, log: Path | None = None, timeout: float = HUNG):
+    """Spin until mooring_node's report lists each of ``topics`` (its relative names, e.g.
+    ``mooring/wrench``) in ``outputs_subscribed``: the node's own publishers have matched the
+    probe's subscriptions. DDS matches the two ends apart, so the probe seeing the node's
+    publisher (``get_publisher_count``) does not mean the node sees the probe: what the node
+    publishes before then never reaches it (a volatile topic), and a test that waits for the
+    answer to its first input waits for ever. Bounded by ``timeout``: a hung node."""
+    from diagnostic_msgs.msg import DiagnosticArray
+    diags = []
+    sub = probe.create_subscription(DiagnosticArray, "/diagnostics", diags.append, 100)
+    want = set(topics)
+    try:
+        ok = spin_until(probe, lambda: report(
+            diags, "mooring_ros: solver",
+            lambda v: want <= set(v.get("outputs_subscribed", "").split(", "))) is not None,
+            timeout)
+    finally:
+        probe.destroy_subscription(sub)
+    assert ok, (f"mooring_node did not match subscriptions to {sorted(want)} within {timeout} s; "
+                f"its last report: {report(diags, 'mooring_ros: solver')}\n"
+                + (log.read_text() if log is not None and log.exists() else ""))
+
+
 def stop(proc: subprocess.Popen, timeout: float = 60.0) -> int:
     if proc.poll() is None:
         proc.terminate()
@@ -95,6 +118,7 @@ def live_replay(probe, env: dict, folder: Path, bag, node_params: dict, topic: s
     try:
         assert spin_until(probe, lambda: sub.get_publisher_count() > 0, HUNG), \
             (folder / "n.log").read_text()
+        wait_outputs_matched(probe, [topic.lstrip("/")], folder / "n.log")
         rep = subprocess.run([sys.executable, "-m", "mooring_ros.cli", "replay", str(bag),
                               "--publish"], env=env, capture_output=True, text=True,
                              timeout=HUNG)
