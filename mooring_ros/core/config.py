@@ -106,12 +106,15 @@ def _line_type(name: str, d: dict, path: str, base_dir: Path | None = None) -> L
         EI=quantity(f["EI"], f"{path}.EI", "EI"),
         EA_d=number(f["EA_d"], f"{path}.EA_d", nonneg=True),
         BA_d=number(f["BA_d"], f"{path}.BA_d", nonneg=True),
+        EA_d_beta=number(f["EA_d_beta"], f"{path}.EA_d_beta", nonneg=True),
     )
     if lt.EA_d and (lt.EA_d <= lt.EA or lt.EA_table is not None or lt.BA_table is not None):
         raise ConfigError(f"{path}.EA_d: the viscoelastic dynamic stiffness must exceed EA "
                           f"({lt.EA!r}) and takes no EA_table or BA_table, got {lt.EA_d!r}")
     if lt.BA_d and not lt.EA_d:
         raise ConfigError(f"{path}.BA_d: {lt.BA_d!r} needs a viscoelastic EA_d")
+    if lt.EA_d_beta and not lt.EA_d:
+        raise ConfigError(f"{path}.EA_d_beta: {lt.EA_d_beta!r} needs a viscoelastic EA_d")
     if lt.damping_ratio is None and lt.beta is None:
         lt = replace(lt, damping_ratio=0.0)
     return lt
@@ -119,7 +122,7 @@ def _line_type(name: str, d: dict, path: str, base_dir: Path | None = None) -> L
 
 LINE_TYPE_KEYS = ("mass_per_length", "EA", "diameter", "density", "Cdn", "Cdt", "Cmn",
                   "damping_ratio", "beta", "compression", "mbl", "grade", "nominal_diameter",
-                  "EA_table", "BA_table", "EI", "EA_d", "BA_d")
+                  "EA_table", "BA_table", "EI", "EA_d", "BA_d", "EA_d_beta")
 CHAIN_GRADES = ("R3", "R3S", "R4", "R4S", "R5")     # DNV-OS-E302 offshore mooring chain
 _WAVE_KEYS = {
     "none": (),

@@ -98,7 +98,7 @@ class LineSet:
                                      self.cEA)          # (kernel.visco; no rows: none)
         self.n_vis = viscoelastic.n_rows(self.vis)
         if self.n_vis:
-            self.EA_stiffest = np.maximum(self.EA_stiffest, self.vis[:, 1])
+            self.EA_stiffest = np.maximum(self.EA_stiffest, self.vis[:, 8])
         self.C2 = per_seg(lambda ln: 0.5 * ln.type.Cdt * ln.type.diameter * env.rho_w)   # eq. 4.9
         self.C3 = per_seg(lambda ln: 0.5 * ln.type.Cdn * ln.type.diameter * env.rho_w)   # eq. 4.10
         self.C4 = per_seg(lambda ln: ln.type.Cmn * math.pi * ln.type.diameter ** 2 / 4 * env.rho_w)

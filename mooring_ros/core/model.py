@@ -283,6 +283,7 @@ class LineType:
     EI: float = 0.0                  # bending stiffness, N m^2 (MoorDyn's, Hall et al. 2021)
     EA_d: float = 0.0                # viscoelastic dynamic stiffness, N (0: none)
     BA_d: float = 0.0                # viscoelastic: the dynamic branch's damping, N s
+    EA_d_beta: float = 0.0           # viscoelastic: EA_d's growth per N of mean load (-)
 
     @property
     def rho_c(self) -> float:

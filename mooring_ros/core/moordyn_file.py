@@ -53,7 +53,7 @@ and the Free/Fixed BODIES are read by :mod:`.moordyn_rods` (``parse(..., rigid=T
 and on points of those bodies become fixed points that the objects carry, ``Parsed.attachments``,
 :mod:`.moordyn_attach`); without ``rigid`` they stop with an error naming the section.
 Sections this model has no counterpart for (EXTERNAL LOADS, CONTROL, WaveKin 4 to 6, dynamic
-and 4D currents, the mean-load dependent viscoelastic EA) stop
+and 4D currents) stop
 with an error that names the section (or option) and the line number. A file written for
 OpenFAST has no g, water density or depth (the glue code supplies them): g and the density take
 MoorDyn's defaults (9.80665, 1025) with a note; the depth must come from the command line, the
@@ -329,7 +329,7 @@ def _line_types(r: _Reader, sec, folder: Path | None = None) -> dict:
         if EI != 0.0:
             lt["EI"] = EI
         if visco:
-            lt["EA_d"], lt["BA_d"] = visco["EA_d"], visco["BA_d"]
+            lt.update((k, visco[k]) for k in ("EA_d", "BA_d", "EA_d_beta") if k in visco)
         out[name] = lt
     if not out:
         raise r.err(n0, "LINE TYPES: no line types")

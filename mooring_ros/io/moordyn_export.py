@@ -84,6 +84,8 @@ def moordyn_text(cfg: MooringConfig, *, coupled_world=None, dt: float | None = N
         EA, BA = f"{lt.EA:.10g}", f"{BA:.10g}"
         if lt.EA_d:                 # viscoelastic (ElasticMod 2): EAs|EAd, BAs|BAd
             EA, BA = f"{EA}|{lt.EA_d:.10g}", f"{BA}|{lt.BA_d:.10g}"
+            if lt.EA_d_beta:        # (ElasticMod 3): EAs|alphaMBL|vbeta
+                EA = f"{EA}|{lt.EA_d_beta:.10g}"
         out.append(f"{name} {d:.10g} {lt.mass_per_length:.10g} {EA} {BA} "
                    f"{lt.EI:.10g} "
                    f"{lt.Cdn * lt.diameter / d:.10g} {lt.Cmn * lt.diameter ** 2 / d ** 2:.10g} "

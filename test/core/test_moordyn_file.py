@@ -239,8 +239,8 @@ def test_static_tensions_match_moordyn_on_the_same_file(tmp_path):
 
 
 @pytest.mark.parametrize("edit,message", [
-    (("7.536E8    -0.8", "7.536E8|1e9|0.4 -0.8"), "oc4.dat:6: line type 'chain' EA "
-     "'7.536E8|1e9|0.4': MoorDyn's mean-load dependent viscoelastic stiffness"),
+    (("7.536E8    -0.8", "7.536E8|5e8|0.4 -0.8"), "oc4.dat:6: line type 'chain' EA "
+     "'7.536E8|5e8|0.4': the dynamic stiffness at no load alphaMBL must exceed the static EAs"),
     (("2.0    0.8    0.4", "2.0    0.8    x"), "oc4.dat:6: line type 'chain' CdAx: expected a "
      "number, got 'x'"),
     (("4    Vessel", "4    Rubber"), "oc4.dat:13: point 4: unknown attachment 'Rubber'"),
