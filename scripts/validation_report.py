@@ -421,6 +421,36 @@ def _like_runs(pool) -> dict:
     return like
 
 
+def _sections(text: str) -> tuple[str, list[tuple[str, str]]]:
+    """``text`` as (what precedes the first ``## `` header, [(section number, its text)])."""
+    parts = text.split("\n## ")
+    return parts[0], [(p.split(" ", 1)[0], "## " + p) for p in parts[1:]]
+
+
+def keep_other_sections(made: str) -> str:
+    """The report ``made`` with the sections of today's docs/validation.md that this script
+    does not make (5a, 6, ...: written with the tests and benchmarks they cite) kept where they
+    stand, after the made section that precedes them there: a whole run re-makes sections 1-5
+    and loses nothing else."""
+    path = DOCS / "validation.md"
+    if not path.exists():
+        return made
+    head, new = _sections(made)
+    ours = {n for n, _ in new}
+    out, after = [], {}
+    last = None
+    for n, text in _sections(path.read_text())[1]:
+        if n in ours:
+            last = n
+        else:
+            after.setdefault(last, []).append(text)
+    out = [text for k in (None,) for text in after.get(k, [])]
+    for n, text in new:
+        out.append(text)
+        out += after.get(n, [])
+    return "\n".join([head.rstrip("\n") + "\n"] + [t.rstrip("\n") + "\n" for t in out])
+
+
 def splice(section) -> None:
     """Re-make one section of docs/validation.md in place (``--only statics|like``): the text
     from its ``## N.`` header to the next section, or inserted before section 5."""
@@ -475,9 +505,11 @@ def main() -> int:
         like = _like_runs(pool)
     md = ["# Validation of mooring_ros",
           "",
-          "Made by `scripts/validation_report.py` from the shipped configs "
-          f"(run time {time.monotonic() - started:.0f} s). The same checks run as assertions in "
-          "`test/` (test_statics, test_catenary, test_ecn_dynamics, test_moordyn_crosscheck). "
+          "Sections 1-5 are made by `scripts/validation_report.py` from the shipped configs "
+          f"(run time {time.monotonic() - started:.0f} s; the later sections are written with "
+          "the tests and benchmarks they name, and kept by it). The same checks run as "
+          "assertions in `test/` (test_statics, test_catenary, test_ecn_dynamics, "
+          "test_moordyn_crosscheck). "
           "Thesis: J. Azcona, UPM 2016; its numbers are collected in the project's "
           "`shared/reference/cases.md`.",
           ""]
@@ -487,7 +519,7 @@ def main() -> int:
     default_section(md, runs, md_runs)
     like_section(md, like)
     convergence_section(md, runs)
-    (DOCS / "validation.md").write_text("\n".join(md) + "\n")
+    (DOCS / "validation.md").write_text(keep_other_sections("\n".join(md) + "\n"))
     print(f"wrote {DOCS / 'validation.md'}", file=sys.stderr)
     return 0
 
