@@ -210,8 +210,10 @@ def _rigid(r: _Reader, got: dict):
 
     bodies, first = {}, 0
     if "bodies" in got:
+        carrying = _carrying(r, got) if "lines" in got and "rods" in got else frozenset()
         bodies, got["bodies"] = moordyn_rods.free_bodies(r, got["bodies"],
-                                                         coupled="lines" not in got)
+                                                         coupled="lines" not in got,
+                                                         carrying=carrying)
         if bodies:
             first = got["bodies"][0]
         if not _rows(r, got["bodies"][2], 2)[1]:
@@ -223,10 +225,26 @@ def _rigid(r: _Reader, got: dict):
         if "bodies" in got:
             coupled = {_int(r, n, row[0], "BODIES ID"): row for n, row in
                        _rows(r, got["bodies"][2], 2)[1]}
-        rods = moordyn_rods.rods(r, got["rods"], types, bodies, coupled)
+        rods = moordyn_rods.rods(r, got["rods"], types, bodies,
+                                 {k: v for k, v in coupled.items() if k not in bodies})
         if rods:
             first = first or got["rods"][0]
     return first, (rods, bodies) if first else None
+
+
+def _carrying(r: _Reader, got: dict) -> frozenset:
+    """The IDs of the Coupled BODIES rows that RODS rows attach to (``Body<n>``): in a file
+    with lines, those bodies are rigid objects too (their rods and points move with their
+    motion input, :mod:`.rigid_lines`)."""
+    coupled = {int(row[0]) for _, row in _rows(r, got["bodies"][2], 2)[1]
+               if len(row) > 1 and row[0].isdigit()
+               and row[1].lower() in ("coupled", "vessel", "cpld")}
+    out = set()
+    for _, row in _rows(r, got["rods"][2], 2)[1]:
+        m = re.fullmatch(r"body(\d+)(?:pinned)?", row[2].lower()) if len(row) > 2 else None
+        if m and int(m.group(1)) in coupled:
+            out.add(int(m.group(1)))
+    return frozenset(out)
 
 
 LINE_TYPE_V2 = ("Diam", "Mass/m", "EA", "BA/-zeta", "EI", "Cd", "Ca", "CdAx", "CaAx")

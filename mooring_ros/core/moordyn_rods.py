@@ -55,19 +55,26 @@ def _split(r: _Reader, n: int, text: str, what: str, sizes: tuple[int, ...]) -> 
     return vals
 
 
-def free_bodies(r: _Reader, sec, coupled: bool = False):
+def free_bodies(r: _Reader, sec, coupled: bool = False, carrying: frozenset = frozenset()):
     """The Free and Fixed rows of BODIES (and with ``coupled``, in a file without lines, the
     Coupled/Vessel ones, moved by a motion input) as :class:`RigidBody` by ID, and the section
-    with only its other rows (the coupled bodies, for the line reader)."""
+    with only its other rows (the coupled bodies, for the line reader). The Coupled rows whose
+    IDs are in ``carrying`` (in a file with lines: the coupled bodies that carry rods) are
+    read as well and stay in the section (the lines' bodies: their motion input)."""
     n0, header, body = sec
     _, rows = _rows(r, body, 2)
     out = {}
     taken = set()
     kinds = ("free", "fixed", "fix") + (("coupled", "vessel", "cpld") if coupled else ())
     for n, row in rows:
-        if len(row) < 2 or row[1].lower() not in kinds:
+        if len(row) < 2:
             continue
-        taken.add(n)
+        if row[1].lower() not in kinds:
+            if not (carrying and row[1].lower() in ("coupled", "vessel", "cpld")
+                    and _int(r, n, row[0], "BODIES ID") in carrying):
+                continue
+        else:
+            taken.add(n)
         bid = _int(r, n, row[0], "BODIES ID")
         if len(row) < 14:
             raise r.err(n, f"BODIES: body {bid}: expected 14 columns (ID Attachment X0 Y0 Z0 r0 "

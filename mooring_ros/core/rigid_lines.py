@@ -46,10 +46,18 @@ _NONE = np.zeros((0, 3))
 
 
 def load(path: str | Path, environment: dict | None = None, dt: float | None = None,
-         start_up: str | None = None, system=None):
+         start_up: str | None = None, system=None, driven: bool = False):
     """A :class:`RigidLineSystem` (or the subclass ``system``) of the MoorDyn file ``path``
     (lines with rods or free bodies); ``environment``, ``dt`` and the start-up method
-    ``start_up`` as the command line or the node gives them."""
+    ``start_up`` as the command line or the node gives them; ``driven``: the coupled objects
+    take a motion input (no warning that they are held)."""
+    cfg, model, attachments = read(path, environment, dt, start_up, driven)
+    return (system or RigidLineSystem)(cfg, model, attachments, dt=cfg.solver.dt or None)
+
+
+def read(path: str | Path, environment: dict | None = None, dt: float | None = None,
+         start_up: str | None = None, driven: bool = False):
+    """(the lines' config, the rods and bodies, the attachments) of :func:`load`."""
     from .config import from_dict
     from .moordyn_file import parse
     from .rigid import load_model
@@ -72,14 +80,14 @@ def load(path: str | Path, environment: dict | None = None, dt: float | None = N
             "at the input poses, where they start at rest (MoorDyn-C 2.7.2's initial-condition "
             "stage moves free rods and bodies with the lines; with TmaxIC 0 both start alike)")
     held = [p.name for p in cfg.points if p.kind in ("coupled", "body")] + [
-        o.name for o in model.rods if o.kind.startswith("coupled")]
-    if held:
+        o.name for o in (*model.rods, *model.bodies) if o.kind.startswith("coupled")]
+    if held and not driven:
         logging.getLogger("mooring_ros.config").warning(
             f"{path.name}: {', '.join(held)}: coupled, held at the input poses (this path takes "
             "no motion input)")
     if dt:
         cfg = cfg.overridden(dt=dt)
-    return (system or RigidLineSystem)(cfg, model, parsed.attachments, dt=cfg.solver.dt or None)
+    return cfg, model, parsed.attachments
 
 
 class RigidLineSystem:
@@ -227,11 +235,28 @@ class RigidLineSystem:
             kernel.forces._accel(self.r, self.v, self.data, self.acc)
         kin.forget()
 
+    def coupled_wrench(self, out):
+        """``out`` with the wrench of each coupled body that carries rods (a rigid object
+        here, its lines' ends on it) the load of what it carries on its driver
+        (:meth:`~.rigid.RigidSystem.body_force`, MoorDyn-C 2.7.2's ``Step`` return of a
+        coupled body: its rods' and lines' loads less their inertial reaction)."""
+        names = list(self.system.body_names)
+        for i, b in enumerate(self.rs.model.bodies):
+            if b.kind != "coupled" or b.name not in names or out.body_force is None:
+                continue
+            j = names.index(b.name)
+            F6 = self.rs.body_force(i)
+            out.body_force, out.body_moment = out.body_force.copy(), out.body_moment.copy()
+            out.body_force[j], out.body_moment[j] = F6[:3], F6[3:]
+            if j == 0:
+                out.force, out.moment = F6[:3].copy(), F6[3:].copy()
+        return out
+
     def outputs(self):
         """The lines' outputs at the state (failures that are due happen first)."""
         s = self.system
         st = s.stepper
-        out = s.out.outputs(st, self._arm)
+        out = self.coupled_wrench(s.out.outputs(st, self._arm))
         if s.out.failures:
             moving, failed = s.lines.moving.copy(), len(s.out.failed)
             st.fl, st.flv = self._fl, np.zeros_like(self._fl)

@@ -29,6 +29,7 @@ import numpy as np
 
 from .kinematics import Hermite, Pose, Twist
 from .moordyn_file import looks_like_moordyn
+from .rigid_coupled import CoupledRows
 from .rigid_lines import RigidLineSystem
 from .schema import ConfigError
 from .stepping import SolverDiverged
@@ -71,11 +72,12 @@ def build(path, mode: str | None = None, integrator: str | None = None,
         raise ConfigError(f"dt: {dt!r} (automatic) is not supported for {_WHAT}: give a step "
                           "> 0 s or leave it unset (the file's dtM)")
     system = rigid_lines.load(path, dt=dt or None, start_up=start_up or None,
-                              system=DrivenRigidLineSystem)
+                              system=DrivenRigidLineSystem, driven=True)
     coupled = [r.name for r in system.rs.model.rods if r.kind.startswith("coupled")]
     if coupled:
         raise ConfigError(f"rods: {', '.join(coupled)}: coupled rods take no motion input in "
-                          f"the node or replay (not supported for {_WHAT})")
+                          f"the node or replay (not supported for {_WHAT}; `simulate --motion` "
+                          "drives them)")
     return system
 
 
@@ -91,6 +93,8 @@ class DrivenRigidLineSystem(RigidLineSystem):
         self.t_init = 0.0
         self.steps = 0
         self.cfg = cfg
+        self.coupled = CoupledRows(self.rs)    # coupled rods, coupled bodies carrying rods
+        self._driven0 = (self.coupled.x.copy(), self.coupled.v.copy())
         self.system.reset()         # the sea's time zero: the first initialize's time
 
     # ------------------------------------------------------------------ MooringSystem's API
@@ -128,10 +132,13 @@ class DrivenRigidLineSystem(RigidLineSystem):
         self.system.reset()
 
     def initialize(self, t: float, pose: Pose, twist: Twist | None = None,
-                   bodies: dict | None = None, coupled=None):
+                   bodies: dict | None = None, coupled=None, rods: dict | None = None):
         """The file's start at time ``t``: the rods and free bodies at rest at their input
         poses, the lines from the file's start-up with the coupled bodies at ``pose`` (and
-        ``bodies``) and the coupled points at ``coupled``; its outputs."""
+        ``bodies``) and the coupled points at ``coupled``; the coupled rods at ``rods`` (name
+        -> (coordinates, rates), :meth:`.rigid_coupled.CoupledRows.target`; those not given
+        at their input poses), the coupled bodies carrying rods at their body inputs (the
+        lines around them start from the file's poses: give those first); its outputs."""
         s = self.system
         s.initialize(t, pose, twist, bodies=bodies, coupled=coupled)
         st = s.stepper
@@ -139,6 +146,14 @@ class DrivenRigidLineSystem(RigidLineSystem):
         self._fl, self._flv, self._arm = st.fl, st.flv, arm
         self.r = np.vstack([st.r, self._objects0[0]])
         self.v = np.vstack([st.v, self._objects0[1]])
+        if self.coupled:
+            c = self.coupled
+            c.x, c.v = (a.copy() for a in self._driven0)
+            c.w[:], c.rod_w[:] = 0.0, 0.0
+            c.accept(c.target(s._poses, rods), None)
+            self.rs.body_a6[:], self.rs.rod_a6[:] = 0.0, 0.0
+            self.rs.arrays["rod_aA"][:] = 0.0
+            self.r[self.n + c.rows], self.v[self.n + c.rows] = c.x, c.v
         self.acc = np.zeros_like(self.r)
         self.t = self.t_init = float(t)
         self._started = True
@@ -148,26 +163,43 @@ class DrivenRigidLineSystem(RigidLineSystem):
         return self._outputs(np.zeros_like(self._flv), pose)
 
     def step(self, t: float, pose: Pose, twist: Twist | None = None,
-             substeps: int | None = None, bodies: dict | None = None, coupled=None):
+             substeps: int | None = None, bodies: dict | None = None, coupled=None,
+             rods: dict | None = None):
         """Advance to ``t``: RK4 steps of at most dt (or ``substeps`` steps when that is more)
-        with the coupled bodies' points and the coupled points on the cubic Hermite path from
-        the last input's positions and velocities to these; failures due happen at the end."""
+        with the coupled bodies' points, the coupled points and the coupled rods (``rods``,
+        as :meth:`initialize`) and bodies carrying rods on the cubic Hermite path from the
+        last input's positions and velocities to these; failures due happen at the end."""
         if not self._started:
-            return self.initialize(t, pose, twist, bodies, coupled)
+            return self.initialize(t, pose, twist, bodies, coupled, rods)
         t = float(t)
         if not math.isfinite(t) or t <= self.t:
             raise ValueError(f"t: {t!r} does not advance past the previous time {self.t!r}")
         fl, vel, arm = self.system._moving(pose, twist, bodies, coupled)
         t0, t1 = self.t - self.t_init, t - self.t_init
-        path = Hermite(t0, np.asarray(self._fl, dtype=float).reshape(-1, 3),
-                       np.asarray(self._flv, dtype=float).reshape(-1, 3), t1, fl, vel)
+        p0 = np.asarray(self._fl, dtype=float).reshape(-1, 3)
+        v0 = np.asarray(self._flv, dtype=float).reshape(-1, 3)
+        p1, v1, fair, driven = fl, vel, self._fair, None
+        if self.coupled:                # the driven objects' rows after the moving nodes'
+            c = self.coupled
+            driven = c.target(self.system._poses, rods)
+            p0, v0 = np.vstack([p0, c.x]), np.vstack([v0, c.v])
+            p1, v1 = np.vstack([np.reshape(fl, (-1, 3)), driven[0]]), np.vstack(
+                [np.reshape(vel, (-1, 3)), driven[1]])
+            fair = np.concatenate([fair, self.n + c.rows])
+            a6 = (self.rs.body_a6.copy(), self.rs.rod_a6.copy(),
+                  self.rs.arrays["rod_aA"].copy(), c.x, c.v, c.w, c.rod_w)
+            c.accept(driven, t1 - t0)
+        path = Hermite(t0, p0, v0, t1, p1, v1)
         m = max(1, int(math.ceil((t1 - t0) / self.dt - 1e-9)), substeps or 0)
         r0, v0 = self.r.copy(), self.v.copy()
         k0 = self.kin.state() if self.kin is not None else None
         self._rk4(m, t0, t1 - t0, (path.c0, path.c1, path.c2, path.c3, path.t0, path.h),
-                  self._fair, self.anch_fixed, self.anch_fixed_pos)
+                  fair, self.anch_fixed, self.anch_fixed_pos)
         if not math.isfinite(float(self.r.sum()) + float(self.v.sum())):
             self.r[:], self.v[:] = r0, v0
+            if driven is not None:              # the driven objects' last input as before
+                self.rs.body_a6[:], self.rs.rod_a6[:], self.rs.arrays["rod_aA"][:] = a6[:3]
+                c.x, c.v, c.w, c.rod_w = a6[3:]
             if k0 is not None:                  # the kinematics windows as at the start
                 self.kin.restore(k0)
                 self.kin.forget()
@@ -177,7 +209,7 @@ class DrivenRigidLineSystem(RigidLineSystem):
         self.steps += m
         self.t, self._fl, self._flv, self._arm = t, fl, vel, arm
         self._views()
-        return self._outputs(path.end_acceleration(), pose)
+        return self._outputs(path.end_acceleration()[:len(self._fair)], pose)
 
     # ------------------------------------------------------------------ the shared arrays
     def _link(self) -> None:
@@ -196,7 +228,7 @@ class DrivenRigidLineSystem(RigidLineSystem):
         s = self.system
         st = s.stepper
         st.fl, st.flv, st.acc, st.pose = self._fl, self._flv, acc, pose
-        out = s.out.outputs(st, self._arm)
+        out = self.coupled_wrench(s.out.outputs(st, self._arm))
         if s.out.failures:
             moving, failed = s.lines.moving.copy(), len(s.out.failed)
             out = s.out.check_failures(st, out, self._arm)

@@ -129,3 +129,33 @@ def test_what_the_node_cannot_run_on_such_files_is_refused_naming_the_option(tmp
     path.write_text(text)
     with pytest.raises(MooringInputError, match="rods: rod1: coupled rods"):
         node_system(path)
+
+
+@pytest.mark.slow          # (the first compilation of the lines-with-rods scheme: 20-40 s)
+def test_a_coupled_body_carrying_a_rod_follows_its_input_and_answers_its_load():
+    """body_rod_lines.dat through the session (its coupled body1 in surge, 3 m at 12 s, inputs
+    every 25 ms): at every tick the column on the body and the chains' ends on it are where
+    the input pose puts them (end B 5 m above the reference point, the ends at (+-6, 0, -10) in
+    the body frame) and move with it; the wrench answered is the body's load on its driver
+    (its rod's and lines' loads less their inertial reaction, MoorDyn's coupled body Fnet:
+    RigidSystem.body_force; its MoorDyn-C check is test_rigid_coupled_moordyn.py)."""
+    s = session(CASES / "body_rod_lines.dat", platform_frame="body1")
+    assert isinstance(s.system, DrivenRigidLineSystem)
+    w, a = 2 * math.pi / 12, 3.0
+    top = s.system.topology
+    ends = [int(top.last[0]), int(top.last[1])]
+    for k in range(41):
+        t = 0.025 * k
+        x = np.array([a * math.sin(w * t), 0.0, 0.0])
+        v = np.array([a * w * math.cos(w * t), 0.0, 0.0])
+        s.odometry(stamp(t), "world", "body1", (*x, 0.0, 0.0, 0.0, 1.0), (*v, 0.0, 0.0, 0.0))
+        nodes = s.system.rod_nodes("Rod1")
+        np.testing.assert_allclose(nodes[-1], x + [0.0, 0.0, 5.0], rtol=0, atol=1e-9)
+        np.testing.assert_allclose(s.system.r[ends], x + [[6.0, 0.0, -10.0],
+                                                          [-6.0, 0.0, -10.0]], atol=1e-9)
+        np.testing.assert_allclose(s.system.v[ends], [v, v], rtol=0, atol=1e-9)
+        F6 = s.system.rs.body_force(0)
+        np.testing.assert_allclose(s.sent[-1].out.force, F6[:3], rtol=1e-12)
+        np.testing.assert_allclose(s.sent[-1].out.moment, F6[3:], rtol=1e-12)
+    assert s.ticks == 41 and not s.errors
+    assert abs(s.sent[-1].out.force[0]) > 1e3            # the surge loads it
