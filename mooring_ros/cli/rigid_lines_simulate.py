@@ -4,7 +4,15 @@ file's start (the objects at rest at their input poses, the lines from the file'
 around them), a row every ``--output-dt`` s (default 0.05 s): ``--output`` the lines' usual CSV
 (tensions, the coupled bodies' wrench), ``--channels`` MoorDyn's channels of the file's OUTPUTS
 (or ``--channel-names``): the lines', points' and coupled bodies' (:mod:`mooring_ros.io.channels`)
-with the rods' ``ROD<n>...`` and the free bodies' ``BODY<n>...`` (:mod:`mooring_ros.core.rigid`)."""
+with the rods' ``ROD<n>...`` and the free bodies' ``BODY<n>...`` (:mod:`mooring_ros.core.rigid`).
+
+``--motion M.dat`` (one MoorDyn driver inputs file: time, 6 columns per coupled body, 6 per
+Coupled rod and 3 per CoupledPinned one, 3 per coupled point, MoorDyn's order:
+:func:`~mooring_ros.io.driver_inputs.read_rigid_lines_inputs`) moves the coupled objects from
+its first sample for ``--duration`` s or the whole file
+(:class:`~mooring_ros.core.rigid_lines_driven.DrivenRigidLineSystem` stepped to each output
+time on the inputs' cubic Hermite path, as ``simulate --motion`` moves the coupled points of a
+file of lines alone); without it they are held at their input poses."""
 from __future__ import annotations
 
 import argparse
@@ -81,10 +89,16 @@ def simulate_rigid_lines(args: argparse.Namespace, path: Path) -> int:
     from ..io.results import CsvSink, close_sinks
     from .options import environment_args
 
-    dt_out = check_options(args, path, ["motion"] + [x for x in NOT_HERE if x != "channels"],
-                           "lines with rods or free bodies, which start at rest from their "
-                           "input poses (no motion input)")
-    system = rigid_lines.load(path, environment_args(args), dt=args.dt or None)
+    what = ("lines with rods or free bodies, which start at rest from their input poses "
+            "(--motion moves its coupled objects)")
+    if args.motion:
+        check_options(args, path, [x for x in NOT_HERE if x != "channels"], what, duration=1.0)
+        system, drive, duration = _driven(args, path)
+        dt_out = check_options(args, path, (), what, duration=duration)
+    else:
+        dt_out = check_options(args, path, [x for x in NOT_HERE if x != "channels"], what)
+        system = rigid_lines.load(path, environment_args(args), dt=args.dt or None)
+        drive, duration = None, args.duration
     s = system.system
     sinks = [CsvSink(args.output, s.names, bodies=s.body_names, time_step=dt_out)]
     chan = None
@@ -101,12 +115,12 @@ def simulate_rigid_lines(args: argparse.Namespace, path: Path) -> int:
     except BaseException:
         close_sinks(sinks, keep=False)
         raise
-    steps = int(round(args.duration / dt_out))
+    steps = int(round(duration / dt_out))
     try:
-        out = system.outputs()
+        out = system.outputs() if drive is None else drive(0)
         for k in range(steps + 1):
             if k:
-                out = system.advance(dt_out)
+                out = system.advance(dt_out) if drive is None else drive(k * dt_out)
             sinks[0].write(out)
             if chan is not None:
                 smp = Sample(out, s)
@@ -123,3 +137,51 @@ def simulate_rigid_lines(args: argparse.Namespace, path: Path) -> int:
               f"{len(system.rs.model.bodies)} bodies with their own dynamics, "
               f"{s.lines.n_lines} lines)", file=sys.stderr)
     return 0
+
+
+def _driven(args: argparse.Namespace, path: Path):
+    """(the system, ``drive(tau)`` stepping it to ``tau`` s after the motion's first sample
+    and returning the outputs, the duration to run) of ``--motion``: ``--duration``, else the
+    motion's length (a longer one is refused: the motion is not extrapolated)."""
+    import numpy as np
+
+    from ..core import rigid_lines
+    from ..core.kinematics import Pose, Twist
+    from ..core.rigid_lines_driven import DrivenRigidLineSystem
+    from ..io.driver_inputs import read_rigid_lines_inputs
+    from .options import environment_args
+
+    if len(args.motion) > 1:
+        raise MotionError(f"--motion: {path.name} (lines with rods or free bodies) takes one "
+                          "driver inputs file moving every coupled object, got "
+                          f"{len(args.motion)}: {', '.join(map(repr, args.motion))}")
+    cfg, model, attachments = rigid_lines.read(path, environment_args(args),
+                                               dt=args.dt or None, driven=True)
+    bodies, rods, points = read_rigid_lines_inputs(args.motion[0], cfg, model)
+    series = [*bodies.values(), *rods.values(), *points.values()]
+    length, t0 = min(m.length for m in series), float(series[0].t[0])
+    duration = length if args.duration is None else args.duration
+    if duration > length * (1 + 1e-12) + 1e-9:
+        raise MotionError(f"--duration: {float(duration)!r} s is longer than the motion of "
+                          f"{Path(args.motion[0]).name}, which lasts {length!r} s; omit "
+                          "--duration to run the whole file")
+    system = DrivenRigidLineSystem(cfg, model, attachments, dt=cfg.solver.dt or None)
+    s = system.system
+    names = list(s.body_names)
+    order = list(s.topology.coupled_points)
+    first = Pose.from_euler(*s.cfg.bodies[0].initial_pose)   # (a body the file does not move)
+
+    def drive(tau: float):
+        t = t0 + tau
+        poses = {n: m(t) for n, m in bodies.items()}
+        pose, twist = poses.pop(names[0]) if names[0] in poses else (first, Twist())
+        coupled = None
+        if order:
+            at = [points[n].coordinates(t) for n in order]
+            coupled = (np.array([a[0] for a in at]), np.array([a[1] for a in at]))
+        rates = {n: m.coordinates(t) for n, m in rods.items()}
+        if tau == 0.0:
+            return system.initialize(t, pose, twist, bodies=poses or None, coupled=coupled,
+                                     rods=rates)
+        return system.step(t, pose, twist, bodies=poses or None, coupled=coupled, rods=rates)
+    return system, drive, duration

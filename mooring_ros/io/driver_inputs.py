@@ -223,6 +223,14 @@ def read_rigid_inputs(path: str | Path, model, flag: str = "--motion") -> dict:
     if not layout.objects:
         raise MotionError(f"{flag}: {p.name} is a motion input, but the model has no coupled "
                           "bodies or rods (Coupled or CoupledPinned) to move")
+    series = _read_layout(p, layout, None, flag)
+    return {**series["body"], **series["rod"]}
+
+
+def _read_layout(p: Path, layout: Layout, cfg, flag: str) -> dict:
+    """The series of the driver inputs file ``p`` by kind ('body', 'rod', 'point') and name,
+    its column count and a header's names checked against ``layout``: a
+    :class:`TimeSeriesMotion` per object of 6 columns, a :class:`PointSeries` per one of 3."""
     header, head_line, comment, rows, lines = read_rows(p, flag)
     if len(rows) < 2:
         raise MotionError(f"{flag}: {p.name} needs at least two rows of samples, got "
@@ -231,13 +239,53 @@ def read_rigid_inputs(path: str | Path, model, flag: str = "--motion") -> dict:
         raise MotionError(f"{flag}: {p.name} line {lines[0]}: {len(rows[0])} values, expected "
                           f"{layout.describe()}")
     if header is not None:
-        _check_header(p, head_line, header, layout, None, True, flag)
+        _check_header(p, head_line, header, layout, cfg, True, flag)
     elif comment:
-        _check_header(p, comment[0], comment[1], layout, None, False, flag)
+        _check_header(p, comment[0], comment[1], layout, cfg, False, flag)
     data = _samples(p, rows, lines, layout, flag)
-    t, col, out = data[:, 0], 1, {}
-    for _, name, n in layout.objects:
+    t, col = data[:, 0], 1
+    out: dict = {"body": {}, "rod": {}, "point": {}}
+    for kind, name, n in layout.objects:
         q = data[:, col:col + n]
         col += n
-        out[name] = TimeSeriesMotion(t, q) if n == 6 else PointSeries(t, q)
+        out[kind][name] = TimeSeriesMotion(t, q) if n == 6 else PointSeries(t, q)
     return out
+
+
+def rigid_lines_layout(cfg, model) -> Layout:
+    """The coupled objects of a MoorDyn file with lines and rods in MoorDyn's order: its
+    coupled bodies (6 columns; those carrying rods too), its Coupled (6) and CoupledPinned (3)
+    rods by number, its coupled points (3)."""
+    from ..core.config import DEFAULT_BODY
+    from ..core.rigid_drive import coupled_rods
+    a = layouts(cfg)[0]
+    carried = {p.body for p in cfg.points if p.kind == "body"} | {
+        b.name for b in model.bodies if b.kind == "coupled"}
+    # (a file without BODIES has the config's default body, carrying nothing: not MoorDyn's)
+    bodies = tuple(o for o in a.objects if o[0] == "body"
+                   and (o[1] != DEFAULT_BODY or o[1] in carried))
+    points = tuple(o for o in a.objects if o[0] == "point")
+    return Layout(bodies + tuple(("rod", name, n) for _, name, n in coupled_rods(model))
+                  + points)
+
+
+def read_rigid_lines_inputs(path: str | Path, cfg, model, flag: str = "--motion"):
+    """Read a driver inputs file for a MoorDyn file with lines and rods (``cfg`` its lines,
+    ``model`` its rods and bodies): ``(bodies, rods, points)``, a :class:`TimeSeriesMotion` per
+    coupled body, a :class:`TimeSeriesMotion` (6 columns) or :class:`PointSeries` (3) per
+    coupled rod and a :class:`PointSeries` per coupled point, by name, in
+    :func:`rigid_lines_layout`'s order (column count and header checked as
+    :func:`read_rigid_inputs`). Vessel points (a body of the lines that MoorDyn-C takes point by
+    point) are refused naming them."""
+    p = Path(path)
+    vessels = layouts(cfg)[2]
+    if vessels:
+        raise MotionError(f"{flag}: {p.name}: the Vessel points of {', '.join(vessels)} with "
+                          "rods: not supported (MoorDyn-C takes them one by one; make them "
+                          "Coupled points or a Coupled body's points)")
+    layout = rigid_lines_layout(cfg, model)
+    if not layout.objects:
+        raise MotionError(f"{flag}: {p.name} is a motion input, but the model has no coupled "
+                          "bodies, rods or points to move")
+    out = _read_layout(p, layout, cfg, flag)
+    return out["body"], out["rod"], out["point"]

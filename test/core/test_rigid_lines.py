@@ -210,9 +210,9 @@ def test_line_ends_move_with_their_body_and_the_read_api_names_the_objects():
     assert names == ["rod1", "rod2"]
 
 
-def test_a_motion_input_for_lines_on_rods_is_refused_by_name(tmp_path, capsys):
-    """``simulate`` holds the coupled objects of a file of lines on rods (no motion input on
-    that path): ``--motion`` is refused naming it (exit 2), before anything is built."""
+def test_a_motion_input_for_lines_on_rods_with_nothing_coupled_is_refused(tmp_path, capsys):
+    """``simulate --motion`` on a file of lines on rods that has no coupled body, rod or point
+    to move is refused naming the option (exit 2), before anything is built."""
     from support import cli_main
 
     p = tmp_path / "t.dat"
