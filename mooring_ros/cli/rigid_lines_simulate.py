@@ -100,7 +100,8 @@ def simulate_rigid_lines(args: argparse.Namespace, path: Path) -> int:
         system = rigid_lines.load(path, environment_args(args), dt=args.dt or None)
         drive, duration = None, args.duration
     s = system.system
-    sinks = [CsvSink(args.output, s.names, bodies=s.body_names, time_step=dt_out)]
+    bodies = s.body_names if drive is None else system.body_names     # (the coupled rods')
+    sinks = [CsvSink(args.output, s.names, bodies=bodies, time_step=dt_out)]
     chan = None
     try:
         if args.channels:

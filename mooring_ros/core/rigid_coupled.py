@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .kinematics import euler_rates_to_omega
+from .kinematics import Pose, Twist, euler_rates_to_omega
 from .rigid_drive import coupled_rods, rod_rows
 
 
@@ -72,8 +72,10 @@ class CoupledRows:
     def target(self, poses: dict, rods: dict | None):
         """(positions, velocities, body angular velocities, rod angular velocities) of the
         rows at the inputs: each coupled body's (Pose, Twist) in ``poses`` (by name), each
-        coupled rod's (coordinates, rates) in ``rods`` (by name: 6 or 3 each); a rod not in
-        ``rods`` keeps its last input."""
+        coupled rod's (coordinates, rates) in ``rods`` (by name: 6 or 3 each) or (Pose, Twist)
+        (end A's position and velocity; the rotation turning the rod's input axis and the
+        angular velocity, world axes: ignored for a CoupledPinned rod, whose axis is free); a
+        rod not in ``rods`` keeps its last input."""
         rods = dict(rods or {})
         unknown = [k for k in rods if k not in self.names()]
         if unknown:
@@ -89,7 +91,16 @@ class CoupledRows:
             k += 3
         for i, name, c in self.rods:
             m = 2 if c == 6 else 1
-            if name in rods:
+            if name in rods and isinstance(rods[name][0], Pose):    # the node's pose input
+                pose, twist = rods[name]
+                twist = twist or Twist()
+                w = np.asarray(twist.angular, dtype=float)
+                q = pose.rotation() @ self.q0[i]
+                x[k:k + m] = np.array([np.asarray(pose.position, dtype=float), q])[:m]
+                v[k:k + m] = np.array([np.asarray(twist.linear, dtype=float),
+                                       np.cross(w, q)])[:m]
+                rw[i] = w if c == 6 else 0.0
+            elif name in rods:
                 coords, rates = (np.asarray(a, dtype=float).ravel() for a in rods[name])
                 if coords.size != c or rates.size != c or not (
                         np.all(np.isfinite(coords)) and np.all(np.isfinite(rates))):

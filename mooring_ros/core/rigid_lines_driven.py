@@ -73,11 +73,6 @@ def build(path, mode: str | None = None, integrator: str | None = None,
                           "> 0 s or leave it unset (the file's dtM)")
     system = rigid_lines.load(path, dt=dt or None, start_up=start_up or None,
                               system=DrivenRigidLineSystem, driven=True)
-    coupled = [r.name for r in system.rs.model.rods if r.kind.startswith("coupled")]
-    if coupled:
-        raise ConfigError(f"rods: {', '.join(coupled)}: coupled rods take no motion input in "
-                          f"the node or replay (not supported for {_WHAT}; `simulate --motion` "
-                          "drives them)")
     return system
 
 
@@ -95,11 +90,14 @@ class DrivenRigidLineSystem(RigidLineSystem):
         self.cfg = cfg
         self.coupled = CoupledRows(self.rs)    # coupled rods, coupled bodies carrying rods
         self._driven0 = (self.coupled.x.copy(), self.coupled.v.copy())
+        self._rod_poses: dict = {}      # the Coupled rods' last pose inputs (the node's)
         self.system.reset()         # the sea's time zero: the first initialize's time
 
     # ------------------------------------------------------------------ MooringSystem's API
     names = property(lambda self: self.system.names, doc="The lines' names.")
-    body_names = property(lambda self: self.system.body_names, doc="The coupled bodies.")
+    body_names = property(lambda self: self.system.body_names + list(self.coupled.names()),
+                          doc="The coupled bodies, then the coupled rods (each one's input: "
+                              "a pose of its end A and its rotation, as a body's).")
     body_fairleads = property(lambda self: self.system.body_fairleads,
                               doc="The lines' end B points (body frame).")
     topology = property(lambda self: self.system.topology, doc="The lines' topology.")
@@ -119,7 +117,33 @@ class DrivenRigidLineSystem(RigidLineSystem):
         return self.t if self._started else None
 
     def body_state(self, name: str) -> tuple[Pose, Twist]:
-        return self.system.body_state(name)
+        """A coupled body's pose and twist; of a coupled rod, end A's with the rotation of its
+        input axis onto its axis (its last input's of a Coupled rod)."""
+        if name not in self.coupled.names():
+            return self.system.body_state(name)
+        if name in self._rod_poses:
+            return self._rod_poses[name]
+        i = [r.name for r in self.rs.model.rods].index(name)
+        k = int(self.rs.rod_row[i])
+        q0, q = self.coupled.q0[i], self.rs.r[k + 1]
+        axis, c = np.cross(q0, q), float(q0 @ q)
+        quat = np.array([*axis, 1.0 + c]) if c > -1.0 + 1e-12 else np.array([1.0, 0, 0, 0])
+        return (Pose(self.rs.r[k].copy(), quat / np.linalg.norm(quat)),
+                Twist(self.rs.v[k].copy(), self.rs.arrays["rod_w"][i].copy()))
+
+    def _split(self, bodies: dict | None, rods: dict | None):
+        """(the bodies' inputs, the coupled rods' inputs) of ``bodies`` (the node's: rods by
+        name among the bodies) and ``rods``."""
+        names = self.coupled.names()
+        if not bodies or not any(n in names for n in bodies):
+            return bodies, rods
+        rods = dict(rods or {})
+        rods.update({n: v for n, v in bodies.items() if n in names})
+        for n in names:
+            if n in bodies and self.rs.model.rods[
+                    [r.name for r in self.rs.model.rods].index(n)].kind == "coupled":
+                self._rod_poses[n] = bodies[n]
+        return {n: v for n, v in bodies.items() if n not in names} or None, rods
 
     def set_start_reporter(self, callback) -> None:
         self.system.set_start_reporter(callback)
@@ -140,6 +164,8 @@ class DrivenRigidLineSystem(RigidLineSystem):
         at their input poses), the coupled bodies carrying rods at their body inputs (the
         lines around them start from the file's poses: give those first); its outputs."""
         s = self.system
+        self._rod_poses = {}
+        bodies, rods = self._split(bodies, rods)
         s.initialize(t, pose, twist, bodies=bodies, coupled=coupled)
         st = s.stepper
         arm = s._moving(pose, twist, bodies, coupled)[2]
@@ -174,6 +200,7 @@ class DrivenRigidLineSystem(RigidLineSystem):
         t = float(t)
         if not math.isfinite(t) or t <= self.t:
             raise ValueError(f"t: {t!r} does not advance past the previous time {self.t!r}")
+        bodies, rods = self._split(bodies, rods)
         fl, vel, arm = self.system._moving(pose, twist, bodies, coupled)
         t0, t1 = self.t - self.t_init, t - self.t_init
         p0 = np.asarray(self._fl, dtype=float).reshape(-1, 3)
@@ -222,13 +249,24 @@ class DrivenRigidLineSystem(RigidLineSystem):
         self.anch_fixed = np.ascontiguousarray(self.anch[:k])
         self.anch_fixed_pos = np.ascontiguousarray(self.anch_pos[:k])
 
+    def _rod_wrench(self, out):
+        """``out`` with a row per coupled rod after the bodies' in ``body_force`` and
+        ``body_moment`` (:attr:`body_names`' order): its load on its driver, about end A
+        (:meth:`~.rigid.RigidSystem.rod_force`, MoorDyn-C 2.7.2's ``Step`` return)."""
+        if not self.coupled.rods or out.body_force is None:
+            return out
+        F6 = np.array([self.rs.rod_force(i) for i, _, _ in self.coupled.rods]).reshape(-1, 6)
+        out.body_force = np.vstack([out.body_force, F6[:, :3]])
+        out.body_moment = np.vstack([out.body_moment, F6[:, 3:]])
+        return out
+
     def _outputs(self, acc: np.ndarray, pose: Pose):
         """The lines' outputs with the moving nodes' velocities and accelerations (failures
         that are due first: a released end becomes a free node)."""
         s = self.system
         st = s.stepper
         st.fl, st.flv, st.acc, st.pose = self._fl, self._flv, acc, pose
-        out = self.coupled_wrench(s.out.outputs(st, self._arm))
+        out = self._rod_wrench(self.coupled_wrench(s.out.outputs(st, self._arm)))
         if s.out.failures:
             moving, failed = s.lines.moving.copy(), len(s.out.failed)
             out = s.out.check_failures(st, out, self._arm)

@@ -117,18 +117,12 @@ def test_the_coupled_bodys_line_end_follows_the_platform_input(tmp_path):
 
 
 @pytest.mark.slow          # (it builds the systems it refuses: the scheme's first compilation)
-def test_what_the_node_cannot_run_on_such_files_is_refused_naming_the_option(tmp_path):
+def test_what_the_node_cannot_run_on_such_files_is_refused_naming_the_option():
     refused = ((dict(mode="quasi-static"), "mode"), (dict(integrator="rkn"), "integrator"),
                (dict(dt=0.0), "dt"))
     for kw, field in refused:
         with pytest.raises(MooringInputError, match=f"^{field}: "):
             node_system(BODY, **kw)
-    text = (CASES / "buoy_rod_line.dat").read_text().replace(
-        "1    buoy     Free", "1    buoy     Coupled")
-    path = tmp_path / "coupled_rod.dat"
-    path.write_text(text)
-    with pytest.raises(MooringInputError, match="rods: rod1: coupled rods"):
-        node_system(path)
 
 
 @pytest.mark.slow          # (the first compilation of the lines-with-rods scheme: 20-40 s)
@@ -159,3 +153,42 @@ def test_a_coupled_body_carrying_a_rod_follows_its_input_and_answers_its_load():
         np.testing.assert_allclose(s.sent[-1].out.moment, F6[3:], rtol=1e-12)
     assert s.ticks == 41 and not s.errors
     assert abs(s.sent[-1].out.force[0]) > 1e3            # the surge loads it
+
+
+@pytest.mark.slow          # (the first compilation of the lines-with-rods scheme: 20-40 s)
+def test_a_coupled_rod_follows_its_pose_input_and_answers_its_load():
+    """rod_coupled_lines.dat through the session: the Coupled column rod1 is an input of its own
+    (``rod1/odom``: end A's position and the rotation of its input axis, as a body's; here a
+    surge of 2 m and a pitch of 3 degrees at 12 s), the Coupled point point1 another: at every
+    tick end A and the axis are the input's, the chain's end on end A is there, and the
+    wrench answered for rod1 (after the first body's, the default platform carrying nothing)
+    is its load on its driver about end A (RigidSystem.rod_force, MoorDyn-C's ``Step`` return
+    of a coupled rod: its check is test_rigid_coupled_moordyn.py)."""
+    s = session(CASES / "rod_coupled_lines.dat")
+    assert isinstance(s.system, DrivenRigidLineSystem)
+    assert s.system.body_names == ["platform", "rod1"]
+    w = 2 * math.pi / 12
+    end_a = int(s.system.topology.last[0])
+    for k in range(41):
+        t = 0.025 * k
+        x, xd = 2.0 * math.sin(w * t), 2.0 * w * math.cos(w * t)
+        th, thd = math.radians(3.0) * math.sin(w * t), math.radians(3.0) * w * math.cos(w * t)
+        q = (0.0, math.sin(th / 2), 0.0, math.cos(th / 2))
+        # the twist in body axes (the rod's): a pitch rate about y, the surge rotated into them
+        v_body = (xd * math.cos(th), 0.0, xd * math.sin(th))
+        s.odometry(stamp(t), "world", "rod1", (x, 0.0, -20.0, *q), (*v_body, 0.0, thd, 0.0),
+                   body="rod1")
+        s.odometry(stamp(t), "world", "point1", (x, -10.0, -5.0, 0.0, 0.0, 0.0, 1.0),
+                   (xd, 0.0, 0.0, 0.0, 0.0, 0.0), body="point1")
+        send(s, t)
+        nodes = s.system.rod_nodes("Rod1")
+        axis = (nodes[-1] - nodes[0]) / 25.0
+        np.testing.assert_allclose(nodes[0], [x, 0.0, -20.0], rtol=0, atol=1e-9)
+        np.testing.assert_allclose(axis, [math.sin(th), 0.0, math.cos(th)], rtol=0, atol=1e-9)
+        np.testing.assert_allclose(s.system.r[end_a], [x, 0.0, -20.0], rtol=0, atol=1e-9)
+        out = s.sent[-1].out
+        F6 = s.system.rs.rod_force(0)
+        np.testing.assert_allclose(out.body_force[1], F6[:3], rtol=1e-12)
+        np.testing.assert_allclose(out.body_moment[1], F6[3:], rtol=1e-12)
+    assert s.ticks == 41 and not s.errors
+    assert abs(s.sent[-1].out.body_force[1][0]) > 1e3
