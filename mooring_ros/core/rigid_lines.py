@@ -19,9 +19,12 @@ equilibrium's Newton solve, MoorDyn's relaxations or its unrelaxed start) with t
 held there as the fixed ends. Failures (FAILURE rows, also at rod ends ``R<n>A``) release the
 line end from its object as a point failure does (:meth:`.outputs.OutputAssembler.check_failures`).
 
-Coupled points and bodies of such a file are held at their input positions (no motion input
-here). Waves and a current profile (``model.sea``, the file's WaveKin/Currents) act on the line
-nodes and the rod nodes alike through one set of kinematics windows
+Coupled points, bodies and rods of such a file are held at their input poses here (a coupled
+body that rods attach to is a rigid object, its wrench :meth:`RigidLineSystem.coupled_wrench`);
+:class:`~.rigid_lines_driven.DrivenRigidLineSystem` moves them by their inputs (the node,
+``simulate --motion``). Waves and a current profile (``model.sea``, the file's
+WaveKin/Currents) act on the line nodes and the rod nodes alike through one set of kinematics
+windows
 (:class:`~.rod_fluid.LineRodKinematics`: the lines' rule at the line nodes, the rods' at the rod
 nodes): the lines' fluid arrays are sized line nodes plus rod nodes, the rods' ``node_Uf``,
 ``node_Af``, ``node_eta`` views of their tail, so the scheme's fill

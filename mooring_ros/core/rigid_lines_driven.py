@@ -12,13 +12,19 @@ free rods and bodies together, the coupled bodies' points and the coupled points
 Hermite path through the two inputs' positions and velocities, as MooringSystem's compiled
 schemes: :func:`.kernel.schemes._boundary` with the path's coefficients c0..c3), ``reset``,
 ``started``, ``time``, ``dt``, the lines' ``names``, ``body_names``, ``topology``, ``sea`` and
-``body_state``, and the read API of the rods and free bodies.
+``body_state``, and the read API of the rods and free bodies. The coupled rods and the coupled
+bodies that carry rods (:mod:`.rigid_coupled`) follow their inputs on the same path: a body's
+its body input, a coupled rod's ``rods=`` (MoorDyn's coordinates, ``simulate --motion``) or,
+in the node, an input of its own among ``bodies`` (its name after the bodies' in
+``body_names``: end A's pose, the rotation of its input axis), its wrench (its load on its
+driver about end A) a row after the bodies' in the outputs' ``body_force``/``body_moment``.
+``simulate --motion`` of such a file steps it to each output time.
 
 What it lacks against MooringSystem: the step is fixed (RK4 at the file's dtM, or the ``dt``
 given; no step control: the accuracy check (``solver.tolerance``) is not run, ``tolerance``
 reads 0), no other integrator, no quasi-static mode, no automatic step (dt 0), no snapshot or
-restore, no one-call compiled tick or step blocks; coupled rods (``Coupled``/``CoupledPinned``
-rods) take no motion input here (refused). :func:`build` refuses these options naming them.
+restore, no one-call compiled tick or step blocks. :func:`build` refuses these options naming
+them.
 """
 from __future__ import annotations
 
