@@ -135,7 +135,8 @@ def simulate_rigid_lines(args: argparse.Namespace, path: Path) -> int:
             chan.close()
     if not args.quiet:
         print(f"wrote {steps + 1} rows to {args.output} ({len(system.rods())} rods, "
-              f"{len(system.rs.model.bodies)} bodies with their own dynamics, "
+              f"{sum(b.kind != 'coupled' for b in system.rs.model.bodies)} bodies with their "
+              "own dynamics, "
               f"{s.lines.n_lines} lines)", file=sys.stderr)
     return 0
 

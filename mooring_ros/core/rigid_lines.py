@@ -86,8 +86,8 @@ def read(path: str | Path, environment: dict | None = None, dt: float | None = N
         o.name for o in (*model.rods, *model.bodies) if o.kind.startswith("coupled")]
     if held and not driven:
         logging.getLogger("mooring_ros.config").warning(
-            f"{path.name}: {', '.join(held)}: coupled, held at the input poses (this path takes "
-            "no motion input)")
+            f"{path.name}: {', '.join(held)}: coupled, held at the input poses (no motion "
+            "input: simulate --motion moves them)")
     if dt:
         cfg = cfg.overridden(dt=dt)
     return cfg, model, parsed.attachments
