@@ -128,3 +128,21 @@ class CoupledRows:
                 rs.arrays["rod_aA"][i] = rs.rod_a6[i, :3]
                 k += 2 if c == 6 else 1
         self.x, self.v, self.w, self.rod_w = x, v, w, rw
+
+
+def carried(model, att_node, att_kind, att_obj) -> np.ndarray:
+    """The line end nodes of ``att_node`` (with their ``att_kind``, ``att_obj``: the kernel's
+    attachments) that a coupled object carries: on a coupled body's point, on a coupled rod's
+    end, on the end of a rod on a coupled body."""
+    bodies = {b.name: j for j, b in enumerate(model.bodies)}
+    out = []
+    for nd, kind, o in zip(att_node, att_kind, att_obj):
+        if kind == 2:
+            moved = model.bodies[o].kind == "coupled"
+        else:
+            rod = model.rods[o]
+            moved = rod.kind in ("coupled", "coupled_pinned") or bool(
+                rod.body and model.bodies[bodies[rod.body]].kind == "coupled")
+        if moved:
+            out.append(int(nd))
+    return np.array(out, dtype=np.int64)

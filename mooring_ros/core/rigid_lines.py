@@ -174,6 +174,7 @@ class RigidLineSystem:
                 A[k] = rs.arrays[k] = a[n:]
             self._fluid = fluid
         rigid = kernel.new_rigid_arrays(*(A[f] for f in kernel.rigid.RIGID_FIELDS))
+        self.rigid, self.rigid_arrays = rigid, A        # (the kernel's, and by name)
         # the lines' own arrays (shared) with the objects; the LineSet keeps its own (None):
         # its end loads and net forces are the lines' alone
         L.rigid, L._kargs = rigid, None

@@ -35,7 +35,8 @@ import numpy as np
 
 from .kinematics import Hermite, Pose, Twist
 from .moordyn_file import looks_like_moordyn
-from .rigid_coupled import CoupledRows
+from . import kernel
+from .rigid_coupled import CoupledRows, carried
 from .rigid_lines import RigidLineSystem
 from .schema import ConfigError
 from .stepping import SolverDiverged
@@ -167,11 +168,13 @@ class DrivenRigidLineSystem(RigidLineSystem):
         poses, the lines from the file's start-up with the coupled bodies at ``pose`` (and
         ``bodies``) and the coupled points at ``coupled``; the coupled rods at ``rods`` (name
         -> (coordinates, rates), :meth:`.rigid_coupled.CoupledRows.target`; those not given
-        at their input poses), the coupled bodies carrying rods at their body inputs (the
-        lines around them start from the file's poses: give those first); its outputs."""
+        at their input poses), the coupled bodies carrying rods at their body inputs, the
+        lines' ends they carry where these put them; its outputs."""
         s = self.system
         self._rod_poses = {}
         bodies, rods = self._split(bodies, rods)
+        if self.coupled:
+            self._carried_ends(pose, twist, bodies, coupled, rods)
         s.initialize(t, pose, twist, bodies=bodies, coupled=coupled)
         st = s.stepper
         arm = s._moving(pose, twist, bodies, coupled)[2]
@@ -254,6 +257,23 @@ class DrivenRigidLineSystem(RigidLineSystem):
         self._fair = np.ascontiguousarray(L.moving, dtype=np.int64)
         self.anch_fixed = np.ascontiguousarray(self.anch[:k])
         self.anch_fixed_pos = np.ascontiguousarray(self.anch_pos[:k])
+
+    def _carried_ends(self, pose, twist, bodies, coupled, rods) -> None:
+        """The fixed points of the line ends that the coupled objects carry (the lines'
+        start-up's ends) where the first inputs put those objects, as MoorDyn's ``Init`` starts
+        its lines from the coupled objects' first positions."""
+        s, c, n = self.system, self.coupled, self.n
+        s._moving(pose, twist, bodies, coupled)             # (the bodies' poses)
+        c.x, c.v = (a.copy() for a in self._driven0)
+        r = self.r.copy()
+        r[n:] = self._objects0[0]
+        r[n + c.rows] = c.target(s._poses, rods)[0]
+        kernel.rigid.rigid_kinematics(r, np.zeros_like(r), self.rigid)
+        A = self.rigid_arrays
+        nodes = carried(self.rs.model, A["att_node"], A["att_kind"], A["att_obj"])
+        L = s.lines
+        at = np.isin(L.fixed, nodes)
+        L.fixed_pos[at] = r[L.fixed[at]]
 
     def _rod_wrench(self, out):
         """``out`` with a row per coupled rod after the bodies' in ``body_force`` and

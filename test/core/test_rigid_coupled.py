@@ -147,3 +147,26 @@ def test_simulate_motion_moves_a_coupled_pinned_rods_end_a_and_leaves_its_axis_f
     tilt = 180.0 - np.abs(rows[:, 4])
     assert tilt[0] == pytest.approx(0.0, abs=1e-9) and tilt[-1] > 5.0
     assert np.ptp(tilt[rows[:, 0] > 4.0]) > 0.1
+
+
+@pytest.mark.slow          # (the compiled rods' and lines' terms)
+def test_the_lines_start_where_the_first_input_puts_a_coupled_body_carrying_rods(tmp_path):
+    """A first input 3 m from the file's pose of body1 (body_rod_lines.dat): the lines' start
+    is solved with the ends it carries there, as MoorDyn's Init starts from the coupled
+    objects' first positions: the run is the one of the file with body1 at that pose (X0 3 m),
+    to round-off, at the start and 0.1 s later."""
+    from mooring_ros.core.kinematics import Pose, Twist
+    from mooring_ros.core.rigid_lines_driven import DrivenRigidLineSystem
+
+    moved = tmp_path / "body_moved.dat"
+    moved.write_text(BODY.read_text().replace("1    Coupled     0     0     0",
+                                              "1    Coupled     3     0     0"))
+    a, b = (rigid_lines.load(p, system=DrivenRigidLineSystem, driven=True) for p in (BODY, moved))
+    pose = Pose(np.array([3.0, 0.0, 0.0]))
+    for s in (a, b):
+        s.initialize(0.0, pose, Twist())
+    np.testing.assert_allclose(a.r, b.r, rtol=0, atol=1e-9)
+    for k in range(1, 11):
+        oa, ob = (s.step(0.01 * k, pose, Twist()) for s in (a, b))
+    np.testing.assert_allclose(a.r, b.r, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(oa.force, ob.force, rtol=1e-9)
