@@ -202,3 +202,32 @@ def _still_odom(t):
         "platform"
     m.pose.pose.orientation.w = 1.0
     return m
+
+
+@pytest.mark.slow          # (the compiled lines-with-rods scheme)
+def test_a_coupled_rods_wrench_is_published_on_its_own_topic():
+    """rod_coupled_lines.dat (a Coupled rod and a Coupled point on chains, no BODIES): the node
+    takes rod1's input on rod1/odom (end A's pose, as a body's) and publishes its load on its
+    driver about end A on mooring/wrench/rod1 (world axes), after the default platform's."""
+    from mooring_ros.io.motion import Harmonic, HarmonicMotion
+    from mooring_ros.ros.node import output_types
+    cases = CONFIG_DIR.parent / "test" / "moordyn_cases"
+    pipe, sent = make_pipe(str(cases / "rod_coupled_lines.dat"))
+    s = pipe.system
+    assert s.body_names == ["platform", "rod1"]
+    assert {"mooring/wrench/platform", "mooring/wrench/rod1"} <= set(output_types(s))
+    still = HarmonicMotion([])
+    rod = HarmonicMotion([Harmonic("surge", 0.5, 10.0)], (0.0, 0.0, -20.0, 0.0, 0.0, 0.0))
+    point = HarmonicMotion([Harmonic("surge", 0.5, 10.0)], (0.0, -10.0, -5.0, 0.0, 0.0, 0.0))
+    for k in range(4):
+        t, st = 0.02 * k, cv.sec_to_stamp(0.02 * k)
+        pipe.on_odom(odometry(rod, t, st, "world", "rod1"), body="rod1")
+        pipe.on_odom(odometry(point, t, st, "world", "point1"), body="point1")
+        pipe.on_odom(odometry(still, t, st, "world", "platform"))
+    np.testing.assert_allclose(s.rod_nodes("Rod1")[0], rod(0.06)[0].position, atol=1e-9)
+    msg = [m for topic, m in sent if topic == "mooring/wrench/rod1"][-1]
+    F6 = s.rs.rod_force(0)
+    got = [msg.wrench.force.x, msg.wrench.force.y, msg.wrench.force.z,
+           msg.wrench.torque.x, msg.wrench.torque.y, msg.wrench.torque.z]
+    np.testing.assert_allclose(got, F6, rtol=1e-12)
+    assert abs(F6[0]) > 1e3
