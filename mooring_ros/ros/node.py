@@ -307,6 +307,9 @@ TOPICS = [
      "PoseStamped + TwistStamped, each body after the first (input: pose_twist)"),
     ("in", "<point>/odom", "nav_msgs/Odometry, each coupled point: its position and linear "
                            "velocity (input: odometry; pose_twist: <point>/pose, <point>/twist)"),
+    ("in", "<rod>/odom", "nav_msgs/Odometry, each coupled rod of a MoorDyn file with lines and "
+                         "rods: end A's pose (input: odometry; pose_twist: <rod>/pose, "
+                         "<rod>/twist)"),
     ("in", "/clock", "rosgraph_msgs/Clock (use_sim_time:=true)"),
     ("out", "mooring/wrench", "geometry_msgs/WrenchStamped"),
     ("out", "mooring/wrench/<body>", "geometry_msgs/WrenchStamped (several bodies)"),
