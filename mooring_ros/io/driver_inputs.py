@@ -254,16 +254,18 @@ def _read_layout(p: Path, layout: Layout, cfg, flag: str) -> dict:
 
 def rigid_lines_layout(cfg, model) -> Layout:
     """The coupled objects of a MoorDyn file with lines and rods in MoorDyn's order: its
-    coupled bodies (6 columns; those carrying rods too), its Coupled (6) and CoupledPinned (3)
-    rods by number, its coupled points (3)."""
+    coupled bodies by number (6 columns; those carrying rods too), its Coupled (6) and
+    CoupledPinned (3) rods by number, its coupled points (3)."""
     from ..core.config import DEFAULT_BODY
     from ..core.rigid_drive import coupled_rods
     a = layouts(cfg)[0]
     carried = {p.body for p in cfg.points if p.kind == "body"} | {
         b.name for b in model.bodies if b.kind == "coupled"}
     # (a file without BODIES has the config's default body, carrying nothing: not MoorDyn's)
-    bodies = tuple(o for o in a.objects if o[0] == "body"
-                   and (o[1] != DEFAULT_BODY or o[1] in carried))
+    bodies = tuple(sorted((o for o in a.objects if o[0] == "body"
+                           and (o[1] != DEFAULT_BODY or o[1] in carried)),
+                          key=lambda o: (0, int(o[1][4:])) if o[1][4:].isdigit()
+                          else (1, 0)))                          # by number, as MoorDyn
     points = tuple(o for o in a.objects if o[0] == "point")
     return Layout(bodies + tuple(("rod", name, n) for _, name, n in coupled_rods(model))
                   + points)

@@ -50,6 +50,24 @@ def test_the_motion_columns_of_lines_with_rods_are_moordyns(path, layout):
     assert list(rigid_lines_layout(cfg, model).objects) == layout
 
 
+def test_the_coupled_bodies_columns_go_by_number(tmp_path):
+    """Body2 carrying the chains (its points first in POINTS) and Body1 the column: MoorDyn's
+    columns are body1's, then body2's (by number), whatever the order the lines met them."""
+    text = BODY.read_text().replace(
+        "1    Coupled     0     0     0     0     0      0     0        0      0       0       0 "
+        "    0\n",
+        "1    Coupled     50    0     0     0     0      0     0        0      0       0       0 "
+        "    0\n2    Coupled     0     0     0     0     0      0     0        0      0       0 "
+        "      0     0\n").replace("1    Body1      6.0", "1    Body2      6.0").replace(
+        "2    Body1     -6.0", "2    Body2     -6.0")
+    path = tmp_path / "two.dat"
+    path.write_text(text)
+    cfg, model, _ = rigid_lines.read(path, driven=True)
+    assert [b.name for b in cfg.bodies] == ["body2", "body1"]
+    assert list(rigid_lines_layout(cfg, model).objects) == [("body", "body1", 6),
+                                                            ("body", "body2", 6)]
+
+
 def _motion(tmp_path, rows, header="# Time Body1x Body1y Body1z Body1roll Body1pitch Body1yaw"):
     m = tmp_path / "m.dat"
     m.write_text(header + "\n" + "\n".join(" ".join(map(str, r)) for r in rows) + "\n")
