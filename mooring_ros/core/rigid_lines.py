@@ -19,9 +19,12 @@ equilibrium's Newton solve, MoorDyn's relaxations or its unrelaxed start) with t
 held there as the fixed ends. Failures (FAILURE rows, also at rod ends ``R<n>A``) release the
 line end from its object as a point failure does (:meth:`.outputs.OutputAssembler.check_failures`).
 
-Coupled points and bodies of such a file are held at their input positions (no motion input
-here). Waves and a current profile (``model.sea``, the file's WaveKin/Currents) act on the line
-nodes and the rod nodes alike through one set of kinematics windows
+Coupled points, bodies and rods of such a file are held at their input poses here (a coupled
+body that rods attach to is a rigid object, its wrench :meth:`RigidLineSystem.coupled_wrench`);
+:class:`~.rigid_lines_driven.DrivenRigidLineSystem` moves them by their inputs (the node,
+``simulate --motion``). Waves and a current profile (``model.sea``, the file's
+WaveKin/Currents) act on the line nodes and the rod nodes alike through one set of kinematics
+windows
 (:class:`~.rod_fluid.LineRodKinematics`: the lines' rule at the line nodes, the rods' at the rod
 nodes): the lines' fluid arrays are sized line nodes plus rod nodes, the rods' ``node_Uf``,
 ``node_Af``, ``node_eta`` views of their tail, so the scheme's fill
@@ -46,10 +49,18 @@ _NONE = np.zeros((0, 3))
 
 
 def load(path: str | Path, environment: dict | None = None, dt: float | None = None,
-         start_up: str | None = None, system=None):
+         start_up: str | None = None, system=None, driven: bool = False):
     """A :class:`RigidLineSystem` (or the subclass ``system``) of the MoorDyn file ``path``
     (lines with rods or free bodies); ``environment``, ``dt`` and the start-up method
-    ``start_up`` as the command line or the node gives them."""
+    ``start_up`` as the command line or the node gives them; ``driven``: the coupled objects
+    take a motion input (no warning that they are held)."""
+    cfg, model, attachments = read(path, environment, dt, start_up, driven)
+    return (system or RigidLineSystem)(cfg, model, attachments, dt=cfg.solver.dt or None)
+
+
+def read(path: str | Path, environment: dict | None = None, dt: float | None = None,
+         start_up: str | None = None, driven: bool = False):
+    """(the lines' config, the rods and bodies, the attachments) of :func:`load`."""
     from .config import from_dict
     from .moordyn_file import parse
     from .rigid import load_model
@@ -72,14 +83,14 @@ def load(path: str | Path, environment: dict | None = None, dt: float | None = N
             "at the input poses, where they start at rest (MoorDyn-C 2.7.2's initial-condition "
             "stage moves free rods and bodies with the lines; with TmaxIC 0 both start alike)")
     held = [p.name for p in cfg.points if p.kind in ("coupled", "body")] + [
-        o.name for o in model.rods if o.kind.startswith("coupled")]
-    if held:
+        o.name for o in (*model.rods, *model.bodies) if o.kind.startswith("coupled")]
+    if held and not driven:
         logging.getLogger("mooring_ros.config").warning(
-            f"{path.name}: {', '.join(held)}: coupled, held at the input poses (this path takes "
-            "no motion input)")
+            f"{path.name}: {', '.join(held)}: coupled, held at the input poses (no motion "
+            "input: simulate --motion moves them)")
     if dt:
         cfg = cfg.overridden(dt=dt)
-    return (system or RigidLineSystem)(cfg, model, parsed.attachments, dt=cfg.solver.dt or None)
+    return cfg, model, parsed.attachments
 
 
 class RigidLineSystem:
@@ -163,6 +174,7 @@ class RigidLineSystem:
                 A[k] = rs.arrays[k] = a[n:]
             self._fluid = fluid
         rigid = kernel.new_rigid_arrays(*(A[f] for f in kernel.rigid.RIGID_FIELDS))
+        self.rigid, self.rigid_arrays = rigid, A        # (the kernel's, and by name)
         # the lines' own arrays (shared) with the objects; the LineSet keeps its own (None):
         # its end loads and net forces are the lines' alone
         L.rigid, L._kargs = rigid, None
@@ -227,11 +239,28 @@ class RigidLineSystem:
             kernel.forces._accel(self.r, self.v, self.data, self.acc)
         kin.forget()
 
+    def coupled_wrench(self, out):
+        """``out`` with the wrench of each coupled body that carries rods (a rigid object
+        here, its lines' ends on it) the load of what it carries on its driver
+        (:meth:`~.rigid.RigidSystem.body_force`, MoorDyn-C 2.7.2's ``Step`` return of a
+        coupled body: its rods' and lines' loads less their inertial reaction)."""
+        names = list(self.system.body_names)
+        for i, b in enumerate(self.rs.model.bodies):
+            if b.kind != "coupled" or b.name not in names or out.body_force is None:
+                continue
+            j = names.index(b.name)
+            F6 = self.rs.body_force(i)
+            out.body_force, out.body_moment = out.body_force.copy(), out.body_moment.copy()
+            out.body_force[j], out.body_moment[j] = F6[:3], F6[3:]
+            if j == 0:
+                out.force, out.moment = F6[:3].copy(), F6[3:].copy()
+        return out
+
     def outputs(self):
         """The lines' outputs at the state (failures that are due happen first)."""
         s = self.system
         st = s.stepper
-        out = s.out.outputs(st, self._arm)
+        out = self.coupled_wrench(s.out.outputs(st, self._arm))
         if s.out.failures:
             moving, failed = s.lines.moving.copy(), len(s.out.failed)
             st.fl, st.flv = self._fl, np.zeros_like(self._fl)
