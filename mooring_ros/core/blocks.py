@@ -6,8 +6,8 @@ the rows' loads as arrays (what a results file writes), not an
 :class:`~.outputs.Outputs` a row.
 
 It runs where the one-call tick runs (one body carrying every moving node, central
-difference, still water or a uniform current, the compiled schemes) and no line failure is
-configured (a failure is checked on each row's full outputs).
+difference or generalised-alpha, still water or a uniform current, the compiled schemes) and
+no line failure is configured (a failure is checked on each row's full outputs).
 """
 from __future__ import annotations
 
@@ -60,16 +60,20 @@ def advance_block(stepper, times: np.ndarray, pos: np.ndarray, quat: np.ndarray,
                      int(st.check_now)], dtype=np.int64)
     fctl = np.array([st.error_estimate])
     p = st.integrator.order
+    ga = st.integrator.parameters if st.integrator.implicit else np.empty(0)
+    evals = np.zeros(1, dtype=np.int64)
     done, r, v, a_new, have_new, last, steps, refined = block_central_difference(
         times, pos, quat, lin, ang, st.t, st.t_init, st.h_max, st.tolerance, st.fixed_dt,
         2.0 ** p / (2.0 ** p - 1.0), 2.0 ** p, st.WINDOW, st.CHECK_INTERVAL, st.SNAP_CHANGE,
         st.MAX_LEVEL, st.r, st.v, a if have else np.empty_like(st.r), have, st.fl, st.flv,
         st.last_tension.copy(), st.t_scale, ictl, fctl, L.kernel_args(), st.nodes.ends, fair,
-        anch, wrench)
+        anch, wrench, ga, evals)
     st.level, st.accuracy_checks, st.accuracy_exceeded = (int(ictl[LEVEL]), int(ictl[CHECKS]),
                                                           int(ictl[EXCEEDED]))
     st.next_check, st.check_now = int(ictl[NEXT_CHECK]), bool(ictl[CHECK_NOW])
     st.error_estimate = float(fctl[0])
+    if st.integrator.implicit:
+        st.integrator.newton_evaluations += int(evals[0])
     out = None
     if done:
         i = done - 1

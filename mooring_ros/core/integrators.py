@@ -155,6 +155,8 @@ class GeneralizedAlpha(Integrator):
         self.alpha_f = rho / (rho + 1.0)
         self.gamma = 0.5 - self.alpha_m + self.alpha_f
         self.beta = 0.25 * (1.0 - self.alpha_m + self.alpha_f) ** 2
+        #: (alpha_m, alpha_f, beta, gamma) for the compiled one-call tick
+        self.parameters = np.array([self.alpha_m, self.alpha_f, self.beta, self.gamma])
         self._a = None
         #: force evaluations of the steps' Newton iterations so far (a diagnostic: one per
         #: step where no segment turns taut or slack and no node touches or leaves the bed)

@@ -4,7 +4,8 @@
 time, the moving nodes' last positions, velocities and accelerations, the kinematics windows),
 the step control (the step level, the error estimate, when the next accuracy check is due) and
 the counters, and advances them over a tick: in one compiled call (:meth:`one_call_tick`:
-central difference, one body, still water or a uniform current), or on the general path
+central difference or generalised-alpha, one body, still water or a uniform current), or on
+the general path
 (:meth:`tick`: every scheme, waves, several bodies, coupled and free points), both under the
 same accuracy control (step doubling, :meth:`_check_accuracy`).
 """
@@ -17,6 +18,7 @@ import numba
 import numpy as np
 
 from . import integrators, kernel, viscoelastic
+from .kernel.implicit_tick import tick_generalized_alpha
 from .kinematics import Hermite, Pose
 from .schema import MooringInputError
 from .substeps import advance
@@ -192,12 +194,14 @@ class Stepper:
         """Whether the next tick may run in one compiled call (:meth:`one_call_tick`)."""
         return (self.nodes.one_call and self.compiled and not self.parallel
                 and self.kin is None and not self.lines.n_vis
-                and isinstance(self.integrator, integrators.CentralDifference))
+                and isinstance(self.integrator, (integrators.CentralDifference,
+                                                 integrators.GeneralizedAlpha)))
 
     def one_call_tick(self, t: float, pose: Pose, twist, substeps: int | None):
-        """The tick in compiled calls (kernel.tick_central_difference), one per window of the
-        accuracy control (one for the whole tick at a fixed step): one body carrying every
-        moving node, central difference, no kinematics windows (still water or a uniform
+        """The tick in compiled calls (kernel.tick_central_difference, or
+        kernel.implicit_tick.tick_generalized_alpha), one per window of the accuracy control
+        (one for the whole tick at a fixed step): one body carrying every moving node, central
+        difference or generalised-alpha, no kinematics windows (still water or a uniform
         current). The same arithmetic as the general path (the body's points, the Hermite path,
         the steps, the end loads and the outputs, the accuracy check's runs when one is due),
         without its Python per piece.
@@ -275,10 +279,19 @@ class Stepper:
         a = start[2]
         have = a is not None
         a = a.copy() if have else np.empty_like(r)
-        res = kernel.tick_central_difference(k, (tb - ta) / k, t0, t1 - t0, ta,
-                                             (tb - t0) / (t1 - t0), r, v, a, have, *motion,
-                                             self.fl, self.flv, L.kernel_args(),
-                                             self.nodes.ends, None)
+        it = self.integrator
+        if it.implicit:
+            evals = np.zeros(1, dtype=np.int64)
+            res = tick_generalized_alpha(k, (tb - ta) / k, t0, t1 - t0, ta,
+                                         (tb - t0) / (t1 - t0), r, v, a, have, *motion, self.fl,
+                                         self.flv, L.kernel_args(), self.nodes.ends,
+                                         it.parameters, evals)
+            it.newton_evaluations += int(evals[0])
+        else:
+            res = kernel.tick_central_difference(k, (tb - ta) / k, t0, t1 - t0, ta,
+                                                 (tb - t0) / (t1 - t0), r, v, a, have, *motion,
+                                                 self.fl, self.flv, L.kernel_args(),
+                                                 self.nodes.ends, None)
         if res.status != kernel.TICK_DONE:
             return None
         return (k, r, v, a, L.seabed.p0.copy(), res.fl, res.vel, res.arm, res.acc, res.wrench,

@@ -31,6 +31,8 @@ def _cases():
         "ecn_snap_refined": (load("ecn_conf2"), SNAP, 0.02),
         "oc4_fixed_dt": (load("oc4_semisubmersible").with_segments(20).with_solver(dt=0.002),
                          OC4, 0.05),
+        "oc4_generalized_alpha": (load("oc4_semisubmersible").with_segments(20).with_solver(
+            integrator="generalized_alpha"), OC4, 0.01),
     }
 
 
@@ -42,7 +44,8 @@ def _rows(cfg, motion, times):
     return [m(t) for t in times], motion_block.sample(m, times)
 
 
-@pytest.mark.parametrize("name", ["oc4_control", "ecn_snap_refined", "oc4_fixed_dt"])
+@pytest.mark.parametrize("name", ["oc4_control", "ecn_snap_refined", "oc4_fixed_dt",
+                                  "oc4_generalized_alpha"])
 def test_a_block_equals_its_rows_stepped_one_at_a_time_bit_for_bit(name):
     cfg, motion, dt_out = _cases()[name]
     times = np.arange(0, 201) * dt_out

@@ -15,10 +15,12 @@ from support import CONFIG_DIR
 from support.reference_schemes import use_python_schemes
 
 
-def run(cfg, compiled, amplitude, period, ticks, dt_out):
+def run(cfg, compiled, amplitude, period, ticks, dt_out, prepare=None):
     system = MooringSystem(cfg)
     if not compiled:
         use_python_schemes(system)
+    if prepare is not None:          # (a test's change to the system before its first step)
+        prepare(system)
     out = []
     for k in range(ticks):
         t = k * dt_out

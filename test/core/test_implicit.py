@@ -133,6 +133,35 @@ def test_implicit_equals_the_explicit_scheme_at_converged_steps(name, amplitude,
     assert err < tol
 
 
+def _general_path(system):
+    """``system`` stepping on the general path (``Stepper.tick``: the compiled substeps, the
+    step control in Python), never in the one-call tick."""
+    system.stepper.one_call_ready = lambda: False
+
+
+@pytest.mark.parametrize("name,dt,tolerance,amplitude,period,ticks,dt_out", [
+    ("oc4_semisubmersible", 0.0, 1e-3, 2.0, 10.0, 150, 0.01),  # the step control's checks
+    ("ecn_conf1", 2e-4, 0.0, 0.1, 1.58, 100, 0.002),           # a fixed step, seabed friction
+    ("ecn_conf2", 0.0, 1e-3, 0.125, 1.58, 40, 0.01),           # a snap: the step refined
+])
+def test_one_call_tick_equals_the_general_path_bit_for_bit(name, dt, tolerance, amplitude,
+                                                           period, ticks, dt_out):
+    """Issue 30 item 1: the implicit scheme's tick in one compiled call a window (the body's
+    points, the Hermite path, the steps, the end loads: kernel.implicit_tick) against the same
+    scheme on the general path, driven piece by piece in Python (the same steps, the same
+    accuracy checks), to the last bit."""
+    cfg = load(name).with_solver(integrator=GA, dt=dt, tolerance=tolerance)
+    fast, sf = run(cfg, True, amplitude, period, ticks, dt_out)
+    ref, sr = run(cfg, True, amplitude, period, ticks, dt_out, prepare=_general_path)
+    assert sf.one_call_ticks == ticks - 1 and sr.one_call_ticks == 0
+    assert sf.steps == sr.steps >= ticks - 1
+    assert sf.accuracy_checks == sr.accuracy_checks and sf.level == sr.level
+    if name == "ecn_conf2":
+        assert sr.refined_ticks > 0
+    assert np.array_equal(fast, ref)
+    assert np.array_equal(sf.r, sr.r) and np.array_equal(sf.v, sr.v)
+
+
 def test_a_step_above_the_explicit_limit_is_accepted_and_stable():
     cfg = load("ecn_conf1")
     limit = MooringSystem(cfg.with_solver(integrator="central_difference")).dt_limit

@@ -9,7 +9,8 @@
 - :mod:`.implicit`: the implicit scheme (generalised-alpha, linearly implicit), its system
   solved along the lines by :mod:`.banded` (block tridiagonal, 3x3 blocks);
 - :mod:`.tick`: the one-call tick, the body's points (the one quaternion rotation), the motion
-  check, the end loads and the outputs' compiled parts.
+  check, the end loads and the outputs' compiled parts; :mod:`.implicit_tick` the implicit
+  scheme's one-call tick; :mod:`.block` many ticks in one call, the step control compiled.
 """
 from .bed import bed_height, bed_heights  # noqa: F401
 from .rigid import RigidArrays, new_rigid_arrays  # noqa: F401

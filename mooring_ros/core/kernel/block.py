@@ -13,6 +13,7 @@ import math
 import numpy as np
 from numba import njit
 
+from .implicit_tick import tick_generalized_alpha
 from .tick import TICK_DONE, max_relative_change, tick_central_difference
 
 #: ``ictl`` (in and out): the step control's integers
@@ -21,16 +22,24 @@ LEVEL, CHECKS, EXCEEDED, NEXT_CHECK, CHECK_NOW = 0, 1, 2, 3, 4
 
 @njit(cache=True)
 def _run(k, t0, t1, ta, tb, r0, v0, a0, have, p00, pos, quat, lin, ang, fl0, flv0, data, ends,
-         r, v, a, p0):
+         r, v, a, p0, ga, evals):
     """The window [ta, tb] of the tick [t0, t1] in ``k`` steps from (r0, v0, a0 with ``have``,
-    the seabed's stick origins p00) into (r, v, a, p0): ``Stepper._one_call_run``."""
+    the seabed's stick origins p00) into (r, v, a, p0): ``Stepper._one_call_run``; central
+    difference, or generalised-alpha of parameters ``ga`` when it has any (its Newton
+    evaluations counted in ``evals[0]``)."""
     data.p0[:, :] = p00
     r[:, :] = r0
     v[:, :] = v0
     if have:
         a[:, :] = a0
-    res = tick_central_difference(k, (tb - ta) / k, t0, t1 - t0, ta, (tb - t0) / (t1 - t0), r,
-                                  v, a, have, pos, quat, lin, ang, fl0, flv0, data, ends, None)
+    if ga.shape[0]:
+        res = tick_generalized_alpha(k, (tb - ta) / k, t0, t1 - t0, ta, (tb - t0) / (t1 - t0),
+                                     r, v, a, have, pos, quat, lin, ang, fl0, flv0, data, ends,
+                                     ga, evals)
+    else:
+        res = tick_central_difference(k, (tb - ta) / k, t0, t1 - t0, ta, (tb - t0) / (t1 - t0),
+                                      r, v, a, have, pos, quat, lin, ang, fl0, flv0, data, ends,
+                                      None)
     p0[:, :] = data.p0
     return res
 
@@ -57,14 +66,17 @@ def _error(T_coarse, T_fine, t_scale, gain):
 def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, tol, fixed_dt,
                              gain, p2, window, check_interval, snap, max_level, r, v, a, have_a,
                              fl0, flv0, last_tension, t_scale, ictl, fctl, data, ends, fair_out,
-                             anch_out, wrench_out):
+                             anch_out, wrench_out, ga, evals):
     """The rows ``times`` (after ``t_prev``; the body's motion ``pos``, ``quat``, ``lin``,
     ``ang`` a row each) from the state (r, v, a with ``have_a``; the body's points ``fl0``
     moving with ``flv0``), each as ``Stepper.one_call_tick`` does it: the tick in windows, a
     window checked by step doubling when due (``ictl``: level, checks, exceeded, next check,
     check now; ``fctl[0]``: the error estimate; ``last_tension``: the fairlead tensions of the
     last window, all updated in place). Row i's fairlead and anchor tensions and the first
-    body's wrench go to ``fair_out[i]``, ``anch_out[i]``, ``wrench_out[i]``.
+    body's wrench go to ``fair_out[i]``, ``anch_out[i]``, ``wrench_out[i]``. The scheme is
+    central difference, or generalised-alpha when ``ga`` holds its parameters (alpha_m,
+    alpha_f, beta, gamma; its Newton evaluations counted in ``evals[0]``): the same step
+    control for both.
 
     Stops at the first row whose tick is not done (a non-finite state, a motion that is not
     well formed): that row and those after it are not taken, the state and the control are as
@@ -110,7 +122,7 @@ def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, to
             level = ictl[LEVEL]
             n = max(1, int(math.ceil((tb - ta) / (h_max / 2.0 ** level) - 1e-9)))
             res = _run(n, t0, t1, ta, tb, sr, sv, sa, have, sp0, p, q, w_lin, w_ang, fl_prev,
-                       flv_prev, data, ends, kr, kv, ka, kp0)
+                       flv_prev, data, ends, kr, kv, ka, kp0, ga, evals)
             if res.status != TICK_DONE:
                 ok = False
                 break
@@ -130,7 +142,8 @@ def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, to
                 ictl[CHECK_NOW] = 0
                 while True:
                     fine = _run(2 * n, t0, t1, ta, tb, sr, sv, sa, have, sp0, p, q, w_lin,
-                                w_ang, fl_prev, flv_prev, data, ends, fr, fv, fa, fp0)
+                                w_ang, fl_prev, flv_prev, data, ends, fr, fv, fa, fp0, ga,
+                                evals)
                     if fine.status != TICK_DONE:
                         ok = False
                         break

@@ -173,30 +173,51 @@ def tick_central_difference(n, h, t0, H, ta, s, r, v, a, have_a, pos, quat, lin,
     TICK_BAD_MOTION, with nothing changed, when the motion is not finite or the quaternion's
     norm is not 1 within 1e-3 (:func:`motion_ok`: the caller's kinematics.check_motion then
     names the field)."""
-    K, nl = ends.local.shape[0], ends.first.shape[0]
+    fl, vel, arm, acc, status = tick_start(pos, quat, lin, ang, fl0, flv0, H, s, ends)
+    if status == TICK_DONE:
+        C = ends.C
+        advance_central_difference(n, h, ta, r, v, a, have_a, C[0], C[1], C[2], C[3], t0, H,
+                                   ends.fair, ends.anch, ends.anchor_pos, data, False, _NO_COEF,
+                                   0.0, 1.0, lines)
+    return tick_end(status, r, v, data, ends, fl, vel, arm, acc)
+
+
+@njit(cache=True)
+def tick_start(pos, quat, lin, ang, fl0, flv0, H, s, ends):
+    """The first part of a one-call tick (:func:`tick_central_difference`): the motion's check
+    (:func:`motion_ok`), the body's points at the new pose (``fl``, ``vel``, ``arm``), their
+    cubic Hermite path from ``fl0``, ``flv0`` over [t0, t0 + H] into ``ends.C`` and its
+    acceleration at t0 + s H (``acc``). Returns (fl, vel, arm, acc, status): TICK_DONE, or
+    TICK_BAD_MOTION with the path not set."""
+    K = ends.local.shape[0]
     fl, vel, arm, acc = np.empty((K, 3)), np.empty((K, 3)), np.empty((K, 3)), np.empty((K, 3))
+    if not motion_ok(pos, quat, lin, ang):
+        return fl, vel, arm, acc, TICK_BAD_MOTION
+    rigid_points(pos, quat, lin, ang, ends.local, fl, vel, arm)
+    C = ends.C
+    c0, c1, c2, c3 = C[0], C[1], C[2], C[3]
+    for j in range(fl.shape[0]):
+        for c in range(3):
+            p0, p1, v0, v1 = fl0[j, c], fl[j, c], flv0[j, c], vel[j, c]
+            c0[j, c] = p0
+            c1[j, c] = H * v0
+            c2[j, c] = 3 * (p1 - p0) - H * (2 * v0 + v1)
+            c3[j, c] = 2 * (p0 - p1) + H * (v0 + v1)
+            acc[j, c] = (2 * c2[j, c] + 6 * s * c3[j, c]) / (H * H)
+    return fl, vel, arm, acc, TICK_DONE
+
+
+@njit(cache=True)
+def tick_end(status, r, v, data, ends, fl, vel, arm, acc):
+    """The last part of a one-call tick: whether the state (r, v) is finite (else
+    TICK_NON_FINITE), then its loads (:func:`end_loads`, :func:`assemble_ends`,
+    :func:`line_ends`) with the path's acceleration ``acc``; the :class:`TickResult`."""
+    nl = ends.first.shape[0]
     wrench = np.empty((ends.n_bodies, 6))
     f_fair, f_anchor = np.empty((nl, 3)), np.empty((nl, 3))
     fair_t, anch_t, anch_lt, fair_lt = np.empty(nl), np.empty(nl), np.empty(nl), np.empty(nl)
     angle, vertical, uplift = np.empty(nl), np.empty(nl), np.empty(nl, dtype=np.bool_)
-    status = TICK_DONE
-    if not motion_ok(pos, quat, lin, ang):
-        status = TICK_BAD_MOTION
-    else:
-        rigid_points(pos, quat, lin, ang, ends.local, fl, vel, arm)
-        C = ends.C
-        c0, c1, c2, c3 = C[0], C[1], C[2], C[3]
-        for j in range(fl.shape[0]):
-            for c in range(3):
-                p0, p1, v0, v1 = fl0[j, c], fl[j, c], flv0[j, c], vel[j, c]
-                c0[j, c] = p0
-                c1[j, c] = H * v0
-                c2[j, c] = 3 * (p1 - p0) - H * (2 * v0 + v1)
-                c3[j, c] = 2 * (p0 - p1) + H * (v0 + v1)
-                acc[j, c] = (2 * c2[j, c] + 6 * s * c3[j, c]) / (H * H)
-        advance_central_difference(n, h, ta, r, v, a, have_a, c0, c1, c2, c3, t0, H, ends.fair,
-                                   ends.anch, ends.anchor_pos, data, False, _NO_COEF, 0.0, 1.0,
-                                   lines)
+    if status == TICK_DONE:
         total = 0.0
         for i in range(r.shape[0]):
             for c in range(3):
