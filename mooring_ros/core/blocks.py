@@ -67,7 +67,7 @@ def advance_block(stepper, times: np.ndarray, pos: np.ndarray, quat: np.ndarray,
         2.0 ** p / (2.0 ** p - 1.0), 2.0 ** p, st.WINDOW, st.CHECK_INTERVAL, st.SNAP_CHANGE,
         st.MAX_LEVEL, st.r, st.v, a if have else np.empty_like(st.r), have, st.fl, st.flv,
         st.last_tension.copy(), st.t_scale, ictl, fctl, L.kernel_args(), st.nodes.ends, fair,
-        anch, wrench, ga, evals)
+        anch, wrench, ga, evals, st.integrator.implicit and st.spans)
     st.level, st.accuracy_checks, st.accuracy_exceeded = (int(ictl[LEVEL]), int(ictl[CHECKS]),
                                                           int(ictl[EXCEEDED]))
     st.next_check, st.check_now = int(ictl[NEXT_CHECK]), bool(ictl[CHECK_NOW])

@@ -97,6 +97,9 @@ class Stepper:
                      np.append(L.first_seg, len(L.l0)).astype(np.int64))
         self.threads = threads
         self.parallel = L.n_lines > 1 and threads > 1
+        #: whether the implicit scheme's steps may span several rows of a block (core.blocks;
+        #: tests turn it off to compare with the tick-by-tick path)
+        self.spans = True
         #: progress(t) after each window of a tick (MooringSystem.set_step_progress), or None
         self.progress = None
 

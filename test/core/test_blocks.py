@@ -2,7 +2,8 @@
 same rows taken by ``step`` one at a time, bit for bit (tensions, wrench, the state, the
 step control and its counters), on a smooth case (OC4, the control's windows and checks), a
 snapping slack chain (ECN Conf. 2 at 1.58 s, where the control refines the step and so the
-level moves within a block), a fixed step (checked, not refined); a block stops at a row whose
+level moves within a block), a fixed step (checked, not refined), the implicit scheme (its
+steps within the rows; across them: test_implicit_spans); a block stops at a row whose
 motion is not well formed, with the state of the row before it. The reference is the
 tick-by-tick path (`Stepper.one_call_tick`), which the rest of the suite validates against
 MoorDyn, the thesis and closed forms; the sampled motion (``motion_block.sample``) against the
@@ -53,6 +54,7 @@ def test_a_block_equals_its_rows_stepped_one_at_a_time_bit_for_bit(name):
     ref = MooringSystem(cfg)
     expected = [ref.step(t, *pt) for t, pt in zip(times.tolist(), rows)]
     system = MooringSystem(cfg)
+    system.stepper.spans = False      # (the implicit scheme's steps across rows: test_spans)
     system.step(float(times[0]), *rows[0])
     blocks, i = [], 1
     while i < len(times):                      # blocks of 37 rows, the last one shorter

@@ -14,7 +14,8 @@ import numpy as np
 from numba import njit
 
 from .implicit_tick import tick_generalized_alpha
-from .tick import TICK_DONE, max_relative_change, tick_central_difference
+from .span import interpolated_loads
+from .tick import TICK_DONE, max_relative_change, motion_ok, tick_central_difference
 
 #: ``ictl`` (in and out): the step control's integers
 LEVEL, CHECKS, EXCEEDED, NEXT_CHECK, CHECK_NOW = 0, 1, 2, 3, 4
@@ -66,7 +67,7 @@ def _error(T_coarse, T_fine, t_scale, gain):
 def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, tol, fixed_dt,
                              gain, p2, window, check_interval, snap, max_level, r, v, a, have_a,
                              fl0, flv0, last_tension, t_scale, ictl, fctl, data, ends, fair_out,
-                             anch_out, wrench_out, ga, evals):
+                             anch_out, wrench_out, ga, evals, span):
     """The rows ``times`` (after ``t_prev``; the body's motion ``pos``, ``quat``, ``lin``,
     ``ang`` a row each) from the state (r, v, a with ``have_a``; the body's points ``fl0``
     moving with ``flv0``), each as ``Stepper.one_call_tick`` does it: the tick in windows, a
@@ -76,7 +77,10 @@ def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, to
     body's wrench go to ``fair_out[i]``, ``anch_out[i]``, ``wrench_out[i]``. The scheme is
     central difference, or generalised-alpha when ``ga`` holds its parameters (alpha_m,
     alpha_f, beta, gamma; its Newton evaluations counted in ``evals[0]``): the same step
-    control for both.
+    control for both. With ``span`` (the implicit scheme) a step may end beyond the next row:
+    a tick then ends at the last row within the step in use (h_max / 2^level) after the last
+    tick's end, and the rows inside it are the loads of the state interpolated over it
+    (:func:`~.span.interpolated_loads`); without, each row is a tick.
 
     Stops at the first row whose tick is not done (a non-finite state, a motion that is not
     well formed): that row and those after it are not taken, the state and the control are as
@@ -98,8 +102,15 @@ def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, to
                                    flv_prev, data, ends, None)
     t_last = t_prev
     done, steps_total, refined = 0, 0, 0
-    for i in range(times.shape[0]):
-        t = times[i]
+    i = 0
+    while i < times.shape[0]:
+        j = i                       # the row this tick ends at (after i with ``span``)
+        if span and have:
+            h_now = h_max / 2.0 ** ictl[LEVEL]
+            while (j + 1 < times.shape[0] and times[j + 1] - t_last <= h_now * (1.0 + 1e-9)
+                   and motion_ok(pos[j], quat[j], lin[j], ang[j])):
+                j += 1
+        t = times[j]
         t0, t1 = t_last - base, t - base
         m = 1
         if tol > 0.0:
@@ -114,7 +125,7 @@ def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, to
         s_have = have
         sp0[:, :] = data.p0
         rp0[:, :] = sp0
-        p, q, w_lin, w_ang = pos[i], quat[i], lin[i], ang[i]
+        p, q, w_lin, w_ang = pos[j], quat[j], lin[j], ang[j]
         ta, steps, ok = t0, 0, True
         res = last
         for w in range(1, m + 1):
@@ -192,15 +203,20 @@ def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, to
             have = s_have
             break
         data.p0[:, :] = sp0
+        for k in range(i, j):       # the rows inside the step (span.interpolated_loads)
+            interpolated_loads((times[k] - base - t0) / (t1 - t0), t1 - t0, rr, rv, ra, sr, sv,
+                               sa, pos[k], quat[k], lin[k], ang[k], data, ends, fr, fv,
+                               fair_out[k], anch_out[k], wrench_out[k])
         fl_prev[:, :] = res.fl
         flv_prev[:, :] = res.vel
         last_tension[:] = res.fair_t
-        fair_out[i, :] = res.fair_t
-        anch_out[i, :] = res.anch_t
-        wrench_out[i, :] = res.wrench[0]
+        fair_out[j, :] = res.fair_t
+        anch_out[j, :] = res.anch_t
+        wrench_out[j, :] = res.wrench[0]
         last = res
         t_last = t
         steps_total += steps
-        refined += int(ictl[LEVEL] > 0)
-        done += 1
+        refined += (j - i + 1) * int(ictl[LEVEL] > 0)
+        done += j - i + 1
+        i = j + 1
     return done, sr, sv, sa, have, last, steps_total, refined

@@ -1,0 +1,72 @@
+"""The implicit scheme's steps across output rows (issue 30 item 2): in a block of rows
+(``MooringSystem.step_block``, what ``simulate`` runs) a generalised-alpha step may be longer
+than the output interval; the rows inside a step are the loads of the state interpolated over
+it (kernel/span.py). Reference: central difference at an eighth of its stable step (converged)
+through the same ramped motion, row by row: the peak and mean fairlead tensions after the ramp
+within 1 %, and the rows inside the steps as close to it as the rows at the steps' ends (the
+interpolant adds no error of its own to the scheme's)."""
+import numpy as np
+import pytest
+
+from mooring_ros.core.system import MooringSystem
+from mooring_ros.io import motion_block
+from mooring_ros.io.motion import Harmonic, HarmonicMotion
+from support import load
+
+GA, CD = "generalized_alpha", "central_difference"
+#: the motions, ramped in over RAMP s: OC4's heaves its slack catenaries off and onto the seabed,
+#: the TLP's keeps its tendons taut
+RAMP = 10.0
+MOTIONS = {"oc4_semisubmersible": 1.0, "umaine_tlp": 0.05}
+
+
+def _motion(name, p0):
+    return HarmonicMotion([Harmonic("surge", 4.0, 20.0), Harmonic("surge", 0.5, 8.0),
+                           Harmonic("heave", MOTIONS[name], 9.0)], p0, ramp=RAMP)
+
+
+def _run(name, cfg, times, spans=True, block=50):
+    """The fairlead tensions of the rows at ``times`` (the first one the start) by blocks."""
+    m = _motion(name, np.array(cfg.bodies[0].initial_pose, dtype=float))
+    arrays = motion_block.sample(m, times)
+    system = MooringSystem(cfg)
+    system.stepper.spans = spans
+    system.step(float(times[0]), *m(float(times[0])))
+    rows, i = [], 1
+    while i < len(times):
+        j = min(len(times), i + block)
+        b = system.step_block(times[i:j], *(a[i:j] for a in arrays))
+        assert b is not None and b.done == j - i
+        rows.append(b.fairlead_tension)
+        i = j
+    return np.concatenate(rows), system
+
+
+@pytest.mark.parametrize("name,dt,per_step", [
+    ("oc4_semisubmersible", 0.02, 2),           # slack catenaries on the seabed, 2 rows a step
+    ("umaine_tlp", 0.03, 3),                    # taut tendons, 3 rows a step
+    ("oc4_semisubmersible", 0.0, 0),            # the step control's own step (5 rows)
+])
+def test_steps_across_rows_keep_the_rows_right(name, dt, per_step):
+    cfg = load(name).with_segments(20 if name.startswith("oc4") else 10)
+    times = np.arange(0, 1601) * 0.01
+    limit = MooringSystem(cfg.with_solver(integrator=CD)).dt_limit
+    ref, _ = _run(name, cfg.with_solver(integrator=CD, dt=limit / 8, tolerance=0.0), times)
+    got, system = _run(name, cfg.with_solver(integrator=GA, dt=dt), times)
+    rows = len(times) - 1
+    if per_step:
+        assert system.steps <= rows / per_step + 2 * per_step * system.accuracy_checks
+    else:
+        assert system.dt > 0.04 and system.steps < 0.5 * rows
+    after = times[1:] >= RAMP
+    peak, mean = ref[after].max(axis=0), ref[after].mean(axis=0)
+    assert np.all(np.abs(got[after].max(axis=0) / peak - 1.0) < 0.01)
+    assert np.all(np.abs(got[after].mean(axis=0) / mean - 1.0) < 0.01)
+    err = np.abs(got - ref)[after] / peak
+    if per_step:
+        # the rows inside the steps as right as those at their ends (the scheme's own error)
+        inside = np.arange(rows)[after] % per_step != per_step - 1
+        print(f"{name}: rows inside the steps {err[inside].max():.2e}, at their ends "
+              f"{err[~inside].max():.2e} of the peak")
+        assert inside.any()
+        assert err[inside].max() <= 1.2 * err[~inside].max() + 1e-6
