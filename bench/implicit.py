@@ -5,15 +5,18 @@ central difference and MoorDyn RK4, side by side in one run.
 
 Writes ``implicit.md`` in --out. Not part of the test suite.
 
-Cases: run.py's OC4 semi (3 x 80, its prescribed motion, 200 s) and ECN Conf. 2 (1.58 s
-stroke, 20 periods), and the UMaine TLP (3 taut tendons x 40, EA 7.7 GN; surge 5 m at 100 s +
-0.5 m at 8 s, heave 0.05 m at 17.5 s, 200 s: the tendons stay taut). Every code at the 0.01 s
-coupling step, through the same motion. Accuracy as run.py's: the peak and mean fairlead tension
-after the start transient against a converged reference of the same code (central difference
-at 1/16 of its stable step; MoorDyn RK4 at a small step). Speed: real-time factor of the
-stepping alone, best of ``--repeats`` interleaved rounds (the machine is shared and its speed
-drifts: compare the ratios within one run). Then the cost per node-step of both schemes from
-6 to 100,000 nodes (run.py's OC4 lines with more elements, a fixed step, 10 steps per output).
+Cases: run.py's OC4 semi (3 x 80, its prescribed motion, 200 s; ``oc4r``: the same motion
+ramped in over 20 s) and ECN Conf. 2 (1.58 s stroke, 20 periods), and the UMaine TLP (3 taut
+tendons x 40, EA 7.7 GN; surge 5 m at 100 s + 0.5 m at 8 s, heave 0.05 m at 17.5 s, 200 s: the
+tendons stay taut). Every code at the 0.01 s coupling step, through the same motion. Accuracy
+as run.py's: the peak and mean fairlead tension after the start transient against a converged
+reference of the same code (central difference at 1/16 of its stable step; MoorDyn RK4 at a
+small step). Speed: real-time factor of the stepping alone, best of ``--repeats`` interleaved
+rounds (the machine is shared and its speed drifts: compare the ratios within one run), tick by
+tick (``MooringSystem.step`` a row) and in ``simulate``'s blocks (``step_block``: the implicit
+scheme's steps across rows where its step is longer than two rows). Then whole processes on OC4
+(:func:`whole`, ``--whole-runs``), and the cost per node-step of both schemes from 6 to 100,000
+nodes (run.py's OC4 lines with more elements, a fixed step, 10 steps per output).
 """
 from __future__ import annotations
 
@@ -30,12 +33,20 @@ import run as base  # noqa: E402
 from run import ROOT, config, Harmonic, HarmonicMotion, MooringSystem, run_moordyn  # noqa: E402
 
 GA, CD = "generalized_alpha", "central_difference"
-MD_STEPS = {"oc4": [6e-3, 5e-3, 3e-3], "tlp": [1e-3, 8e-4, 5e-4, 2.5e-4],
+MD_STEPS = {"oc4": [6e-3, 3e-3], "oc4r": [6e-3, 3e-3], "tlp": [1e-3, 8e-4, 5e-4],
             "ecn": [2e-4, 1e-4, 5e-5]}
-MD_REF = {"oc4": 2.5e-4, "tlp": 5e-5, "ecn": 2.5e-5}
+# MoorDyn's converged references (its 6 ms steady peak equals its 2 ms one within 0.01 %, and
+# every TLP row is within 0.001 %: results.md)
+MD_REF = {"oc4": 1e-3, "oc4r": 1e-3, "tlp": 2.5e-4, "ecn": 2.5e-5}
+#: GA's fixed steps as multiples of central difference's stable step, tick by tick and in
+#: blocks (steps across rows where longer than two rows)
+GA_FACTORS = {"oc4": (1, 2, 8), "oc4r": (1, 8, 16), "tlp": (8, 16, 32), "ecn": (1, 2)}
 
 
 def case(name: str, quick: bool):
+    if name == "oc4r":                     # run.py's OC4 motion ramped in over 20 s
+        cfg, motion, times, settle = base.case("oc4", quick)
+        return cfg, HarmonicMotion(motion.harmonics, ramp=20.0), times, settle
     if name != "tlp":
         return base.case(name, quick)
     cfg = config.load(ROOT / "config" / "umaine_tlp.yaml")
@@ -52,9 +63,13 @@ def rows_of(name: str, quick: bool):
     lim = MooringSystem(cfg.with_solver(integrator=CD)).dt_limit
     rows = [("mooring_ros default central_difference", CD, 0.0, "ours"),
             ("mooring_ros central_difference 0.9 x stable", CD, 0.9 * lim, "ours"),
-            ("mooring_ros default generalized_alpha", GA, 0.0, "ours")]
-    for f in ((1, 2, 4) if quick else (1, 2, 4, 8)):
+            ("mooring_ros default central_difference, blocks", CD, 0.0, "blocks"),
+            ("mooring_ros default generalized_alpha", GA, 0.0, "ours"),
+            ("mooring_ros default generalized_alpha, blocks", GA, 0.0, "blocks")]
+    for f in GA_FACTORS[name]:
         rows.append((f"mooring_ros generalized_alpha {f} x CD stable", GA, f * lim, "ours"))
+        rows.append((f"mooring_ros generalized_alpha {f} x CD stable, blocks", GA, f * lim,
+                     "blocks"))
     for dt in MD_STEPS[name][:2] if quick else MD_STEPS[name]:
         rows.append((f"MoorDyn RK4 {dt:g}", "RK4", dt, "md"))
     return rows, lim
@@ -69,7 +84,34 @@ def run_row(row, cfg, motion, times):
     warm = MooringSystem(cfg.with_solver(integrator=scheme, dt=dt, tolerance=tol))
     warm.step(0.0, *motion(0.0))
     warm.step(0.01, *motion(0.01))                   # (compiled code loaded before the clock)
+    if code == "blocks":
+        blocks(cfg, motion, times[:3], scheme, dt, tol)
+        return blocks(cfg, motion, times, scheme, dt, tol)
     return base.ours(cfg, motion, times, scheme, dt, tol)
+
+
+def blocks(cfg, motion, times, integrator, dt, tolerance):
+    """base.ours through ``simulate``'s block path (``MooringSystem.step_block`` over blocks
+    of run_blocks' size, the motion sampled before the clock): the one-call tick a row without
+    Python per row, and the implicit scheme's steps across rows."""
+    from mooring_ros.io import motion_block, run_blocks
+    system = MooringSystem(cfg.with_solver(integrator=integrator, dt=dt, tolerance=tolerance))
+    arrays = motion_block.sample(motion, times)
+    T = np.zeros((len(times), len(cfg.lines)))
+    T[0] = system.step(times[0], *motion(times[0])).fairlead_tension
+    rows = int(max(1, min(run_blocks.MAX_ROWS, run_blocks.STEPS * system.dt / base.COUPLING)))
+    start = time.perf_counter()
+    i = 1
+    while i < len(times):
+        j = min(len(times), i + rows)
+        b = system.step_block(times[i:j], *(a[i:j] for a in arrays))
+        if b is None or b.done == 0:          # (a row the block declines: on its own)
+            T[i] = system.step(times[i], *motion(times[i])).fairlead_tension
+            i += 1
+            continue
+        T[i:i + b.done] = b.fairlead_tension
+        i += b.done
+    return T, time.perf_counter() - start
 
 
 def bench_case(name: str, quick: bool, repeats: int):
@@ -95,7 +137,7 @@ def bench_case(name: str, quick: bool, repeats: int):
                     res.append((row[0], row[2], math.nan, math.nan, "non-finite"))
                     continue
                 pk, mn = base.metrics(T, times, settle)
-                r = ref[row[3]]
+                r = ref["ours" if row[3] == "blocks" else row[3]]
                 res.append((row[0], row[2], 100 * (pk / r[0] - 1), 100 * (mn / r[1] - 1), ""))
             print(f"  {row[0]:48s} RTF {best[j]:8.2f}  peak {res[j][2]:+7.3f} %  mean "
                   f"{res[j][3]:+7.3f} %", file=sys.stderr)
@@ -121,6 +163,65 @@ def scaling(quick: bool):
         print(f"  {row[0]}: {row[1]} nodes, CD {row[3]:.3f} us/node-step, GA {row[7]:.3f}",
               file=sys.stderr)
     return out
+
+
+def whole(runs: int, quick: bool):
+    """CPU seconds (user + system, from exec to exit) of whole processes on run.py's OC4 case
+    at 0.01 s output: ``mooring_ros simulate`` (central difference's default, generalized_alpha's
+    default and at 1 and 8 times the explicit stable step: its blocks, steps across rows) and
+    bench/moordyn_driver.py (MoorDyn RK4 at 6 ms, its largest stable step), best of ``runs``,
+    interleaved; and the same simulate at --duration 0.01 (start-up, statics, the first row:
+    what a process pays before its stepping and output), and each run's peak fairlead tension
+    after 20 s."""
+    import os
+    import subprocess
+    import tempfile
+    import startup
+    from mooring_ros.io.moordyn_export import moordyn_input
+    cfg = config.load(ROOT / "config" / "oc4_semisubmersible.yaml")
+    lim = MooringSystem(cfg.with_solver(integrator=CD)).dt_limit
+    fl = [list(ln.fairlead) for ln in cfg.lines]
+    args = list(startup.OC4)
+    if quick:
+        args[1] = "40"
+    tmp = Path(tempfile.mkdtemp(prefix="implicit_whole_"))
+    sim = [str(startup.BIN / "mooring_ros"), "simulate", "oc4_semisubmersible"]
+    variants = {"central_difference default": [],
+                "generalized_alpha default": ["--integrator", GA],
+                "generalized_alpha 1 x CD stable": ["--integrator", GA, "--dt", repr(lim)],
+                "generalized_alpha 8 x CD stable": ["--integrator", GA, "--dt", repr(8 * lim)]}
+    cmds = {}
+    for k, (label, extra) in enumerate(variants.items()):
+        out = tmp / f"ours{k}.csv"
+        cmds[f"simulate, {label}"] = ([*sim, *args, *extra, "--quiet", "--output", str(out)],
+                                      out)
+    cmds["simulate --duration 0.01 (start-up, statics, first row)"] = (
+        [*sim, *startup.ARGS, "--output", str(tmp / "first.csv")], None)
+    md_in = tmp / "oc4_moordyn.txt"
+    md_in.write_text(moordyn_input(cfg, fl, 0.006, "RK4"))
+    cmds["MoorDyn driver (RK4, dtM 0.006 s)"] = (
+        [sys.executable, str(ROOT / "bench" / "moordyn_driver.py"), str(md_in), "--fairleads",
+         ";".join(",".join(repr(float(c)) for c in p) for p in fl), *args, "--output",
+         str(tmp / "moordyn.csv")], tmp / "moordyn.csv")
+    cpu = {n: [] for n in cmds}
+    for _ in range(runs):
+        for name, (cmd, _) in cmds.items():
+            p = subprocess.Popen(cmd, cwd=ROOT, env=startup.tree_env(ROOT),
+                                 stdout=subprocess.DEVNULL)
+            _, status, usage = os.wait4(p.pid, 0)
+            assert status == 0, cmd
+            cpu[name].append(usage.ru_utime + usage.ru_stime)
+            print(f"  {name}: {cpu[name][-1]:.2f} CPU s", file=sys.stderr)
+    peaks = {}
+    for name, (_, out) in cmds.items():
+        if out is None:
+            continue
+        with out.open() as fh:
+            head = fh.readline().strip().split(",")
+            cols = [i for i, h in enumerate(head) if h.endswith("fairlead_tension")]
+            rows = [line.split(",") for line in fh if line.strip()]
+        peaks[name] = max(float(r[i]) for r in rows[2000:] for i in cols)
+    return {n: min(v) for n, v in cpu.items()}, peaks
 
 
 VALIDATION = ("oc4_semisubmersible", "oc3_hywind", "umaine_spar", "umaine_tlp", "ecn_conf1",
@@ -163,8 +264,9 @@ def main() -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="shorter runs, fewer steps")
     ap.add_argument("--repeats", type=int, default=2)
-    ap.add_argument("--cases", default="oc4,tlp,ecn", help="comma-separated; '' none")
+    ap.add_argument("--cases", default="oc4,oc4r,tlp,ecn", help="comma-separated; '' none")
     ap.add_argument("--no-scaling", action="store_true")
+    ap.add_argument("--whole-runs", type=int, default=2, help="0: no whole processes")
     ap.add_argument("--validation", action="store_true",
                     help="only the shipped configs' table (docs/validation.md section 8)")
     ap.add_argument("--out", default=str(ROOT / "bench" / "results"))
@@ -193,6 +295,17 @@ def main() -> int:
         for r in rows:
             lines.append(f"| {r[0]} | {r[1]:.3g} | {r[2]:.1f} | {r[3]:+.3f} | {r[4]:+.3f} | "
                          f"{r[5]} |")
+        lines.append("")
+    if args.whole_runs:
+        cpu, peaks = whole(args.whole_runs, args.quick)
+        ref = peaks["MoorDyn driver (RK4, dtM 0.006 s)"]
+        lines += ["## Whole processes, OC4 (run.py's motion, 0.01 s output)", "",
+                  f"CPU seconds from exec to exit, best of {args.whole_runs}, interleaved; "
+                  "the peak fairlead tension after 20 s against MoorDyn's.", "",
+                  "| process | CPU s | peak against MoorDyn's (%) |", "|---|---|---|"]
+        for name, c in cpu.items():
+            pk = f"{100 * (peaks[name] / ref - 1):+.3f}" if name in peaks else ""
+            lines.append(f"| {name} | {c:.2f} | {pk} |")
         lines.append("")
     if not args.no_scaling:
         lines += ["## Cost per node-step", "",
