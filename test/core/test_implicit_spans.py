@@ -3,8 +3,11 @@
 than the output interval; the rows inside a step are the loads of the state interpolated over
 it (kernel/span.py). Reference: central difference at an eighth of its stable step (converged)
 through the same ramped motion, row by row: the peak and mean fairlead tensions after the ramp
-within 1 %, and the rows inside the steps as close to it as the rows at the steps' ends (the
-interpolant adds no error of its own to the scheme's)."""
+within 1 %, and the rows inside the steps as close to it as the rows at the steps' ends in
+every fairlead and anchor tension and the force on the body (the interpolant adds no error of
+its own to the scheme's)."""
+import math
+
 import numpy as np
 import pytest
 
@@ -26,7 +29,8 @@ def _motion(name, p0):
 
 
 def _run(name, cfg, times, spans=True, block=50):
-    """The fairlead tensions of the rows at ``times`` (the first one the start) by blocks."""
+    """The fairlead and anchor tensions and the force on the body of the rows at ``times``
+    (the first one the start) by blocks."""
     m = _motion(name, np.array(cfg.bodies[0].initial_pose, dtype=float))
     arrays = motion_block.sample(m, times)
     system = MooringSystem(cfg)
@@ -37,7 +41,7 @@ def _run(name, cfg, times, spans=True, block=50):
         j = min(len(times), i + block)
         b = system.step_block(times[i:j], *(a[i:j] for a in arrays))
         assert b is not None and b.done == j - i
-        rows.append(b.fairlead_tension)
+        rows.append(np.hstack([b.fairlead_tension, b.anchor_tension, b.force]))
         i = j
     return np.concatenate(rows), system
 
@@ -52,21 +56,25 @@ def test_steps_across_rows_keep_the_rows_right(name, dt, per_step):
     times = np.arange(0, 1601) * 0.01
     limit = MooringSystem(cfg.with_solver(integrator=CD)).dt_limit
     ref, _ = _run(name, cfg.with_solver(integrator=CD, dt=limit / 8, tolerance=0.0), times)
-    got, system = _run(name, cfg.with_solver(integrator=GA, dt=dt), times)
+    # (one block: its first row a step of its own, the scheme's history not started, then
+    # steps of ``per_step`` rows, ending at the rows k = 0 mod per_step of times[1:])
+    got, system = _run(name, cfg.with_solver(integrator=GA, dt=dt), times, block=len(times))
     rows = len(times) - 1
     if per_step:
-        assert system.steps <= rows / per_step + 2 * per_step * system.accuracy_checks
+        assert system.steps == 1 + math.ceil((rows - 1) / per_step)
     else:
         assert system.dt > 0.04 and system.steps < 0.5 * rows
     after = times[1:] >= RAMP
-    peak, mean = ref[after].max(axis=0), ref[after].mean(axis=0)
-    assert np.all(np.abs(got[after].max(axis=0) / peak - 1.0) < 0.01)
-    assert np.all(np.abs(got[after].mean(axis=0) / mean - 1.0) < 0.01)
-    err = np.abs(got - ref)[after] / peak
+    lines = len(cfg.lines)
+    peak, mean = ref[after, :lines].max(axis=0), ref[after, :lines].mean(axis=0)
+    assert np.all(np.abs(got[after, :lines].max(axis=0) / peak - 1.0) < 0.01)
+    assert np.all(np.abs(got[after, :lines].mean(axis=0) / mean - 1.0) < 0.01)
+    scale = np.abs(ref[after]).max(axis=0)
+    err = np.abs(got - ref)[after] / np.maximum(scale, 1e-6 * scale.max())
     if per_step:
         # the rows inside the steps as right as those at their ends (the scheme's own error)
-        inside = np.arange(rows)[after] % per_step != per_step - 1
-        print(f"{name}: rows inside the steps {err[inside].max():.2e}, at their ends "
-              f"{err[~inside].max():.2e} of the peak")
+        inside = np.arange(rows)[after] % per_step != 0
+        print(f"{name}: rows inside the steps {err[inside].max(axis=0)}, at their ends "
+              f"{err[~inside].max(axis=0)} of the largest value (tensions, force)")
         assert inside.any()
-        assert err[inside].max() <= 1.2 * err[~inside].max() + 1e-6
+        assert np.all(err[inside].max(axis=0) <= 1.2 * err[~inside].max(axis=0) + 1e-6)
