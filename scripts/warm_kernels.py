@@ -4,8 +4,9 @@ numba compiles each kernel on its first call and keeps it next to the source (ca
 fresh clone that first call costs tens of seconds of CPU in whichever process meets it first
 (the first test, the demo's node). This walks every kernel a shipped config reaches: each
 integrator on a classic and a network config, the quasi-static catenary, waves on the lines,
-the lines in parallel, the node's plausibility checks, the implicit scheme, and MoorDyn files'
-rods and free bodies, alone and with lines (the reference cases of test/moordyn_cases).
+the lines in parallel, the node's plausibility checks, the implicit scheme, simulate's blocks
+of rows, and MoorDyn files' rods and free bodies, alone and with lines (the reference cases of
+test/moordyn_cases).
 """
 from __future__ import annotations
 
@@ -30,6 +31,18 @@ def _run(cfg, ticks: int = 3) -> None:
     pose = Pose.from_euler(*cfg.initial_pose)
     for k in range(ticks):
         system.step(0.01 * k, pose, Twist(linear=np.array([0.1, 0.0, 0.0])))
+
+
+def _block(cfg) -> None:
+    """simulate's blocks of rows (MooringSystem.step_block: kernel/block.py, both schemes and
+    the implicit scheme's rows inside its steps, kernel/span.py)."""
+    system = MooringSystem(cfg)
+    system.step(0.0, Pose.from_euler(*cfg.initial_pose))
+    times = 0.01 * np.arange(1, 6)
+    pos = np.tile(np.array(cfg.initial_pose[:3], dtype=float), (5, 1))
+    quat = np.tile(Pose.from_euler(*cfg.initial_pose).orientation, (5, 1))
+    block = system.step_block(times, pos, quat, np.zeros((5, 3)), np.zeros((5, 3)))
+    assert block is not None and block.done == len(times)
 
 
 def _rigid(cases: Path) -> None:
@@ -60,6 +73,7 @@ def main() -> int:
     _run(oc4.with_solver(threads=2))
     _run(oc4.with_environment(waves=Waves(type="regular", height=2.0, period=10.0)))
     _run(oc4.with_solver(integrator="generalized_alpha"))
+    _block(oc4.with_solver(integrator="generalized_alpha"))
     Session(defaults(config="oc4_semisubmersible"), lambda *a: None)   # the node's checks
     _rigid(Path(__file__).resolve().parent.parent / "test" / "moordyn_cases")
     print(f"warm_kernels: numba kernels compiled in {time.monotonic() - began:.0f} s",
