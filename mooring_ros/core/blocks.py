@@ -1,9 +1,10 @@
 """A block of output steps in one compiled call (issue 29): :func:`advance_block` runs the
 rows of a block through :func:`~.kernel.block.block_central_difference` and leaves the
 :class:`~.stepping.Stepper` as the tick-by-tick path (``Stepper.one_call_tick``, one call of
-``MooringSystem.step`` a row) would have left it, with the same doubles; :class:`Block` holds
-the rows' loads as arrays (what a results file writes), not an
-:class:`~.outputs.Outputs` a row.
+``MooringSystem.step`` a row) would have left it, with the same doubles (the implicit
+scheme's steps may span rows instead, ``Stepper.spans``: then the rows inside a step are
+interpolated, kernel/span.py); :class:`Block` holds the rows' loads as arrays (what a results
+file writes), not an :class:`~.outputs.Outputs` a row.
 
 It runs where the one-call tick runs (one body carrying every moving node, central
 difference or generalised-alpha, still water or a uniform current, the compiled schemes) and

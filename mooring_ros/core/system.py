@@ -444,9 +444,11 @@ class MooringSystem:
         """Many :meth:`step` calls in one compiled call: the (first and only) body at
         ``position[i]`` (n, 3), ``orientation[i]`` (n, 4, x y z w) moving with ``linear[i]``,
         ``angular[i]`` (n, 3, world) at ``times[i]``, with the same doubles as a :meth:`step` a
-        row (:mod:`.blocks`). Returns a :class:`~.blocks.Block` (the rows' tensions and wrench
-        as arrays, the last row's Outputs; its ``done`` rows taken: the caller steps the next
-        one with :meth:`step`, which says why it was not), or None where only :meth:`step`
+        row (:mod:`.blocks`), but for the implicit scheme, whose steps may span rows here
+        (``Stepper.spans``: the rows inside a step interpolated, kernel/span.py). Returns a
+        :class:`~.blocks.Block` (the rows' tensions and wrench as arrays, the last row's
+        Outputs; its ``done`` rows taken: the caller steps the next one with :meth:`step`,
+        which says why it was not), or None where only :meth:`step`
         runs (not started, quasi-static, several bodies, coupled or free objects, waves, other
         integrators, configured failures, times not after the state's)."""
         from . import blocks
