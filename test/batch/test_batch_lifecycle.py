@@ -88,7 +88,10 @@ def test_ctrl_c_one_line_exit_130_no_temporaries_then_resume(tmp_path):
     ``.*.tmp-*`` left (a case the worker completes while the cluster closes is kept whole, not
     half); the same command then finishes the study."""
     cases = tmp_path / "c.yaml"
-    cases.write_text("defaults: {duration: 40, output_dt: 0.01}\ncases:\n"
+    # c2 runs for many seconds of wall time on any machine (400 s of ECN Conf. 1, about 30x
+    # real time on one core): at 40 s it could finish between its temporary file appearing and
+    # the signal (1.3 s), and the test then saw 3 of 3 cases done
+    cases.write_text("defaults: {duration: 400, output_dt: 0.01}\ncases:\n"
                      "  - {name: c1, config: ecn_conf1, duration: 1, harmonics: ['surge 0.1 10']}\n"
                      "  - {name: c2, config: ecn_conf1, harmonics: ['surge 0.2 10']}\n"
                      "  - {name: c3, config: ecn_conf1, duration: 1, harmonics: ['surge 0.3 10']}\n")
