@@ -12,9 +12,10 @@ Called by :func:`mooring_ros.core.moordyn_file.parse`. Columns as MoorDyn v2's d
 - BODIES: ``ID Attachment X0 Y0 Z0 r0 p0 y0 Mass CG I Volume CdA Ca`` (angles in degrees; CG one
   value (z) or x|y|z; I one value or Ixx|Iyy|Izz; CdA 1, 3 or 6 values; Ca 1, 3 or 6).
 
-What is not modelled stops with an error naming it: zero-length rods (NumSegs 0), rods pinned
-to a coupled body, per-rod output files (RodOutputs other than ``-``: a warning, they are not
-written).
+A rod pinned to a coupled body (``Body<n>Pinned``, body n Coupled) has its end A on the body's
+driven path (the acceleration of its pin the body's motion's) and its tilt free, as MoorDyn's.
+What is not modelled stops with an error naming it: zero-length rods (NumSegs 0), per-rod
+output files (RodOutputs other than ``-``: a warning, they are not written).
 """
 from __future__ import annotations
 
@@ -156,9 +157,6 @@ def rods(r: _Reader, sec, types: dict, bodies: dict, coupled_bodies: dict) -> di
             if bid not in bodies:
                 raise r.err(n, f"{p}: attachment {row[2]!r} names body {bid}, which is not in "
                                "a BODIES section")
-            if m.group(2) and bodies[bid].kind == "coupled":
-                raise r.err(n, f"{p}: attachment {row[2]!r}: rods pinned to a coupled body are "
-                               "not supported (its acceleration is the driver's)")
             kind, owner = ("pinned" if m.group(2) else "fixed"), bodies[bid].name
         else:
             raise r.err(n, f"{p}: unknown attachment {row[2]!r} (Fixed, Pinned, Free, Coupled, "

@@ -37,7 +37,7 @@ from . import kernel
 from .kinematics import (Pose, Twist, euler_from_quaternion, quaternion_from_euler,
                          rotation_matrix)
 from .moordyn_text import MoorDynFileError
-from .rigid_drive import RodDrive, hermite
+from .rigid_drive import RodDrive, hermite, pin_acceleration, pinned_to_coupled
 from .rigid_model import RigidModel
 from .rod_fluid import RodKinematics
 
@@ -170,6 +170,7 @@ class RigidSystem:
         self.drive = RodDrive(model, motion or {}, q0, self.rod_row, t_zero, self.body_row)
         self.rod_a6 = np.zeros((nr, 6))       # driven rods' accelerations (end A, angular)
         self.body_a6 = np.zeros((nb, 6))      # driven bodies' (reference point, angular)
+        self.pinned = pinned_to_coupled(model)  # (rod, body): rods pinned to coupled bodies
         if self.drive:
             self.drive.place(self.r, self.v, 0.0)
         self.kin = None
@@ -240,6 +241,7 @@ class RigidSystem:
             for kind, i, a6 in self.drive.accelerations(t, t + h):
                 if kind == "body":
                     self.body_a6[i] = a6
+                    self._pins(i)
                     continue
                 self.rod_a6[i] = a6
                 self.arrays["rod_aA"][i] = a6[:3]
@@ -248,6 +250,15 @@ class RigidSystem:
                                kt0, kH)
             t += h
             x0, v0 = x1, v1
+
+    def _pins(self, b: int) -> None:
+        """The pins' accelerations (``rod_aA``) of the rods pinned to coupled body ``b`` by
+        its motion's (``body_a6``), at its pose of now."""
+        k = self.body_row[b]
+        for i, j in self.pinned:
+            if j == b:
+                self.arrays["rod_aA"][i] = pin_acceleration(
+                    self.body_a6[b], self.r[k + 1], self.r[k + 2], self.arrays["rod_local"][i])
 
     # ------------------------------------------------------------------ outputs
     def free_bodies(self) -> tuple[str, ...]:

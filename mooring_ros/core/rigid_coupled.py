@@ -26,7 +26,7 @@ from __future__ import annotations
 import numpy as np
 
 from .kinematics import Pose, Twist, euler_rates_to_omega
-from .rigid_drive import coupled_rods, rod_rows
+from .rigid_drive import coupled_rods, pin_acceleration, rod_rows
 
 
 def _body_rows(pose, twist) -> tuple[np.ndarray, np.ndarray]:
@@ -121,6 +121,11 @@ class CoupledRows:
             for i, _ in self.bodies:
                 rs.body_a6[i, :3] = (v[k] - self.v[k]) / H
                 rs.body_a6[i, 3:] = (w[i] - self.w[i]) / H
+                for j, b in rs.pinned:          # its pins' (rods Body<n>Pinned)
+                    if b == i:
+                        rs.arrays["rod_aA"][j] = pin_acceleration(
+                            rs.body_a6[i], self.x[k + 1], self.x[k + 2],
+                            rs.arrays["rod_local"][j])
                 k += 3
             for i, _, c in self.rods:
                 rs.rod_a6[i, :3] = (v[k] - self.v[k]) / H

@@ -43,6 +43,23 @@ def coupled_bodies(model) -> list[tuple[int, str, int]]:
     return sorted(out, key=lambda x: _number(x[1], "body"))
 
 
+def pinned_to_coupled(model) -> list[tuple[int, int]]:
+    """(rod index, body index) of the rods pinned to a coupled body (``Body<n>Pinned``)."""
+    bodies = {b.name: j for j, b in enumerate(model.bodies)}
+    return [(i, bodies[r.body]) for i, r in enumerate(model.rods)
+            if r.kind == "pinned" and r.body and model.bodies[bodies[r.body]].kind == "coupled"]
+
+
+def pin_acceleration(a6: np.ndarray, e1: np.ndarray, e3: np.ndarray,
+                     local: np.ndarray) -> np.ndarray:
+    """The acceleration a + alpha x d (3,) of a pin at ``local`` (body frame) on a body of
+    axes ``e1``, ``e3`` moving with the acceleration ``a6`` (its reference point's and its
+    angular one): what the body's motion gives the pin beyond its centripetal part (the
+    kernel's, w x (w x d)); MoorDyn's end A acceleration of a rod pinned to a coupled body."""
+    R = np.column_stack([e1, np.cross(e3, e1), e3])
+    return np.asarray(a6[:3], dtype=float) + np.cross(a6[3:], R @ np.asarray(local[:3]))
+
+
 def body_rows(coords: np.ndarray, rates: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Positions and velocities ((3, 3) each: reference point, x axis, z axis) of a Coupled
     body at its 6 ``coords`` with their ``rates``."""

@@ -362,6 +362,6 @@ def test_coupled_bodies_of_a_file_without_lines_take_the_first_columns():
         "1    column   Body1 ", "1    column   Coupled "), "b.dat", rigid=True).rigid
     assert rigid_layout(type(model)(tuple(both[0].values()), tuple(both[1].values()))
                         ).describe() == "13 columns: time, body1 (6), rod1 (6)"
-    with pytest.raises(moordyn_file.MoorDynFileError, match="rods pinned to a coupled body"):
-        moordyn_file.parse((CASES / "body_driven.dat").read_text().replace(
-            "1    column   Body1 ", "1    column   Body1Pinned "), "b.dat", rigid=True)
+    rods = moordyn_file.parse((CASES / "body_driven.dat").read_text().replace(
+        "1    column   Body1 ", "1    column   Body1Pinned "), "b.dat", rigid=True).rigid[0]
+    assert (rods[1].kind, rods[1].body) == ("pinned", "body1")      # (test_rigid_pinned_coupled)

@@ -15,7 +15,6 @@ import pytest
 
 from mooring_ros.core import moordyn_file, rigid_lines
 from mooring_ros.core.moordyn_attach import Attachment
-from mooring_ros.core.moordyn_text import MoorDynFileError
 from mooring_ros.io.driver_inputs import rigid_lines_layout
 from support import cli_main
 
@@ -28,7 +27,8 @@ PIN = CASES / "rod_pinned_line.dat"
 def test_a_coupled_body_carrying_a_rod_is_a_rigid_object_with_its_points_on_it():
     """In a file with lines, a Coupled body that a rod attaches to (Body1) is read as a
     coupled rigid body (the rod on it, its POINTS rows ``Body1`` line ends it carries) and stays
-    the lines' body of that name (its motion input); a rod pinned to it is still refused."""
+    the lines' body of that name (its motion input); a rod pinned to it (``Body1Pinned``) too,
+    a pinned rod on it."""
     p = moordyn_file.parse(BODY.read_text(), BODY.name, folder=BODY.parent, rigid=True)
     rods, bodies = p.rigid
     assert bodies[1].kind == "coupled" and rods[1].body == "body1" and rods[1].kind == "fixed"
@@ -37,8 +37,8 @@ def test_a_coupled_body_carrying_a_rod_is_a_rigid_object_with_its_points_on_it()
     assert [b["name"] for b in p.config["bodies"]] == ["body1"]
     assert {q["name"]: q["type"] for q in p.config["points"]}["point1"] == "fixed"
     text = BODY.read_text().replace("column   Body1 ", "column   Body1Pinned ")
-    with pytest.raises(MoorDynFileError, match="rods pinned to a coupled body"):
-        moordyn_file.parse(text, BODY.name, rigid=True)
+    rods, bodies = moordyn_file.parse(text, BODY.name, rigid=True).rigid
+    assert bodies[1].kind == "coupled" and (rods[1].kind, rods[1].body) == ("pinned", "body1")
 
 
 @pytest.mark.parametrize("path, layout", [

@@ -64,7 +64,8 @@ from numba.experimental import structref
 #: the fluid at each rod node (set by the caller, as the lines' ``Uf``, ``Af``, ``eta_f``):
 #: ``node_Uf`` (velocity: current and waves), ``node_Af`` (local acceleration), ``node_eta``
 #: (the free-surface elevation above the node); ``rod_aA`` (R, 3): a coupled pinned rod's end A
-#: acceleration (set by the caller with its motion; zero for the others)
+#: acceleration, of a rod pinned to a coupled body the acceleration of its pin by the body's
+#: motion, a + alpha x d (set by the caller with its motion; zero for the others)
 RIGID_FIELDS = ("rod_row", "rod_kind", "rod_body", "rod_local", "rod_p", "rod_ptr", "node_r",
                 "node_v", "node_F", "node_vof", "rod_F6", "rod_M6", "rod_sub", "rod_w", "rod_C6",
                 "body_row", "body_kind", "body_M0", "body_p", "body_F6", "body_M6", "body_w",
@@ -589,6 +590,9 @@ def rigid_accel(r, v, R, F, am, q, mass, acc):
                 d[c] = r[k, c] - r[kb, c]
                 a3[c] = acc[kb, c]
             _point_acc(a3, alpha[b], R.body_w[b], d, acc[k])
+            if kind == 2 and R.body_kind[b] == 0:     # pinned to a driven body: its motion's
+                for c in range(3):                    # acceleration there (rod_aA)
+                    acc[k, c] += R.rod_aA[i, c]
         else:
             acc[k, :] = 0.0
         if kind == 2:                # pinned: the rotational block about end A, with the
