@@ -7,7 +7,8 @@ around them), a row every ``--output-dt`` s (default 0.05 s): ``--output`` the l
 with the rods' ``ROD<n>...`` and the free bodies' ``BODY<n>...`` (:mod:`mooring_ros.core.rigid`).
 
 ``--motion M.dat`` (one MoorDyn driver inputs file: time, 6 columns per coupled body, 6 per
-Coupled rod and 3 per CoupledPinned one, 3 per coupled point, MoorDyn's order:
+Coupled rod and 3 per CoupledPinned one, 3 per coupled point, a Vessel point one of them as
+MoorDyn-C takes it, MoorDyn's order: :func:`~mooring_ros.io.driver_inputs.rigid_lines_config`,
 :func:`~mooring_ros.io.driver_inputs.read_rigid_lines_inputs`) moves the coupled objects from
 its first sample for ``--duration`` s or the whole file
 (:class:`~mooring_ros.core.rigid_lines_driven.DrivenRigidLineSystem` stepped to each output
@@ -150,7 +151,7 @@ def _driven(args: argparse.Namespace, path: Path):
     from ..core import rigid_lines
     from ..core.kinematics import Pose, Twist
     from ..core.rigid_lines_driven import DrivenRigidLineSystem
-    from ..io.driver_inputs import read_rigid_lines_inputs
+    from ..io.driver_inputs import read_rigid_lines_inputs, rigid_lines_config
     from .options import environment_args
 
     if len(args.motion) > 1:
@@ -159,6 +160,7 @@ def _driven(args: argparse.Namespace, path: Path):
                           f"{len(args.motion)}: {', '.join(map(repr, args.motion))}")
     cfg, model, attachments = rigid_lines.read(path, environment_args(args),
                                                dt=args.dt or None, driven=True)
+    cfg = rigid_lines_config(cfg)                   # its Vessel points: coupled, as MoorDyn-C
     bodies, rods, points = read_rigid_lines_inputs(args.motion[0], cfg, model)
     series = [*bodies.values(), *rods.values(), *points.values()]
     length, t0 = min(m.length for m in series), float(series[0].t[0])

@@ -252,6 +252,16 @@ def _read_layout(p: Path, layout: Layout, cfg, flag: str) -> dict:
     return out
 
 
+def rigid_lines_config(cfg):
+    """``cfg`` (the lines of a MoorDyn file with rods) with its Vessel points made coupled
+    points at their world positions, as MoorDyn-C's driver takes them (each one a coupled
+    point, 3 columns, in point order with the Coupled ones: MoorDyn v2's Vessel is Coupled for
+    points); the config to build the driven system of :func:`read_rigid_lines_inputs` from.
+    Without Vessel points, ``cfg`` itself."""
+    vessels = layouts(cfg)[2]
+    return with_coupled_points(cfg, vessels) if vessels else cfg
+
+
 def rigid_lines_layout(cfg, model) -> Layout:
     """The coupled objects of a MoorDyn file with lines and rods in MoorDyn's order: its
     coupled bodies by number (6 columns; those carrying rods too), its Coupled (6) and
@@ -262,8 +272,8 @@ def rigid_lines_layout(cfg, model) -> Layout:
     carried = {p.body for p in cfg.points if p.kind == "body"} | {
         b.name for b in model.bodies if b.kind == "coupled"}
     # (a file without BODIES has the config's default body, carrying nothing: not MoorDyn's)
-    bodies = tuple(sorted((o for o in a.objects if o[0] == "body"
-                           and (o[1] != DEFAULT_BODY or o[1] in carried)),
+    bodies = tuple(sorted((o for o in a.objects if o[0] == "body" and (o[1] in carried or (
+                           o[1] != DEFAULT_BODY and not VESSEL_BODY.fullmatch(o[1])))),
                           key=lambda o: (0, int(o[1][4:])) if o[1][4:].isdigit()
                           else (1, 0)))                          # by number, as MoorDyn
     points = tuple(o for o in a.objects if o[0] == "point")
@@ -277,14 +287,14 @@ def read_rigid_lines_inputs(path: str | Path, cfg, model, flag: str = "--motion"
     coupled body, a :class:`TimeSeriesMotion` (6 columns) or :class:`PointSeries` (3) per
     coupled rod and a :class:`PointSeries` per coupled point, by name, in
     :func:`rigid_lines_layout`'s order (column count and header checked as
-    :func:`read_rigid_inputs`). Vessel points (a body of the lines that MoorDyn-C takes point by
-    point) are refused naming them."""
+    :func:`read_rigid_inputs`). Vessel points are coupled points there, one by one as MoorDyn-C
+    takes them: ``cfg`` is :func:`rigid_lines_config`'s (a config still with Vessel bodies
+    is refused, naming them)."""
     p = Path(path)
     vessels = layouts(cfg)[2]
     if vessels:
-        raise MotionError(f"{flag}: {p.name}: the Vessel points of {', '.join(vessels)} with "
-                          "rods: not supported (MoorDyn-C takes them one by one; make them "
-                          "Coupled points or a Coupled body's points)")
+        raise ValueError(f"{flag}: {p.name}: the Vessel points of {', '.join(vessels)} are "
+                         "still a body's: build the config with rigid_lines_config")
     layout = rigid_lines_layout(cfg, model)
     if not layout.objects:
         raise MotionError(f"{flag}: {p.name} is a motion input, but the model has no coupled "

@@ -50,6 +50,27 @@ def test_the_motion_columns_of_lines_with_rods_are_moordyns(path, layout):
     assert list(rigid_lines_layout(cfg, model).objects) == layout
 
 
+def test_vessel_points_with_rods_are_coupled_points_one_by_one_as_moordyn_c_takes_them():
+    """vessel_points_rod.dat (two Vessel points, a pile): MoorDyn-C's driver takes each Vessel
+    point as a coupled point, 3 columns in point order; the config to drive makes them
+    coupled points where they are (the platform they were on carries nothing, no columns)."""
+    from mooring_ros.io.driver_inputs import read_rigid_lines_inputs, rigid_lines_config
+
+    path = CASES / "vessel_points_rod.dat"
+    cfg, model, _ = rigid_lines.read(path, driven=True)
+    with pytest.raises(ValueError, match="rigid_lines_config"):
+        read_rigid_lines_inputs(CASES / "vessel_points_rod_motion.dat", cfg, model)
+    cfg = rigid_lines_config(cfg)
+    pts = {p.name: p for p in cfg.points}
+    assert (pts["point1"].kind, pts["point1"].position) == ("coupled", (6.0, 0.0, -10.0))
+    assert list(rigid_lines_layout(cfg, model).objects) == [("point", "point1", 3),
+                                                            ("point", "point2", 3)]
+    bodies, rods, points = read_rigid_lines_inputs(CASES / "vessel_points_rod_motion.dat", cfg,
+                                                   model)
+    assert not bodies and not rods and list(points) == ["point1", "point2"]
+    np.testing.assert_allclose(points["point2"].coordinates(0.0)[0], [-6.0, 0.0, -10.0])
+
+
 def test_the_coupled_bodies_columns_go_by_number(tmp_path):
     """Body2 carrying the chains (its points first in POINTS) and Body1 the column: MoorDyn's
     columns are body1's, then body2's (by number), whatever the order the lines met them."""
