@@ -192,3 +192,27 @@ def test_a_coupled_rod_follows_its_pose_input_and_answers_its_load():
         np.testing.assert_allclose(out.body_moment[1], F6[3:], rtol=1e-12)
     assert s.ticks == 41 and not s.errors
     assert abs(s.sent[-1].out.body_force[1][0]) > 1e3
+
+
+@pytest.mark.slow          # (the first compilation of the lines-with-rods scheme: 20-40 s)
+def test_a_rod_pinned_to_a_coupled_body_follows_it_through_the_session():
+    """body_pinned_rod_lines.dat through the session (its coupled body1 surging, inputs every
+    25 ms): the pile's end A is where the input pose puts its pin (5 m below the reference
+    point) at every tick, its end B stays 20 m from it and swings toward its chain's anchor
+    (+x: the tilt is free), and the wrench answered is the body's load on its driver (RigidSystem.body_force; its
+    MoorDyn-C check is test_rigid_pinned_coupled_moordyn.py)."""
+    s = session(CASES / "body_pinned_rod_lines.dat", platform_frame="body1")
+    assert isinstance(s.system, DrivenRigidLineSystem)
+    w, a = 2 * math.pi / 12, 3.0
+    for k in range(41):
+        t = 0.025 * k
+        x = np.array([a * math.sin(w * t), 0.0, 0.0])
+        v = np.array([a * w * math.cos(w * t), 0.0, 0.0])
+        s.odometry(stamp(t), "world", "body1", (*x, 0.0, 0.0, 0.0, 1.0), (*v, 0.0, 0.0, 0.0))
+        nodes = s.system.rod_nodes("Rod1")
+        np.testing.assert_allclose(nodes[0], x + [0.0, 0.0, -5.0], rtol=0, atol=1e-9)
+        assert np.linalg.norm(nodes[-1] - nodes[0]) == pytest.approx(20.0, rel=1e-9)
+        F6 = s.system.rs.body_force(0)
+        np.testing.assert_allclose(s.sent[-1].out.force, F6[:3], rtol=1e-12)
+    assert s.ticks == 41 and not s.errors
+    assert nodes[-1][0] - nodes[0][0] > 0.1              # turned toward the anchor
