@@ -15,7 +15,6 @@ import pytest
 
 from mooring_ros.core import moordyn_file, rigid_lines
 from mooring_ros.core.moordyn_attach import Attachment
-from mooring_ros.core.moordyn_text import MoorDynFileError
 from mooring_ros.io.driver_inputs import rigid_lines_layout
 from support import cli_main
 
@@ -28,7 +27,8 @@ PIN = CASES / "rod_pinned_line.dat"
 def test_a_coupled_body_carrying_a_rod_is_a_rigid_object_with_its_points_on_it():
     """In a file with lines, a Coupled body that a rod attaches to (Body1) is read as a
     coupled rigid body (the rod on it, its POINTS rows ``Body1`` line ends it carries) and stays
-    the lines' body of that name (its motion input); a rod pinned to it is still refused."""
+    the lines' body of that name (its motion input); a rod pinned to it (``Body1Pinned``) too,
+    a pinned rod on it."""
     p = moordyn_file.parse(BODY.read_text(), BODY.name, folder=BODY.parent, rigid=True)
     rods, bodies = p.rigid
     assert bodies[1].kind == "coupled" and rods[1].body == "body1" and rods[1].kind == "fixed"
@@ -37,8 +37,8 @@ def test_a_coupled_body_carrying_a_rod_is_a_rigid_object_with_its_points_on_it()
     assert [b["name"] for b in p.config["bodies"]] == ["body1"]
     assert {q["name"]: q["type"] for q in p.config["points"]}["point1"] == "fixed"
     text = BODY.read_text().replace("column   Body1 ", "column   Body1Pinned ")
-    with pytest.raises(MoorDynFileError, match="rods pinned to a coupled body"):
-        moordyn_file.parse(text, BODY.name, rigid=True)
+    rods, bodies = moordyn_file.parse(text, BODY.name, rigid=True).rigid
+    assert bodies[1].kind == "coupled" and (rods[1].kind, rods[1].body) == ("pinned", "body1")
 
 
 @pytest.mark.parametrize("path, layout", [
@@ -48,6 +48,27 @@ def test_a_coupled_body_carrying_a_rod_is_a_rigid_object_with_its_points_on_it()
 def test_the_motion_columns_of_lines_with_rods_are_moordyns(path, layout):
     cfg, model, _ = rigid_lines.read(path, driven=True)
     assert list(rigid_lines_layout(cfg, model).objects) == layout
+
+
+def test_vessel_points_with_rods_are_coupled_points_one_by_one_as_moordyn_c_takes_them():
+    """vessel_points_rod.dat (two Vessel points, a pile): MoorDyn-C's driver takes each Vessel
+    point as a coupled point, 3 columns in point order; the config to drive makes them
+    coupled points where they are (the platform they were on carries nothing, no columns)."""
+    from mooring_ros.io.driver_inputs import read_rigid_lines_inputs, rigid_lines_config
+
+    path = CASES / "vessel_points_rod.dat"
+    cfg, model, _ = rigid_lines.read(path, driven=True)
+    with pytest.raises(ValueError, match="rigid_lines_config"):
+        read_rigid_lines_inputs(CASES / "vessel_points_rod_motion.dat", cfg, model)
+    cfg = rigid_lines_config(cfg)
+    pts = {p.name: p for p in cfg.points}
+    assert (pts["point1"].kind, pts["point1"].position) == ("coupled", (6.0, 0.0, -10.0))
+    assert list(rigid_lines_layout(cfg, model).objects) == [("point", "point1", 3),
+                                                            ("point", "point2", 3)]
+    bodies, rods, points = read_rigid_lines_inputs(CASES / "vessel_points_rod_motion.dat", cfg,
+                                                   model)
+    assert not bodies and not rods and list(points) == ["point1", "point2"]
+    np.testing.assert_allclose(points["point2"].coordinates(0.0)[0], [-6.0, 0.0, -10.0])
 
 
 def test_the_coupled_bodies_columns_go_by_number(tmp_path):
