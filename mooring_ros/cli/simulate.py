@@ -40,6 +40,26 @@ HELP = "run a mooring system through prescribed platform motion"
 _log = logging.getLogger("mooring_ros.cli")
 
 
+def warn_accuracy(system, cfg, which: str) -> None:
+    """Warn (stderr) when the step control's error estimate stayed above ``solver.tolerance``
+    in any of its checks (the node reports the same count on /diagnostics): at a fixed step
+    nothing refines it, and a snap the step cannot follow goes on without a word otherwise
+    (generalized_alpha on ECN Conf. 2 at 8 times the explicit step: tensions 200 times too
+    high)."""
+    exceeded = int(getattr(system, "accuracy_exceeded", 0) or 0)
+    if exceeded <= 0:
+        return
+    checks = int(getattr(system, "accuracy_checks", 0) or 0)
+    fixed = cfg.solver.dt > 0.0
+    hint = ("leave the step to the accuracy control (solver.dt: auto) or give a smaller one"
+            if fixed else "the control reached its finest step: more segments or a smaller "
+            "solver.dt may be needed")
+    print(f"mooring_ros: warning: the step control's error estimate stayed above "
+          f"solver.tolerance {system.tolerance:g} in {exceeded} of {checks} checks at {which}"
+          + (f" ({system.dt:.4g} s)" if fixed else "")
+          + f": the results may not be converged; {hint}", file=sys.stderr)
+
+
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("config", help="mooring YAML, a MoorDyn v2 input file (such as "
                                        "lines.dat: told by its content, see docs/moordyn.md), "
@@ -337,6 +357,7 @@ def run_prescribed(args: argparse.Namespace, cfg, motion, times, rows=None) -> i
     if not args.quiet:   # also within a long output interval, at most once a second
         system.set_step_progress(lambda t: progress.update(t, "(within an output interval)"))
     run(system, motion, times, sinks, progress, axes=args.wrench_axes, guard=guard, stops=True)
+    warn_accuracy(system, cfg, which)
     if not args.quiet:
         n = sinks[0].rows if rows is not None else len(times)
         where = "standard output" if args.output == "-" else args.output

@@ -212,3 +212,23 @@ def test_binary_config_file(tmp_path, capsys):
     assert cli.main(["simulate", str(cfg), "--duration", "1", "--output",
                      str(tmp_path / "o.csv")]) == 2
     assert "is not a UTF-8 text file (byte 0xff at offset 8)" in capsys.readouterr().err
+
+
+def test_a_run_whose_error_estimate_exceeds_the_tolerance_is_warned_about(tmp_path, capsys):
+    """The step control's checks above solver.tolerance are told on stderr (the node counts
+    them on /diagnostics): the implicit scheme at a fixed step 8 times the explicit one on the
+    ECN snap case gives loop peaks far above central difference's converged ~48 N (thesis
+    Table 5.5's case 6) and is warned about; the default run of the same case is not."""
+    base = ["simulate", "ecn_conf2", "--harmonic", "surge", "0.125", "1.58", "--duration",
+            "6.32", "--quiet"]
+    assert cli.main(base + ["--output", str(tmp_path / "cd.csv")]) == 0
+    assert "warning" not in capsys.readouterr().err
+    out = tmp_path / "ga.csv"
+    assert cli.main(base + ["--integrator", "generalized_alpha", "--dt", "0.00227",
+                            "--output", str(out)]) == 0
+    err = capsys.readouterr().err
+    assert "warning: the step control's error estimate stayed above solver.tolerance 0.001" \
+        in err and "at --dt (0.00227 s)" in err and "solver.dt: auto" in err
+    head, data = read_csv(out)
+    col = next(i for i, h in enumerate(head) if h.endswith("fairlead_tension"))
+    assert data[:, col].max() > 1000.0                  # far off the converged ~48 N: warned
