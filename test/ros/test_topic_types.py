@@ -31,6 +31,27 @@ def test_foreign_publishers_are_named_and_warned_once():
         and "nav_msgs/msg/Odometry" in warnings[0]
 
 
+def test_a_publisher_not_named_yet_is_warned_about_once_named_or_after_three_checks():
+    from nav_msgs.msg import Odometry
+    from mooring_ros.ros.topic_types import UNKNOWN
+    unnamed = info("geometry_msgs/msg/PoseStamped", UNKNOWN, "_NODE_NAMESPACE_UNKNOWN_")
+    infos = [unnamed]
+    node = SimpleNamespace(get_publishers_info_by_topic=lambda topic: infos)
+    warnings = []
+    watch = TypeWatch(node, {"platform/odom": Odometry}, warnings.append)
+    watch.check()
+    assert warnings == []                  # DDS found the endpoint before its node's name
+    infos[0] = info("geometry_msgs/msg/PoseStamped", "sim", "/gz")
+    watch.check()
+    watch.check()
+    assert len(warnings) == 1 and "publisher /gz/sim sends" in warnings[0]
+    other = TypeWatch(SimpleNamespace(get_publishers_info_by_topic=lambda topic: [unnamed]),
+                      {"platform/odom": Odometry}, warnings.append)
+    for _ in range(5):
+        other.check()
+    assert len(warnings) == 2 and "whose name the ROS graph does not give" in warnings[1]
+
+
 @pytest.mark.slow      # a node process: beyond the fast tier's CPU budget
 def test_the_node_warns_of_a_publisher_of_another_type(rclpy_node, ros_env, tmp_path):
     log = tmp_path / "node.log"
