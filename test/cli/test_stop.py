@@ -18,7 +18,9 @@ from support import ROOT, cli_main
 RUN = ["simulate", "ecn_conf1", "--harmonic", "surge", "0.3", "10", "--output-dt", "0.01"]
 
 
-def _start(out, duration="1000"):
+def _start(out, duration="20000"):
+    # (20,000 s of ECN Conf. 1, 2e6 rows: far longer than the 1.5 s before the signal on any
+    # machine; 1,000 s ran out before it on the block path, and the run exited 0)
     env = dict(os.environ, PYTHONPATH=str(ROOT))
     return subprocess.Popen([sys.executable, "-m", "mooring_ros.cli", *RUN, "--duration",
                              duration, "--quiet", "--output", str(out)], env=env,
