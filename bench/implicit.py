@@ -165,6 +165,20 @@ def scaling(quick: bool):
     return out
 
 
+def moordyn_driver(cfg, args, tmp: Path):
+    """(command, its output file) of bench/moordyn_driver.py on ``cfg`` exported to MoorDyn
+    (RK4 at 6 ms, its largest stable step on run.py's OC4 case) through simulate's motion
+    ``args``, its files in ``tmp``."""
+    from mooring_ros.io.moordyn_export import moordyn_input
+    fl = [list(ln.fairlead) for ln in cfg.lines]
+    md_in = tmp / "oc4_moordyn.txt"
+    md_in.write_text(moordyn_input(cfg, fl, 0.006, "RK4"))
+    out = tmp / "moordyn.csv"
+    return ([sys.executable, str(ROOT / "bench" / "moordyn_driver.py"), str(md_in),
+             "--fairleads", ";".join(",".join(repr(float(c)) for c in p) for p in fl), *args,
+             "--output", str(out)], out)
+
+
 def whole(runs: int, quick: bool):
     """CPU seconds (user + system, from exec to exit) of whole processes on run.py's OC4 case
     at 0.01 s output: ``mooring_ros simulate`` (central difference's default, generalized_alpha's
@@ -177,16 +191,15 @@ def whole(runs: int, quick: bool):
     import subprocess
     import tempfile
     import startup
-    from mooring_ros.io.moordyn_export import moordyn_input
     cfg = config.load(ROOT / "config" / "oc4_semisubmersible.yaml")
     lim = MooringSystem(cfg.with_solver(integrator=CD)).dt_limit
-    fl = [list(ln.fairlead) for ln in cfg.lines]
     args = list(startup.OC4)
     if quick:
         args[1] = "40"
     tmp = Path(tempfile.mkdtemp(prefix="implicit_whole_"))
     sim = [str(startup.BIN / "mooring_ros"), "simulate", "oc4_semisubmersible"]
-    variants = {"central_difference default": [],
+    variants = {"central_difference default": ["--integrator", CD],
+                "auto (the config's default)": [],
                 "generalized_alpha default": ["--integrator", GA],
                 "generalized_alpha 1 x CD stable": ["--integrator", GA, "--dt", repr(lim)],
                 "generalized_alpha 8 x CD stable": ["--integrator", GA, "--dt", repr(8 * lim)]}
@@ -197,12 +210,7 @@ def whole(runs: int, quick: bool):
                                       out)
     cmds["simulate --duration 0.01 (start-up, statics, first row)"] = (
         [*sim, *startup.ARGS, "--output", str(tmp / "first.csv")], None)
-    md_in = tmp / "oc4_moordyn.txt"
-    md_in.write_text(moordyn_input(cfg, fl, 0.006, "RK4"))
-    cmds["MoorDyn driver (RK4, dtM 0.006 s)"] = (
-        [sys.executable, str(ROOT / "bench" / "moordyn_driver.py"), str(md_in), "--fairleads",
-         ";".join(",".join(repr(float(c)) for c in p) for p in fl), *args, "--output",
-         str(tmp / "moordyn.csv")], tmp / "moordyn.csv")
+    cmds["MoorDyn driver (RK4, dtM 0.006 s)"] = moordyn_driver(cfg, args, tmp)
     cpu = {n: [] for n in cmds}
     for _ in range(runs):
         for name, (cmd, _) in cmds.items():

@@ -49,5 +49,5 @@ lines:
     fairlead: [-2.6, -4.5033, -70.0]
 solver:
   mode: dynamic
-  integrator: central_difference
+  integrator: auto
   dt: 0.0

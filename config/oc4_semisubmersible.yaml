@@ -39,5 +39,5 @@ lines:
     fairlead: [20.434, -35.392726, -14.0]
 solver:
   mode: dynamic
-  integrator: central_difference
+  integrator: auto
   dt: 0.0

@@ -39,5 +39,5 @@ lines:
     fairlead: [-2.6, -4.503332, -70.0]
 solver:
   mode: dynamic
-  integrator: central_difference
+  integrator: auto
   dt: 0.0

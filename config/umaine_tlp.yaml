@@ -39,5 +39,5 @@ lines:
     fairlead: [15, -25.980762, -28.5]
 solver:
   mode: dynamic
-  integrator: central_difference
+  integrator: auto
   dt: 0.0

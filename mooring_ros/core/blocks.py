@@ -16,10 +16,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .kernel.block import CHECK_NOW, CHECKS, EXCEEDED, LEVEL, NEXT_CHECK, \
+from .kernel.block import CHECK_NOW, CHECKS, EXCEEDED, LEVEL, NEXT_CHECK, SWITCH, \
     block_central_difference
 from .kinematics import Pose
 from .outputs import Outputs
+from .scheme_choice import SWITCH_LEVEL
 
 
 @dataclass
@@ -50,7 +51,69 @@ def advance_block(stepper, times: np.ndarray, pos: np.ndarray, quat: np.ndarray,
                   lin: np.ndarray, ang: np.ndarray) -> Block:
     """The rows at ``times`` (increasing, after the state's time) with the body at ``pos``
     (n, 3), ``quat`` (n, 4, x y z w) moving with ``lin``, ``ang`` (n, 3, world); see the
-    module's doc."""
+    module's doc. Under ``integrator: auto`` the rows go in runs of one scheme each
+    (:func:`_auto_runs`), as the tick-by-tick path would choose them."""
+    if stepper.choice is None:
+        return _advance(stepper, times, pos, quat, lin, ang, -1)[0]
+    parts, i, n = [], 0, len(times)
+    while i < n:
+        j, explicit = _auto_run(stepper, times[i:], pos[i:], quat[i:], lin[i:], ang[i:])
+        stepper._use(not explicit)
+        block, switch = _advance(stepper, times[i:i + j], pos[i:i + j], quat[i:i + j],
+                                 lin[i:i + j], ang[i:i + j], -1 if explicit else SWITCH_LEVEL)
+        parts.append(block)
+        i += block.done
+        if switch is not None:          # a snap the implicit step gave way to: the explicit
+            c = stepper.choice          # scheme from the row it stopped at
+            c.switches += 1
+            c.hold("snap", stepper.t, switch, stepper.t_scale, least=True)
+            stepper._use(False)
+        elif block.done < j:
+            break                       # (a row the tick-by-tick path redoes, naming why)
+    if len(parts) == 1:
+        return parts[0]
+    done = [b for b in parts if b.done]
+    last = done[-1].last if done else None
+    return Block(*(np.concatenate([getattr(b, f) for b in parts]) for f in
+                   ("t", "fairlead_tension", "anchor_tension", "force", "moment",
+                    "wave_elevation")), last, sum(b.done for b in parts))
+
+
+def _auto_run(st, times, pos, quat, lin, ang) -> tuple[int, bool]:
+    """``auto``: how many of the rows from the first go to one scheme, and whether it is the
+    explicit one, the holds of the rows' knot jumps applied (scheme_choice, as
+    ``Stepper._choose`` a tick at a time)."""
+    c = st.choice
+    rings = c.kink_ring(st.knot_jumps(times, pos, quat, lin, ang))
+    flagged = np.flatnonzero(rings > c.threshold(st.t_scale))
+    starts = np.concatenate([[st.t], times[:-1]])
+    f = 0
+
+    def holds_to(k):                     # the holds of the flagged rows up to k
+        nonlocal f
+        while f < len(flagged) and flagged[f] <= k:
+            r = flagged[f]
+            c.hold("input's acceleration jump", float(starts[r]), float(rings[r]), st.t_scale)
+            f += 1
+
+    holds_to(0)
+    if not c.explicit_at(float(starts[0])):
+        nxt = flagged[flagged > 0]
+        return (int(nxt[0]) if len(nxt) else len(times)), False
+    k = 0
+    while True:                          # the first row past the hold, with the holds so far
+        k = max(k + 1, int(np.searchsorted(starts, c.explicit_until * (1.0 - 1e-12) - 1e-9)))
+        if k >= len(times):
+            holds_to(len(times) - 1)
+            return len(times), True
+        holds_to(k)
+        if not c.explicit_at(float(starts[k])):
+            return k, True
+
+
+def _advance(stepper, times, pos, quat, lin, ang, switch_level) -> tuple[Block, float | None]:
+    """The rows by the scheme in use in one compiled call; and, when the implicit step gave way
+    at a row (``switch_level``), that tick's largest change of a fairlead tension (N)."""
     st = stepper
     L = st.lines
     n, nl = len(times), L.n_lines
@@ -58,8 +121,8 @@ def advance_block(stepper, times: np.ndarray, pos: np.ndarray, quat: np.ndarray,
     a = st.integrator._a
     have = a is not None
     ictl = np.array([st.level, st.accuracy_checks, st.accuracy_exceeded, st.next_check,
-                     int(st.check_now)], dtype=np.int64)
-    fctl = np.array([st.error_estimate])
+                     int(st.check_now), 0], dtype=np.int64)
+    fctl = np.array([st.error_estimate, 0.0])
     p = st.integrator.order
     ga = st.integrator.parameters if st.integrator.implicit else np.empty(0)
     evals = np.zeros(1, dtype=np.int64)
@@ -68,7 +131,7 @@ def advance_block(stepper, times: np.ndarray, pos: np.ndarray, quat: np.ndarray,
         2.0 ** p / (2.0 ** p - 1.0), 2.0 ** p, st.WINDOW, st.CHECK_INTERVAL, st.SNAP_CHANGE,
         st.MAX_LEVEL, st.r, st.v, a if have else np.empty_like(st.r), have, st.fl, st.flv,
         st.last_tension.copy(), st.t_scale, ictl, fctl, L.kernel_args(), st.nodes.ends, fair,
-        anch, wrench, ga, evals, st.integrator.implicit and st.spans)
+        anch, wrench, ga, evals, st.integrator.implicit and st.spans, switch_level)
     st.level, st.accuracy_checks, st.accuracy_exceeded = (int(ictl[LEVEL]), int(ictl[CHECKS]),
                                                           int(ictl[EXCEEDED]))
     st.next_check, st.check_now = int(ictl[NEXT_CHECK]), bool(ictl[CHECK_NOW])
@@ -93,5 +156,6 @@ def advance_block(stepper, times: np.ndarray, pos: np.ndarray, quat: np.ndarray,
                                  last.wrench, last.f_fair, last.f_anchor, last.fair_t,
                                  last.anch_t, last.anch_lt, last.fair_lt, last.angle,
                                  last.vertical, last.uplift, last.T))
-    return Block(np.asarray(times[:done], dtype=float), fair[:done], anch[:done],
-                 wrench[:done, :3], wrench[:done, 3:], np.zeros(done), out, done)
+    return (Block(np.asarray(times[:done], dtype=float), fair[:done], anch[:done],
+                  wrench[:done, :3], wrench[:done, 3:], np.zeros(done), out, done),
+            float(fctl[1]) if ictl[SWITCH] else None)

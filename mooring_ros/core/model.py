@@ -20,7 +20,7 @@ from .network import Body, Failure, Point
 from .schema import ConfigError
 from .start_up import StartUp
 
-INTEGRATORS = ("central_difference", "rkn", "abm", "rk4", "generalized_alpha")
+INTEGRATORS = ("auto", "central_difference", "rkn", "abm", "rk4", "generalized_alpha")
 MODES = ("dynamic", "quasi-static")
 # MoorDyn's own seabed when its input file sets none (MoorDyn input file documentation, Options:
 # kBot (3.0e6) Pa/m and cBot (3.0e5) Pa s/m, a pressure on the line's d l): the seabed of a config
@@ -328,7 +328,7 @@ class Line:
 @dataclass(frozen=True)
 class Solver:
     mode: str = "dynamic"
-    integrator: str = "rk4"
+    integrator: str = "auto"
     dt: float = 0.0                 # internal time step, s; 0: automatic (chosen by tolerance)
     tolerance: float = 1e-3         # relative accuracy of the fairlead tensions (0: off)
     static_friction: bool = True    # statics: seabed friction on the laid part (FAST catenary CB)

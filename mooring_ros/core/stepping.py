@@ -19,6 +19,8 @@ import numpy as np
 
 from . import integrators, kernel, viscoelastic
 from .kernel.implicit_tick import tick_generalized_alpha
+from .kernel.knots import body_knot_jumps
+from .scheme_choice import SWITCH_LEVEL, SchemeChoice
 from .kinematics import Hermite, Pose
 from .schema import MooringInputError
 from .substeps import advance
@@ -29,6 +31,16 @@ _MOTION = ((3,), (4,), (3,), (3,))    # the shapes of a pose's position, orienta
 
 class _NonFinite(Exception):
     """A run of the one-call tick became non-finite (the general path redoes the tick)."""
+
+
+class _GiveWay(Exception):
+    """``integrator: auto``: the implicit step would be refined beyond SWITCH_LEVEL (a snap);
+    the tick is redone by central difference. ``ring``: the tick's largest change of a fairlead
+    tension, N."""
+
+    def __init__(self, ring: float):
+        super().__init__(ring)
+        self.ring = ring
 
 
 class SolverDiverged(MooringInputError, RuntimeError):
@@ -52,12 +64,20 @@ class Stepper:
     #: a tick is advanced and checked in windows of at most this many stable steps
     WINDOW = 16
 
-    def __init__(self, cfg, lines, out, dt_limit: float, fluid_varies: bool, threads: int):
+    def __init__(self, cfg, lines, out, dt_limit: float, fluid_varies: bool, threads: int,
+                 dt_limit_implicit: float = 0.0):
         self.lines, self.out, self.nodes = lines, out, out.nodes
         self.sea, self.kinematics_dt = out.sea, cfg.environment.waves.kinematics_dt
         self.mode = cfg.solver.mode
         self.unrelaxed = cfg.start_up.method == "unrelaxed"     # (the viscoelastic rows')
-        self.integrator = integrators.create(cfg.solver.integrator)
+        name = cfg.solver.integrator
+        #: ``integrator: auto``'s choice (scheme_choice), None for a named scheme, a fixed
+        #: step or a system the implicit scheme does not integrate (central difference then)
+        self.choice = None
+        self.auto_note = ""
+        if name == "auto":
+            name, self.auto_note = self._auto(cfg, lines, dt_limit, dt_limit_implicit)
+        self.integrator = integrators.create(name)
         if self.integrator.implicit and (lines.free_points or lines.rigid is not None):
             raise MooringInputError(
                 f"solver.integrator: {cfg.solver.integrator} integrates lines between fixed "
@@ -73,6 +93,8 @@ class Stepper:
         self.tolerance = cfg.solver.tolerance
         self.fixed_dt = dt > 0.0              # an expert's step: kept, only checked
         self.h_max = dt if dt > 0.0 else 0.8 * dt_limit
+        #: the two schemes' largest steps under ``auto`` (explicit, implicit)
+        self._h_auto = (0.8 * dt_limit, 0.8 * dt_limit_implicit)
         self.level = 0                        # the step in use is h_max / 2**level
         self.error_estimate = 0.0             # latest relative error estimate of a tick
         self.accuracy_checks = 0
@@ -102,6 +124,62 @@ class Stepper:
         self.spans = True
         #: progress(t) after each window of a tick (MooringSystem.set_step_progress), or None
         self.progress = None
+
+    def _auto(self, cfg, lines, dt_limit, dt_limit_implicit) -> tuple[str, str]:
+        """``integrator: auto``: the scheme to start with and what the start's report says of
+        the choice (scheme_choice's module doc)."""
+        if lines.free_points or lines.rigid is not None or lines.n_vis:
+            what = ("free points" if lines.free_points else "rods or free bodies"
+                    if lines.rigid is not None else "viscoelastic lines")
+            return "central_difference", (f"auto: central difference throughout (the implicit "
+                                          f"scheme does not integrate {what})")
+        if cfg.solver.dt <= 0.0 and cfg.solver.tolerance <= 0.0:
+            return "central_difference", ("auto: central difference at its stable step (no "
+                                          "step control: solver.tolerance 0)")
+        if cfg.solver.dt > 0.0:
+            if cfg.solver.dt > dt_limit:
+                return "generalized_alpha", (f"auto: generalized_alpha at the fixed dt "
+                                             f"{cfg.solver.dt:g} s (above central difference's "
+                                             f"stable limit {dt_limit:.4g} s)")
+            return "central_difference", (f"auto: central difference at the fixed dt "
+                                          f"{cfg.solver.dt:g} s (within its stable limit)")
+        self.choice = SchemeChoice.of(lines, 0.8 * dt_limit_implicit, cfg.solver.tolerance)
+        return "central_difference", ""
+
+    def _use(self, implicit: bool) -> None:
+        """``auto``: run the implicit scheme (or central difference) from the next tick, its
+        history fresh (the first step evaluates the acceleration at the state), its step at
+        its largest, checked at the next tick."""
+        if self.integrator.implicit == implicit:
+            return
+        self.integrator = integrators.create("generalized_alpha" if implicit
+                                             else "central_difference")
+        self.h_max = self._h_auto[1 if implicit else 0]
+        self.level = 0
+        self.check_now = True
+
+    def _choose(self, t_start: float, jump: float) -> None:
+        """``auto``: the scheme of the tick starting at ``t_start`` whose moving nodes'
+        acceleration jumps by ``jump`` m/s^2 at its start."""
+        c = self.choice
+        if jump > 0.0:
+            c.hold("input's acceleration jump", t_start, c.kink_ring(jump), self.t_scale)
+        self._use(not c.explicit_at(t_start))
+
+    def knot_jumps(self, times, pos, quat, lin, ang) -> np.ndarray:
+        """The moving nodes' acceleration jumps at the starts of the ticks to ``times`` of the
+        one body (kernel.knots), from the state's time, m/s^2."""
+        jumps = np.zeros(len(times))
+        body_knot_jumps(times - self.t_init, pos, quat, lin, ang,
+                        np.ascontiguousarray(self.nodes.motion_map[0][0][2]),
+                        self.t - self.t_init, np.ascontiguousarray(self.fl),
+                        np.ascontiguousarray(self.flv), np.ascontiguousarray(self.acc), jumps)
+        return jumps
+
+    @property
+    def scheme(self) -> str:
+        """The scheme of the last tick (``auto`` switches between two)."""
+        return self.integrator.name
 
     @property
     def compiled(self) -> bool:
@@ -161,6 +239,12 @@ class Stepper:
                                                                    1e-12))
         self.last_tension = out.fairlead_tension.copy()
         self.check_now = True
+        if self.choice is not None and self.mode == "dynamic":
+            c = self.choice
+            c.explicit_until, c.last_hold = -math.inf, None
+            c.hold("start", self.t, c.start_ring(vel), self.t_scale)
+            self._use(not c.explicit_at(self.t))
+            self.level = 0
         return out
 
     # ------------------------------------------------------------------ the tick paths
@@ -175,6 +259,8 @@ class Stepper:
         # the lines are integrated on the time since the initial state: inputs stamped on the
         # wall clock (about 1.8e9 s, resolved to 2.4e-7 s) would put round-off of a thousandth
         # of a step into every substep's time
+        if self.choice is not None:
+            self._use(False)      # (auto: the implicit scheme on the one-call path only)
         base = self.t_init
         path = Hermite(self.t - base, self.fl, self.flv, t - base, fl, vel)
         acc = path.end_acceleration()
@@ -221,6 +307,20 @@ class Stepper:
             return None               # (the general path's check_motion names the field)
         if tuple(x.shape for x in motion) != _MOTION:
             return None
+        if self.choice is None:
+            return self._one_call_tick(t, pose, motion, substeps)
+        jump = self.knot_jumps(np.array([float(t)]), *(x[None] for x in motion))[0]
+        self._choose(self.t, float(jump))
+        try:
+            return self._one_call_tick(t, pose, motion, substeps)
+        except _GiveWay as g:
+            self.choice.switches += 1
+            self.choice.hold("snap", self.t, g.ring, self.t_scale, least=True)
+            self._use(False)
+            return self._one_call_tick(t, pose, motion, substeps)
+
+    def _one_call_tick(self, t: float, pose: Pose, motion, substeps: int | None):
+        """:meth:`one_call_tick` with the motion checked, by the scheme in use."""
         base = self.t_init
         t0, t1 = self.t - base, t - base
         m = 1
@@ -253,10 +353,12 @@ class Stepper:
                 state, ta = res[1:5], tb
                 if self.progress is not None:
                     self.progress(base + tb)
-        except _NonFinite:
+        except (_NonFinite, _GiveWay) as e:
             L.seabed.p0[:] = p0
             (self.level, self.error_estimate, self.accuracy_checks, self.accuracy_exceeded,
              self.next_check, self.check_now, self.last_tension) = control
+            if isinstance(e, _GiveWay):
+                raise
             return None
         r, v, a, p0_new, fl, vel, arm, acc = res[1:9]
         L.seabed.p0[:] = p0_new
@@ -405,6 +507,9 @@ class Stepper:
             fine, T_fine = run(2 * n)
             scale = np.maximum(self.t_scale, T_fine)
             err = float(np.max(np.abs(T_coarse - T_fine) / scale)) * gain
+            if (self.choice is not None and self.integrator.implicit and err > self.tolerance
+                    and self.level >= SWITCH_LEVEL):
+                raise _GiveWay(float(np.max(np.abs(T_fine - self.last_tension))))
             if self.fixed_dt:
                 self.error_estimate = err
                 if err > self.tolerance:

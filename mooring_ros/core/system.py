@@ -132,7 +132,8 @@ class MooringSystem:
         self.mode = cfg.solver.mode
         self.dt_limit = self.stable_dt(cfg.solver.integrator)
         dt = cfg.solver.dt
-        if dt > self.dt_limit and not integrators.create(cfg.solver.integrator).implicit:
+        if (dt > self.dt_limit and cfg.solver.integrator != "auto"
+                and not integrators.create(cfg.solver.integrator).implicit):
             k = self._governing_segment(cfg.solver.integrator)
             ln = cfg.lines[int(self.lines.seg_line[k])]
             c = math.sqrt(ln.type.EA / ln.type.mass_per_length)
@@ -173,7 +174,9 @@ class MooringSystem:
         threads = cfg.solver.threads or (numba.config.NUMBA_NUM_THREADS
                                          if self.lines.n_nodes >= PARALLEL_NODES else 1)
         self.stepper = Stepper(cfg, self.lines, self.out, self.dt_limit, fluid_varies,
-                               min(threads, numba.config.NUMBA_NUM_THREADS))
+                               min(threads, numba.config.NUMBA_NUM_THREADS),
+                               self.stable_dt("generalized_alpha")
+                               if cfg.solver.integrator == "auto" else 0.0)
         #: called with the start's report line (start_up.initial_shape) at each dynamic start;
         #: None: the progress callback (set_progress) if any
         self.report_start = None
@@ -195,6 +198,8 @@ class MooringSystem:
     refined_ticks = _stepper_attr("refined_ticks", "... of which needed a refined step.")
     one_call_ticks = _stepper_attr("one_call_ticks", "... of which ran in one compiled call.")
     steps = _stepper_attr("steps", "Internal steps taken.")
+    scheme = _read_only("stepper", "scheme", "The scheme of the last tick (integrator auto "
+                        "switches between central_difference and generalized_alpha).")
     kin = _stepper_attr("kin", "The kinematics windows (waves.NodeKinematics) or None.")
     sea_t0 = _stepper_attr("sea_t0", "The sea's time zero (the first state's time), s.")
 
@@ -219,7 +224,11 @@ class MooringSystem:
             raise StabilityError(f"dt: {value:g} s exceeds the stable limit "
                                  f"{self.dt_limit:.4g} s of the {self.cfg.solver.integrator} "
                                  "integrator")
-        self.stepper.h_max, self.stepper.level = value, 0
+        st = self.stepper
+        if st.choice is not None:       # auto: a step set by hand ends the choice
+            st.choice = None
+            st._use(value > self.dt_limit)
+        st.h_max, st.level = value, 0
 
     # ------------------------------------------------------------------ public state
     @property
@@ -318,7 +327,9 @@ class MooringSystem:
 
     # ------------------------------------------------------------------ set-up
     def _limits(self, integrator: str) -> np.ndarray:
-        scheme = integrators.create(integrator)
+        # (auto: the explicit scheme's limit, the step it refines below or switches to)
+        scheme = integrators.create("central_difference" if integrator == "auto"
+                                    else integrator)
         return np.min([scheme.stability * scheme.damped_factor(z) / w
                        for w, z in self.lines.modes()], axis=0)
 
@@ -402,10 +413,14 @@ class MooringSystem:
         #: which start was used and how well it converged ('' in quasi-static mode)
         self.start_report = start_up.initial_shape(self.cfg.start_up, self.statics, st, fl,
                                                    self._sweeps, t, pose, arm)
+        out = st.start(t, fl, vel, pose, arm)
+        note = st.choice.report() if st.choice is not None else st.auto_note
+        if note and self.start_report:           # integrator auto: the scheme chosen
+            self.start_report += f"; {note}"
         say = self.report_start or self.lines.progress
         if self.start_report and say is not None:
             say(self.start_report)
-        return st.start(t, fl, vel, pose, arm)
+        return out
 
     # ------------------------------------------------------------------ stepping
     def step(self, t: float, pose: Pose, twist: Twist | None = None,

@@ -43,6 +43,7 @@ def report(session) -> Report:
               "step_time_ms_max": f"{1e3 * np.max(steps):.3f}" if steps else "nan",
               "ticks": session.ticks, "solver_steps": session.system.steps,
               "solver_dt": f"{session.system.dt:.4g}",
+              "solver_scheme": str(getattr(session.system, "scheme", "") or "-"),
               "accuracy_estimate": f"{session.system.error_estimate:.3g}",
               "accuracy_tolerance": f"{session.system.tolerance:g}",
               "accuracy_exceeded": session.system.accuracy_exceeded}

@@ -18,7 +18,8 @@ def beam(EI, N=40, L=10.0, EA=1.0):
         "name": "b", "environment": {"depth": 50.0},
         "line_types": {"c": {"mass_per_length": 10.0, "diameter": 0.05, "EA": EA, "EI": EI}},
         "lines": [{"name": "l", "type": "c", "length": L, "segments": N,
-                   "anchor": [-L, 0.0, -20.0], "fairlead": [0.0, 0.0, -20.0]}]}))
+                   "anchor": [-L, 0.0, -20.0], "fairlead": [0.0, 0.0, -20.0]}],
+        "solver": {"integrator": "rk4"}}))          # (rk4's limit: no damped factor)
 
 
 @pytest.mark.parametrize("N", [20, 40])

@@ -28,9 +28,12 @@ SNAP = HarmonicMotion([Harmonic("surge", 0.1, 1.58)], ramp=1.0)
 
 def _cases():
     return {
-        "oc4_control": (load("oc4_semisubmersible").with_segments(20), OC4, 0.01),
+        # (central difference: the OC4 config's auto would take the implicit scheme here)
+        "oc4_control": (load("oc4_semisubmersible").with_segments(20).with_solver(
+            integrator="central_difference"), OC4, 0.01),
         "ecn_snap_refined": (load("ecn_conf2"), SNAP, 0.02),
-        "oc4_fixed_dt": (load("oc4_semisubmersible").with_segments(20).with_solver(dt=0.002),
+        "oc4_fixed_dt": (load("oc4_semisubmersible").with_segments(20).with_solver(
+            integrator="central_difference", dt=0.002),
                          OC4, 0.05),
         "oc4_generalized_alpha": (load("oc4_semisubmersible").with_segments(20).with_solver(
             integrator="generalized_alpha"), OC4, 0.01),

@@ -74,7 +74,7 @@ def _raw(name="ecn_conf1"):
     (lambda d: d.__setitem__("seabed", "soft"),
      "seabed: expected a mapping or 'none' (no seabed), got 'soft'"),
     (lambda d: d["solver"].__setitem__("integrator", "euler"),
-     "solver.integrator: must be one of central_difference, rkn, abm, rk4, generalized_alpha, got 'euler'"),
+     "solver.integrator: must be one of auto, central_difference, rkn, abm, rk4, generalized_alpha, got 'euler'"),
     (lambda d: d["environment"].__setitem__("depth", float("nan")),
      "environment.depth: must be finite"),
     (lambda d: d["lines"][0].update(end_a="nowhere") or d["lines"][0].pop("anchor"),

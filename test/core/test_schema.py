@@ -33,7 +33,7 @@ from mooring_ros.core.schema import ConfigError, MooringInputError
     (lambda: schema.vector([1, 2], "anchor"), "anchor: expected a list of 3 numbers, got [1, 2]"),
     (lambda: schema.vector([1, "x", 3], "anchor"), "anchor[1]: expected a number, got 'x'"),
     (lambda: schema.choice("rk5", "solver.integrator", config.INTEGRATORS),
-     "solver.integrator: must be one of central_difference, rkn, abm, rk4, generalized_alpha, got 'rk5'"),
+     "solver.integrator: must be one of auto, central_difference, rkn, abm, rk4, generalized_alpha, got 'rk5'"),
     (lambda: schema.boolean("false", "solver.static_friction"),
      "solver.static_friction: expected true or false, got 'false'"),
     (lambda: schema.row("1 x", "f.txt:3"), "f.txt:3: expected numbers, got '1 x'"),
@@ -85,6 +85,7 @@ def _error_classes():
 def test_every_user_input_error_subclasses_the_one_base():
     classes = _error_classes()
     internal = {"mooring_ros.core.stepping._NonFinite",          # caught where raised
+                "mooring_ros.core.stepping._GiveWay",            # (integrator auto's switch)
                 # a signal during a run and the report of a run that stopped (its exit code
                 # is the cause's): control flow, not input errors
                 "mooring_ros.io.results.Terminated", "mooring_ros.io.results.RunStopped",

@@ -17,8 +17,10 @@ from .implicit_tick import tick_generalized_alpha
 from .span import interpolated_loads
 from .tick import TICK_DONE, max_relative_change, motion_ok, tick_central_difference
 
-#: ``ictl`` (in and out): the step control's integers
-LEVEL, CHECKS, EXCEEDED, NEXT_CHECK, CHECK_NOW = 0, 1, 2, 3, 4
+#: ``ictl`` (in and out): the step control's integers; SWITCH set when a row stopped the block
+#: because the implicit step would be refined beyond ``switch_level`` (``integrator: auto``,
+#: scheme_choice), ``fctl[1]`` then that tick's largest change of a fairlead tension
+LEVEL, CHECKS, EXCEEDED, NEXT_CHECK, CHECK_NOW, SWITCH = 0, 1, 2, 3, 4, 5
 
 
 @njit(cache=True)
@@ -67,7 +69,7 @@ def _error(T_coarse, T_fine, t_scale, gain):
 def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, tol, fixed_dt,
                              gain, p2, window, check_interval, snap, max_level, r, v, a, have_a,
                              fl0, flv0, last_tension, t_scale, ictl, fctl, data, ends, fair_out,
-                             anch_out, wrench_out, ga, evals, span):
+                             anch_out, wrench_out, ga, evals, span, switch_level):
     """The rows ``times`` (after ``t_prev``; the body's motion ``pos``, ``quat``, ``lin``,
     ``ang`` a row each) from the state (r, v, a with ``have_a``; the body's points ``fl0``
     moving with ``flv0``), each as ``Stepper.one_call_tick`` does it: the tick in windows, a
@@ -85,7 +87,9 @@ def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, to
     Stops at the first row whose tick is not done (a non-finite state, a motion that is not
     well formed): that row and those after it are not taken, the state and the control are as
     after the last row done (the caller redoes that row on the tick-by-tick path, which names
-    the fault). Returns (rows done, r, v, a, whether a holds a history, the last row's
+    the fault); and, with ``switch_level`` >= 0, at the first row whose step the control would
+    refine beyond ``switch_level`` halvings (``ictl[SWITCH]`` set: the caller redoes it by the
+    explicit scheme). Returns (rows done, r, v, a, whether a holds a history, the last row's
     :class:`~.tick.TickResult`, steps taken, rows at a refined step)."""
     sr, sv, sa = r.copy(), v.copy(), a.copy()              # the window's start
     kr, kv, ka = np.empty_like(r), np.empty_like(r), np.empty_like(r)   # its result kept
@@ -159,6 +163,14 @@ def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, to
                         ok = False
                         break
                     err = _error(tension, fine.fair_t, t_scale, gain)
+                    if switch_level >= 0 and err > tol and ictl[LEVEL] >= switch_level:
+                        ictl[SWITCH] = 1
+                        ring = 0.0
+                        for q_ in range(last_tension.shape[0]):
+                            ring = max(ring, abs(fine.fair_t[q_] - last_tension[q_]))
+                        fctl[1] = ring
+                        ok = False
+                        break
                     if fixed_dt:
                         fctl[0] = err
                         if err > tol:

@@ -1,0 +1,159 @@
+"""Benchmark of ``solver.integrator: auto`` (issue 30: the step control chooses the scheme)
+beside central difference, generalized_alpha and MoorDyn RK4, side by side in one run.
+
+    .venv/bin/python bench/auto.py [--quick] [--repeats 2] [--hour] [--out bench/results]
+
+Writes ``auto.md`` in --out. Not part of the test suite.
+
+Cases (bench/implicit.py's): run.py's OC4 semi (3 x 80, its prescribed motion, 200 s; abrupt
+start), the same ramped in over 20 s (oc4r), the UMaine TLP (taut tendons), ECN Conf. 2 at
+1.58 s (the chaotic snap case, 20 periods). Every code at the 0.01 s coupling step; the rows in
+``simulate``'s blocks (``MooringSystem.step_block``) and, for auto, also a row a tick
+(``MooringSystem.step``, the node's path). Accuracy: peak and mean fairlead tension after the
+start transient against central difference at 1/16 of its stable step (MoorDyn's rows against
+MoorDyn at a small step), as run.py. Speed: the stepping's real-time factor, best of
+``--repeats`` interleaved rounds. ``--hour``: whole processes (CPU s, exec to exit) on a
+one-hour OC4 case (run.py's motion, 0.01 s output): ``simulate`` at its default (auto) and with
+central difference, against bench/moordyn_driver.py (MoorDyn RK4 at 6 ms, its largest stable
+step), once each.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import implicit as imp  # noqa: E402
+import run as base  # noqa: E402
+from run import ROOT, config, MooringSystem, run_moordyn  # noqa: E402
+
+CD, GA, AUTO = "central_difference", "generalized_alpha", "auto"
+#: MoorDyn RK4 at its largest stable step per case (bench/results/implicit.md, results.md)
+MD_DT = {"oc4": 6e-3, "oc4r": 6e-3, "tlp": 1e-3, "ecn": 5e-5}
+
+
+def ticks(cfg, motion, times, integrator):
+    """A row a tick (MooringSystem.step), the node's path; (T, wall s, system)."""
+    system = MooringSystem(cfg.with_solver(integrator=integrator, dt=0.0, tolerance=1e-3))
+    T = np.zeros((len(times), len(cfg.lines)))
+    args = [motion(t) for t in times]
+    start = time.perf_counter()
+    for i, t in enumerate(times):
+        T[i] = system.step(t, *args[i]).fairlead_tension
+    return T, time.perf_counter() - start, system
+
+
+def bench_case(name, quick, repeats):
+    cfg, motion, times, settle = imp.case(name, quick)
+    lim = MooringSystem(cfg.with_solver(integrator=CD)).dt_limit
+    print(f"{name}: references", file=sys.stderr)
+    ref = base.metrics(base.ours(cfg, motion, times, CD, lim / 16)[0], times, settle)
+    md_ref = base.metrics(run_moordyn(cfg, motion, times, imp.MD_REF[name], "RK4")[0], times,
+                          settle)
+    rows = [("central_difference, default, blocks", CD, "blocks"),
+            ("generalized_alpha, default, blocks", GA, "blocks"),
+            ("auto, blocks", AUTO, "blocks"),
+            ("auto, a row a tick", AUTO, "ticks"),
+            (f"MoorDyn RK4 at {MD_DT[name]:g} s", "RK4", "md")]
+    best = [0.0] * len(rows)
+    acc = [None] * len(rows)
+    note = ""
+    for rnd in range(repeats):
+        for j, (label, integ, code) in enumerate(rows):
+            if code == "md":
+                T, _, wall = run_moordyn(cfg, motion, times, MD_DT[name], "RK4")
+                r = md_ref
+            elif code == "blocks":
+                imp.blocks(cfg, motion, times[:3], integ, 0.0, 1e-3)      # (compiled first)
+                T, wall = imp.blocks(cfg, motion, times, integ, 0.0, 1e-3)
+                r = ref
+            else:
+                T, wall, system = ticks(cfg, motion, times, integ)
+                r = ref
+                c = system.stepper.choice
+                note = c.report() if c is not None else system.stepper.auto_note
+            best[j] = max(best[j], (times[-1] - times[0]) / wall)
+            pk, mn = base.metrics(T, times, settle)
+            acc[j] = (100 * (pk / r[0] - 1), 100 * (mn / r[1] - 1))
+            print(f"  {label:40s} RTF {best[j]:8.2f}  peak {acc[j][0]:+7.3f} %  mean "
+                  f"{acc[j][1]:+7.3f} %", file=sys.stderr)
+    return [(label, b, a) for (label, _, _), b, a in zip(rows, best, acc)], note
+
+
+def hour(quick):
+    """CPU s of whole processes on a one-hour OC4 case (see the module's doc), and each one's
+    peak fairlead tension after 20 s."""
+    import startup
+    cfg = config.load(ROOT / "config" / "oc4_semisubmersible.yaml")
+    args = list(startup.OC4)
+    args[1] = "600" if quick else "3600"
+    tmp = Path(tempfile.mkdtemp(prefix="auto_hour_"))
+    sim = [str(startup.BIN / "mooring_ros"), "simulate", "oc4_semisubmersible", *args, "--quiet"]
+    cmds = {"simulate (default: auto)": ([*sim, "--output", str(tmp / "a.csv")], tmp / "a.csv"),
+            "simulate --integrator central_difference":
+                ([*sim, "--integrator", CD, "--output", str(tmp / "c.csv")], tmp / "c.csv")}
+    cmds["MoorDyn driver (RK4, dtM 0.006 s)"] = imp.moordyn_driver(cfg, args, tmp)
+    out = {}
+    for name, (cmd, path) in cmds.items():
+        p = subprocess.Popen(cmd, cwd=ROOT, env=startup.tree_env(ROOT),
+                             stdout=subprocess.DEVNULL)
+        _, status, usage = os.wait4(p.pid, 0)
+        assert status == 0, cmd
+        with path.open() as fh:
+            head = fh.readline().strip().split(",")
+            cols = [i for i, h in enumerate(head) if h.endswith("fairlead_tension")]
+            peak = max(float(r.split(",")[i]) for r in list(fh)[2000:] if r.strip()
+                       for i in cols)
+        out[name] = (usage.ru_utime + usage.ru_stime, peak)
+        print(f"  {name}: {out[name][0]:.1f} CPU s, peak {peak:.6g} N", file=sys.stderr)
+    return out, float(args[1])
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--repeats", type=int, default=2)
+    ap.add_argument("--cases", default="oc4,oc4r,tlp,ecn")
+    ap.add_argument("--hour", action="store_true")
+    ap.add_argument("--out", default=str(ROOT / "bench" / "results"))
+    args = ap.parse_args()
+    lines = ["# integrator: auto (bench/auto.py)", "",
+             f"{time.strftime('%Y-%m-%d')}, {os.cpu_count()} cores, load "
+             f"{os.getloadavg()[0]:.1f} at the start; {'quick' if args.quick else 'full'} run, "
+             f"best of {args.repeats}. RTF: the stepping's real-time factor; errors against the "
+             "same code's converged reference (central difference at 1/16 of its stable step; "
+             "MoorDyn RK4 at a small step), after the start transient.", ""]
+    for name in [c for c in args.cases.split(",") if c]:
+        rows, note = bench_case(name, args.quick, args.repeats)
+        md = rows[-1][1]
+        lines += [f"## {name}", "", f"auto's choice (a row a tick): {note}", "",
+                  "| run | RTF | x MoorDyn | peak / mean error (%) |", "|---|---|---|---|"]
+        for label, rtf, (pk, mn) in rows:
+            lines.append(f"| {label} | {rtf:.1f} | {rtf / md:.2f} | {pk:+.3f} / {mn:+.3f} |")
+        lines.append("")
+    if args.hour:
+        res, dur = hour(args.quick)
+        md = res["MoorDyn driver (RK4, dtM 0.006 s)"]
+        lines += [f"## Whole processes, OC4, {dur:.0f} s at 0.01 s output", "",
+                  "| process | CPU s | x MoorDyn | peak after 20 s (N) | vs MoorDyn's peak |",
+                  "|---|---|---|---|---|"]
+        for name, (cpu, pk) in res.items():
+            lines.append(f"| {name} | {cpu:.1f} | {md[0] / cpu:.2f} | {pk:.6g} | "
+                         f"{100 * (pk / md[1] - 1):+.3f} % |")
+        lines.append("")
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "auto.md").write_text("\n".join(lines))
+    print(f"wrote {out / 'auto.md'}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,118 @@
+"""``solver.integrator: auto``: the step control chooses the scheme (issue 30).
+
+The implicit scheme (generalised-alpha, :mod:`.kernel.implicit`) takes steps set by accuracy
+(it starts from 8 times the explicit stable step); central difference takes steps set by its
+stability limit. The implicit step is cheaper per unit of simulated time only where it is
+several times the explicit one (it costs 2.7-5 explicit steps, docs/performance.md), and it is
+right only where the modes it does not resolve carry nothing: above omega h = 1 the axial
+modes ring at the scheme's frequency, not theirs, which step doubling does not see (it measures
+a tick's error, not the dephasing of a ringing mode; docs/validation.md 5a). So:
+
+- **implicit where the motion is smooth**: generalised-alpha at its step, refined by the step
+  control down to ``SWITCH_LEVEL`` halvings;
+- **explicit where a snap needs it**: when the control would refine the implicit step further
+  (a slack-taut snap, a bed strike), the tick is redone by central difference;
+- **explicit while unresolved modes ring**: an excitation rings the line's axial modes with a
+  tension amplitude of about its impedance times the velocity it imposes,
+  dT = sqrt(EA gamma) dv (a step of velocity dv on a string); the modes above omega = 1/h of the
+  implicit step h then decay by the Rayleigh damping (thesis eq. 4.6) at the rate
+  sigma = beta omega^2 / 2, slowest at omega = 1/h. Central difference integrates until
+  dT exp(-sigma t) is below ``solver.tolerance`` times the smallest static fairlead tension.
+  The excitations: the start (the static lines at rest, the fairleads moving at v: dv = |v|),
+  a jump of the moving nodes' acceleration at an input's knot (dv = |da| h, the part of a kink
+  the unresolved modes see), and a snap that made the implicit step give way (dT the tick's
+  largest change of a fairlead tension). Without Rayleigh damping (beta = 0) they never decay:
+  the run stays explicit.
+
+Systems the implicit scheme does not integrate (free points, rods, free bodies, viscoelastic
+lines) run central difference throughout; a fixed ``solver.dt`` runs central difference at or
+below its stable limit and generalised-alpha above it, without switching.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+#: the implicit step's halvings the step control may take before the tick is left to central
+#: difference (at 2 halvings the implicit step is twice the explicit one, where the explicit
+#: scheme is the cheaper)
+SWITCH_LEVEL = 1
+
+
+class SchemeChoice:
+    """The choice of ``integrator: auto`` for one system (see the module's doc).
+
+    ``impedance`` and ``beta``: the largest sqrt(EA gamma) and the smallest Rayleigh beta of
+    the segments; ``h_implicit`` the implicit scheme's largest step, s.
+    """
+
+    def __init__(self, impedance: float, beta: float, h_implicit: float, tolerance: float):
+        self.impedance = float(impedance)
+        self.beta = float(beta)
+        self.h_implicit = float(h_implicit)
+        self.tolerance = float(tolerance)
+        #: decay rate of the slowest unresolved axial mode, 1/s
+        self.sigma = 0.5 * self.beta / self.h_implicit ** 2
+        #: the explicit scheme runs until this time (s, the stepper's clock)
+        self.explicit_until = -math.inf
+        #: what set the last hold: (cause, its time, the ringing amplitude N, the hold s)
+        self.last_hold: tuple[str, float, float, float] | None = None
+        self.holds = 0          # excitations that held the explicit scheme
+        self.switches = 0       # implicit ticks left to the explicit scheme by a snap
+
+    @classmethod
+    def of(cls, lines, h_implicit: float, tolerance: float) -> "SchemeChoice":
+        """The choice for a :class:`~.line.LineSet` (segments' EA, Rayleigh damping, mass)."""
+        ea = np.asarray(lines.EA_stiffest, dtype=float)
+        impedance = float(np.max(np.sqrt(ea * lines.gamma)))
+        ok = lines.EA > 0.0
+        beta = float(np.min(lines.cEA[ok] / lines.EA[ok])) if np.any(ok) else 0.0
+        return cls(impedance, max(beta, 0.0), h_implicit, tolerance)
+
+    def threshold(self, t_scale: np.ndarray) -> float:
+        """The ringing amplitude the implicit scheme may leave unresolved, N."""
+        return self.tolerance * float(np.min(t_scale))
+
+    def hold(self, cause: str, t: float, ring: float, t_scale: np.ndarray,
+             least: bool = False) -> bool:
+        """An excitation at ``t`` ringing at ``ring`` N: the explicit scheme until it has
+        decayed below :meth:`threshold` (with ``least``, for one decay time 1/sigma at least:
+        a snap, which the implicit step could not take). Returns whether it holds the explicit
+        scheme."""
+        ratio = ring / self.threshold(t_scale)
+        if least:
+            ratio = max(ratio, math.e)
+        if not ratio > 1.0:
+            return False
+        until = t + (math.log(ratio) / self.sigma if self.sigma > 0.0 else math.inf)
+        if until > self.explicit_until:
+            self.explicit_until = until
+            self.last_hold = (cause, t, ring, until - t)
+            self.holds += 1
+        return True
+
+    def start_ring(self, velocities: np.ndarray) -> float:
+        """The ringing of a start: the lines at rest, the fairleads at ``velocities`` (K, 3)."""
+        v = np.asarray(velocities, dtype=float).reshape(-1, 3)
+        return self.impedance * (float(np.max(np.linalg.norm(v, axis=1))) if len(v) else 0.0)
+
+    def kink_ring(self, jump: float) -> float:
+        """The ringing of an acceleration jump ``jump`` (m/s^2) at a knot."""
+        return self.impedance * jump * self.h_implicit
+
+    def explicit_at(self, t: float) -> bool:
+        """Whether a tick starting at ``t`` is the explicit scheme's."""
+        return t < self.explicit_until * (1.0 - 1e-12) - 1e-9
+
+    def report(self) -> str:
+        """One line: the choice's state (for the start's report and the diagnostics)."""
+        if self.sigma <= 0.0:
+            return ("auto: central difference throughout (no Rayleigh damping: the implicit "
+                    "step's unresolved axial modes would never decay)")
+        if self.last_hold is None:
+            return "auto: generalized_alpha (no excitation above the tolerance)"
+        cause, t, ring, held = self.last_hold
+        return (f"auto: central difference for {held:.3g} s after the {cause} at t={t:.6g} s "
+                f"(ringing {ring:.3g} N, decaying at {self.sigma:.3g} 1/s), then "
+                "generalized_alpha")
