@@ -34,8 +34,8 @@ from ..core.schema import MooringInputError
 from ..session.pose_rules import run_guard
 from . import study_strength
 from .cases import Case, LoadOptions, Study, StudyError, load_study
-from .lifecycle import (BatchStopped, IgnoreSigint, Terminated, quiet_close,
-                        remove_temporaries, set_dask_logging, sigint_ignored, sigterm_raises)
+from .lifecycle import (BatchStopped, IgnoreSigint, Terminated, quiet_close, raise_stop,
+                        remove_temporaries, set_dask_logging, sigint_ignored, stop_signals)
 
 _SYSTEMS: dict = {}        # per worker process: system_key -> MooringSystem
 _MAX_SYSTEMS = 16
@@ -200,12 +200,18 @@ def run_study(study: Study, outdir: str | Path, client, progress: bool = True) -
                desc="batch", file=sys.stderr, disable=not progress, dynamic_ncols=True)
     failed, futures = 0, []
     try:
-        with sigterm_raises():
+        with stop_signals() as got:
             futures = [client.submit(run_case, c, str(out), study.loads, study.skip(c),
                                      pure=False, key=f"case-{c.name}-{time.time_ns()}")
                        for c in todo]
             by_key = {f.key: c for f, c in zip(futures, todo)}
-            for fut in as_completed(futures):
+            pending = as_completed(futures)
+            while not pending.is_empty():
+                raise_stop(got)             # (a signal whose exception was caught in flight)
+                if not pending.has_ready():
+                    time.sleep(0.05)
+                    continue
+                fut = next(pending)
                 case = by_key[fut.key]
                 try:
                     st = fut.result()

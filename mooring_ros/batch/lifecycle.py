@@ -73,19 +73,39 @@ class IgnoreSigint(WorkerPlugin):
 
 
 @contextmanager
-def sigterm_raises():
-    """SIGTERM raises :class:`Terminated` in the client while the study runs."""
-    def _raise(signum, frame):
+def stop_signals():
+    """While the study runs, SIGTERM raises :class:`Terminated` and SIGINT KeyboardInterrupt in
+    the client, and each is also recorded in the set this yields: the study's loop checks it,
+    so a signal whose exception a library caught in flight (in Dask's client code) still stops
+    the study (CI once saw a Ctrl-C mid-case lost, the study run to its end, exit 0)."""
+    got: set[int] = set()
+
+    def _term(signum, frame):
+        got.add(signum)
         raise Terminated()
+
+    def _int(signum, frame):
+        got.add(signum)
+        raise KeyboardInterrupt()
     try:
-        old = signal.signal(signal.SIGTERM, _raise)
-    except ValueError:
-        yield
+        old = {s: signal.signal(s, h) for s, h in ((signal.SIGTERM, _term),
+                                                   (signal.SIGINT, _int))}
+    except ValueError:            # not the main thread: nothing to arrange
+        yield got
         return
     try:
-        yield
+        yield got
     finally:
-        signal.signal(signal.SIGTERM, old)
+        for s, h in old.items():
+            signal.signal(s, h)
+
+
+def raise_stop(got: set[int]) -> None:
+    """Raise the exception of a signal :func:`stop_signals` recorded, if any."""
+    if signal.SIGTERM in got:
+        raise Terminated()
+    if signal.SIGINT in got:
+        raise KeyboardInterrupt()
 
 
 class BatchStopped(Exception):

@@ -146,3 +146,22 @@ def test_killed_worker_leaves_no_temporary(tmp_path):
     assert p.returncode in (0, 1), err.decode()
     assert not tmp.exists()
     assert not list(out.glob("cases/.*tmp*"))
+
+
+@pytest.mark.parametrize("sig, raised", [(signal.SIGINT, KeyboardInterrupt),
+                                         (signal.SIGTERM, "Terminated")])
+def test_a_signal_whose_exception_a_library_caught_still_stops_the_study(sig, raised):
+    """The study's loop checks the signals it got (lifecycle.stop_signals): a Ctrl-C whose
+    KeyboardInterrupt Dask's client code caught in flight still stops the study."""
+    from mooring_ros.batch.lifecycle import Terminated, raise_stop, stop_signals
+    raised = Terminated if raised == "Terminated" else raised
+    before = signal.getsignal(sig)
+    with stop_signals() as got:
+        try:
+            os.kill(os.getpid(), sig)
+            time.sleep(1.0)                  # (the handler runs here)
+        except BaseException:                # a library that swallows it
+            pass
+        with pytest.raises(raised):
+            raise_stop(got)
+    assert signal.getsignal(sig) == before            # the handlers put back
