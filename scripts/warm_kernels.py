@@ -74,6 +74,8 @@ def main() -> int:
     _run(oc4.with_environment(waves=Waves(type="regular", height=2.0, period=10.0)))
     _run(oc4.with_solver(integrator="generalized_alpha"))
     _block(oc4.with_solver(integrator="generalized_alpha"))
+    _run(oc4.with_solver(integrator="auto"))          # (the knots' jumps, the switches)
+    _block(oc4.with_solver(integrator="auto"))
     Session(defaults(config="oc4_semisubmersible"), lambda *a: None)   # the node's checks
     _rigid(Path(__file__).resolve().parent.parent / "test" / "moordyn_cases")
     print(f"warm_kernels: numba kernels compiled in {time.monotonic() - began:.0f} s",
