@@ -109,6 +109,26 @@ def test_a_block_stops_at_a_motion_that_is_not_well_formed():
         system.step(float(times[8]), Pose(bad[0][8], bad[1][8]), Twist(bad[2][8], bad[3][8]))
 
 
+def test_an_implicit_block_stops_before_a_motion_that_is_not_well_formed():
+    """The implicit scheme's steps span rows in a block (20 segments a line: about 8 rows a
+    step): a step ends before a row that is not well formed, so the rows before it are taken
+    (it once stopped after the first row, the next step reaching the bad one), every one
+    finite, and that row is refused by step() naming the field."""
+    cfg, motion, dt_out = _cases()["oc4_generalized_alpha"]
+    times = np.arange(0, 21) * dt_out
+    rows, arrays = _rows(cfg, motion, times)
+    system = MooringSystem(cfg)
+    system.step(0.0, *rows[0])
+    assert system.stepper.spans and system.dt > 5 * dt_out
+    bad = [a.copy() for a in arrays]
+    bad[1][8] = [0.0, 0.0, 0.5, 0.5]            # a quaternion of norm 0.71
+    b = system.step_block(times[1:], *(a[1:] for a in bad))
+    assert b.done == 7 and system.time == times[7]
+    assert np.all(np.isfinite(b.fairlead_tension))
+    with pytest.raises(ValueError, match="orientation"):
+        system.step(float(times[8]), Pose(bad[0][8], bad[1][8]), Twist(bad[2][8], bad[3][8]))
+
+
 def test_step_block_declines_what_only_step_runs():
     cfg, motion, dt_out = _cases()["oc4_control"]
     times = np.arange(1, 5) * dt_out

@@ -112,8 +112,9 @@ def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, to
         if span and have:
             h_now = h_max / 2.0 ** ictl[LEVEL]
             while (j + 1 < times.shape[0] and times[j + 1] - t_last <= h_now * (1.0 + 1e-9)
-                   and motion_ok(pos[j], quat[j], lin[j], ang[j])):
-                j += 1
+                   and motion_ok(pos[j], quat[j], lin[j], ang[j])
+                   and motion_ok(pos[j + 1], quat[j + 1], lin[j + 1], ang[j + 1])):
+                j += 1              # (a step ends before a row that is not well formed)
         t = times[j]
         t0, t1 = t_last - base, t - base
         m = 1
