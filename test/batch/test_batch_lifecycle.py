@@ -13,6 +13,7 @@ import time
 import pytest
 
 from mooring_ros.batch import lifecycle
+from support import default_signals
 from mooring_ros.cli import command
 
 CLI = [sys.executable, "-m", "mooring_ros.cli"]
@@ -98,7 +99,7 @@ def test_ctrl_c_one_line_exit_130_no_temporaries_then_resume(tmp_path):
     out = tmp_path / "study"
     cmd = CLI + ["batch", str(cases), "--output", str(out), "--workers", "1", "--quiet"]
     p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                         start_new_session=True)
+                         start_new_session=True, preexec_fn=default_signals)
     try:
         assert _wait_for(lambda: list(out.glob("cases/.c2.csv.tmp-*")))
         time.sleep(0.5)
@@ -133,7 +134,7 @@ def test_killed_worker_leaves_no_temporary(tmp_path):
     out = tmp_path / "study"
     p = subprocess.Popen(CLI + ["batch", str(cases), "--output", str(out), "--workers", "1",
                                 "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                         start_new_session=True)
+                         start_new_session=True, preexec_fn=default_signals)
     try:
         assert _wait_for(lambda: list(out.glob("cases/.c1.csv.tmp-*")))
         tmp = next(out.glob("cases/.c1.csv.tmp-*"))

@@ -13,7 +13,7 @@ import time
 
 import pytest
 
-from support import ROOT, cli_main
+from support import ROOT, cli_main, default_signals
 
 RUN = ["simulate", "ecn_conf1", "--harmonic", "surge", "0.3", "10", "--output-dt", "0.01"]
 
@@ -24,7 +24,8 @@ def _start(out, duration="20000"):
     env = dict(os.environ, PYTHONPATH=str(ROOT))
     return subprocess.Popen([sys.executable, "-m", "mooring_ros.cli", *RUN, "--duration",
                              duration, "--quiet", "--output", str(out)], env=env,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=default_signals)
 
 
 def _lines(path):

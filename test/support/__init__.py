@@ -20,3 +20,13 @@ def cli_main(*args) -> int:
     only to make their reference; its exit code."""
     from mooring_ros import cli
     return cli.main([str(a) for a in args])
+
+
+def default_signals() -> None:
+    """A child's SIGINT and SIGTERM at their defaults (``subprocess.Popen(preexec_fn=...)``):
+    a child inherits an ignored SIGINT, and Python then keeps it ignored (as a shell's
+    background job), so a test that signals a child must not depend on what the test process
+    was left with."""
+    import signal
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
