@@ -135,14 +135,9 @@ def test_a_coupled_body_carrying_a_rod_follows_its_input_and_answers_its_load():
     RigidSystem.body_force; its MoorDyn-C check is test_rigid_coupled_moordyn.py)."""
     s = session(CASES / "body_rod_lines.dat", platform_frame="body1")
     assert isinstance(s.system, DrivenRigidLineSystem)
-    w, a = 2 * math.pi / 12, 3.0
     top = s.system.topology
     ends = [int(top.last[0]), int(top.last[1])]
-    for k in range(41):
-        t = 0.025 * k
-        x = np.array([a * math.sin(w * t), 0.0, 0.0])
-        v = np.array([a * w * math.cos(w * t), 0.0, 0.0])
-        s.odometry(stamp(t), "world", "body1", (*x, 0.0, 0.0, 0.0, 1.0), (*v, 0.0, 0.0, 0.0))
+    for x, v in _surge_body1(s):
         nodes = s.system.rod_nodes("Rod1")
         np.testing.assert_allclose(nodes[-1], x + [0.0, 0.0, 5.0], rtol=0, atol=1e-9)
         np.testing.assert_allclose(s.system.r[ends], x + [[6.0, 0.0, -10.0],
@@ -203,12 +198,7 @@ def test_a_rod_pinned_to_a_coupled_body_follows_it_through_the_session():
     MoorDyn-C check is test_rigid_pinned_coupled_moordyn.py)."""
     s = session(CASES / "body_pinned_rod_lines.dat", platform_frame="body1")
     assert isinstance(s.system, DrivenRigidLineSystem)
-    w, a = 2 * math.pi / 12, 3.0
-    for k in range(41):
-        t = 0.025 * k
-        x = np.array([a * math.sin(w * t), 0.0, 0.0])
-        v = np.array([a * w * math.cos(w * t), 0.0, 0.0])
-        s.odometry(stamp(t), "world", "body1", (*x, 0.0, 0.0, 0.0, 1.0), (*v, 0.0, 0.0, 0.0))
+    for x, v in _surge_body1(s):
         nodes = s.system.rod_nodes("Rod1")
         np.testing.assert_allclose(nodes[0], x + [0.0, 0.0, -5.0], rtol=0, atol=1e-9)
         assert np.linalg.norm(nodes[-1] - nodes[0]) == pytest.approx(20.0, rel=1e-9)
@@ -216,3 +206,15 @@ def test_a_rod_pinned_to_a_coupled_body_follows_it_through_the_session():
         np.testing.assert_allclose(s.sent[-1].out.force, F6[:3], rtol=1e-12)
     assert s.ticks == 41 and not s.errors
     assert nodes[-1][0] - nodes[0][0] > 0.1              # turned toward the anchor
+
+
+def _surge_body1(s, ticks=41, dt=0.025, a=3.0, period=12.0):
+    """Odometry of body1 surging x = a sin(w t) into session ``s``, a tick each 25 ms; yields
+    each tick's position and velocity after it was sent."""
+    w = 2 * math.pi / period
+    for k in range(ticks):
+        t = dt * k
+        x = np.array([a * math.sin(w * t), 0.0, 0.0])
+        v = np.array([a * w * math.cos(w * t), 0.0, 0.0])
+        s.odometry(stamp(t), "world", "body1", (*x, 0.0, 0.0, 0.0, 1.0), (*v, 0.0, 0.0, 0.0))
+        yield x, v
