@@ -6,16 +6,17 @@ beside central difference, generalized_alpha and MoorDyn RK4, side by side in on
 Writes ``auto.md`` in --out. Not part of the test suite.
 
 Cases (bench/implicit.py's): run.py's OC4 semi (3 x 80, its prescribed motion, 200 s; abrupt
-start), the same ramped in over 20 s (oc4r), the UMaine TLP (taut tendons), ECN Conf. 2 at
-1.58 s (the chaotic snap case, 20 periods). Every code at the 0.01 s coupling step; the rows in
-``simulate``'s blocks (``MooringSystem.step_block``) and, for auto, also a row a tick
-(``MooringSystem.step``, the node's path). Accuracy: peak and mean fairlead tension after the
-start transient against central difference at 1/16 of its stable step (MoorDyn's rows against
-MoorDyn at a small step), as run.py. Speed: the stepping's real-time factor, best of
-``--repeats`` interleaved rounds. ``--hour``: whole processes (CPU s, exec to exit) on a
-one-hour OC4 case (run.py's motion, 0.01 s output): ``simulate`` at its default (auto) and with
-central difference, against bench/moordyn_driver.py (MoorDyn RK4 at 6 ms, its largest stable
-step), once each.
+start), the same ramped in over 20 s (oc4r), the UMaine TLP (taut tendons; tlpr: ramped in
+over 20 s), ECN Conf. 2 at 1.58 s (the chaotic snap case, 20 periods). Every code at the
+0.01 s coupling step; the rows in ``simulate``'s blocks (``MooringSystem.step_block``) and, for
+auto, also a row a tick (``MooringSystem.step``, the node's path). Accuracy: peak and mean
+fairlead tension after the start transient against central difference at 1/16 of its stable
+step (MoorDyn's rows against MoorDyn at a small step), as run.py. Speed: the stepping's
+real-time factor, best of ``--repeats`` interleaved rounds. ``--hour``: whole processes (CPU s,
+exec to exit) on one-hour cases (0.01 s output; OC4 on run.py's motion, the TLP on the bench's
+TLP motion, abrupt starts): ``simulate`` at its default (auto) and with central difference,
+against bench/moordyn_driver.py (MoorDyn RK4 at its largest stable step: 6 ms on OC4, 1 ms on
+the TLP), once each.
 """
 from __future__ import annotations
 
@@ -36,7 +37,11 @@ from run import ROOT, config, MooringSystem, run_moordyn  # noqa: E402
 
 CD, GA, AUTO = "central_difference", "generalized_alpha", "auto"
 #: MoorDyn RK4 at its largest stable step per case (bench/results/implicit.md, results.md)
-MD_DT = {"oc4": 6e-3, "oc4r": 6e-3, "tlp": 1e-3, "ecn": 5e-5}
+MD_DT = {"oc4": 6e-3, "oc4r": 6e-3, "tlp": 1e-3, "tlpr": 1e-3, "ecn": 5e-5}
+#: the whole-process cases of --hour: config, simulate's motion, MoorDyn RK4's step
+HOUR = {"OC4": ("oc4_semisubmersible", None, 6e-3),
+        "UMaine TLP": ("umaine_tlp", ["--harmonic", "surge", "5", "100", "--harmonic", "surge",
+                                      "0.5", "8", "--harmonic", "heave", "0.05", "17.5"], 1e-3)}
 
 
 def ticks(cfg, motion, times, integrator):
@@ -87,21 +92,23 @@ def bench_case(name, quick, repeats):
     return [(label, b, a) for (label, _, _), b, a in zip(rows, best, acc)], note
 
 
-def hour(quick):
-    """CPU s of whole processes on a one-hour OC4 case (see the module's doc), and each one's
-    peak fairlead tension after 20 s."""
+def hour(quick, case):
+    """CPU s of whole processes on a one-hour case of HOUR (see the module's doc), and each
+    one's peak fairlead tension after 20 s."""
     import startup
-    cfg = config.load(ROOT / "config" / "oc4_semisubmersible.yaml")
-    args = list(startup.OC4)
+    name, motion, md_dt = HOUR[case]
+    cfg = config.load(ROOT / "config" / f"{name}.yaml")
+    args = list(startup.OC4) if motion is None else ["--duration", "200", *motion]
     args[1] = "600" if quick else "3600"
     tmp = Path(tempfile.mkdtemp(prefix="auto_hour_"))
-    sim = [str(startup.BIN / "mooring_ros"), "simulate", "oc4_semisubmersible", *args, "--quiet"]
+    sim = [str(startup.BIN / "mooring_ros"), "simulate", name, *args, "--quiet"]
+    md = f"MoorDyn driver (RK4, dtM {md_dt:g} s)"
     cmds = {"simulate (default: auto)": ([*sim, "--output", str(tmp / "a.csv")], tmp / "a.csv"),
             "simulate --integrator central_difference":
-                ([*sim, "--integrator", CD, "--output", str(tmp / "c.csv")], tmp / "c.csv")}
-    cmds["MoorDyn driver (RK4, dtM 0.006 s)"] = imp.moordyn_driver(cfg, args, tmp)
+                ([*sim, "--integrator", CD, "--output", str(tmp / "c.csv")], tmp / "c.csv"),
+            md: imp.moordyn_driver(cfg, args, tmp, md_dt)}
     out = {}
-    for name, (cmd, path) in cmds.items():
+    for label, (cmd, path) in cmds.items():
         p = subprocess.Popen(cmd, cwd=ROOT, env=startup.tree_env(ROOT),
                              stdout=subprocess.DEVNULL)
         _, status, usage = os.wait4(p.pid, 0)
@@ -111,16 +118,17 @@ def hour(quick):
             cols = [i for i, h in enumerate(head) if h.endswith("fairlead_tension")]
             peak = max(float(r.split(",")[i]) for r in list(fh)[2000:] if r.strip()
                        for i in cols)
-        out[name] = (usage.ru_utime + usage.ru_stime, peak)
-        print(f"  {name}: {out[name][0]:.1f} CPU s, peak {peak:.6g} N", file=sys.stderr)
-    return out, float(args[1])
+        out[label] = (usage.ru_utime + usage.ru_stime, peak)
+        print(f"  {case} {label}: {out[label][0]:.1f} CPU s, peak {peak:.6g} N",
+              file=sys.stderr)
+    return out, md, float(args[1])
 
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--repeats", type=int, default=2)
-    ap.add_argument("--cases", default="oc4,oc4r,tlp,ecn")
+    ap.add_argument("--cases", default="oc4,oc4r,tlp,tlpr,ecn")
     ap.add_argument("--hour", action="store_true")
     ap.add_argument("--out", default=str(ROOT / "bench" / "results"))
     args = ap.parse_args()
@@ -138,10 +146,10 @@ def main() -> int:
         for label, rtf, (pk, mn) in rows:
             lines.append(f"| {label} | {rtf:.1f} | {rtf / md:.2f} | {pk:+.3f} / {mn:+.3f} |")
         lines.append("")
-    if args.hour:
-        res, dur = hour(args.quick)
-        md = res["MoorDyn driver (RK4, dtM 0.006 s)"]
-        lines += [f"## Whole processes, OC4, {dur:.0f} s at 0.01 s output", "",
+    for case in (HOUR if args.hour else ()):
+        res, md_label, dur = hour(args.quick, case)
+        md = res[md_label]
+        lines += [f"## Whole processes, {case}, {dur:.0f} s at 0.01 s output", "",
                   "| process | CPU s | x MoorDyn | peak after 20 s (N) | vs MoorDyn's peak |",
                   "|---|---|---|---|---|"]
         for name, (cpu, pk) in res.items():

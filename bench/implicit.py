@@ -37,7 +37,7 @@ MD_STEPS = {"oc4": [6e-3, 3e-3], "oc4r": [6e-3, 3e-3], "tlp": [1e-3, 8e-4, 5e-4]
             "ecn": [2e-4, 1e-4, 5e-5]}
 # MoorDyn's converged references (its 6 ms steady peak equals its 2 ms one within 0.01 %, and
 # every TLP row is within 0.001 %: results.md)
-MD_REF = {"oc4": 1e-3, "oc4r": 1e-3, "tlp": 2.5e-4, "ecn": 2.5e-5}
+MD_REF = {"oc4": 1e-3, "oc4r": 1e-3, "tlp": 2.5e-4, "tlpr": 2.5e-4, "ecn": 2.5e-5}
 #: GA's fixed steps as multiples of central difference's stable step, tick by tick and in
 #: blocks (steps across rows where longer than two rows)
 GA_FACTORS = {"oc4": (1, 2, 8), "oc4r": (1, 8, 16), "tlp": (8, 16, 32), "ecn": (1, 2)}
@@ -46,6 +46,9 @@ GA_FACTORS = {"oc4": (1, 2, 8), "oc4r": (1, 8, 16), "tlp": (8, 16, 32), "ecn": (
 def case(name: str, quick: bool):
     if name == "oc4r":                     # run.py's OC4 motion ramped in over 20 s
         cfg, motion, times, settle = base.case("oc4", quick)
+        return cfg, HarmonicMotion(motion.harmonics, ramp=20.0), times, settle
+    if name == "tlpr":                     # the TLP's motion ramped in over 20 s
+        cfg, motion, times, settle = case("tlp", quick)
         return cfg, HarmonicMotion(motion.harmonics, ramp=20.0), times, settle
     if name != "tlp":
         return base.case(name, quick)
@@ -165,14 +168,14 @@ def scaling(quick: bool):
     return out
 
 
-def moordyn_driver(cfg, args, tmp: Path):
+def moordyn_driver(cfg, args, tmp: Path, dt: float = 0.006):
     """(command, its output file) of bench/moordyn_driver.py on ``cfg`` exported to MoorDyn
-    (RK4 at 6 ms, its largest stable step on run.py's OC4 case) through simulate's motion
-    ``args``, its files in ``tmp``."""
+    (RK4 at ``dt``: 6 ms, its largest stable step on run.py's OC4 case) through simulate's
+    motion ``args``, its files in ``tmp``."""
     from mooring_ros.io.moordyn_export import moordyn_input
     fl = [list(ln.fairlead) for ln in cfg.lines]
     md_in = tmp / "oc4_moordyn.txt"
-    md_in.write_text(moordyn_input(cfg, fl, 0.006, "RK4"))
+    md_in.write_text(moordyn_input(cfg, fl, dt, "RK4"))
     out = tmp / "moordyn.csv"
     return ([sys.executable, str(ROOT / "bench" / "moordyn_driver.py"), str(md_in),
              "--fairleads", ";".join(",".join(repr(float(c)) for c in p) for p in fl), *args,

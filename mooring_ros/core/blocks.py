@@ -20,7 +20,7 @@ from .kernel.block import CHECK_NOW, CHECKS, EXCEEDED, LEVEL, NEXT_CHECK, SWITCH
     block_central_difference
 from .kinematics import Pose
 from .outputs import Outputs
-from .scheme_choice import SWITCH_LEVEL
+from .scheme_choice import CHECK_STEPS, SWITCH_LEVEL
 
 
 @dataclass
@@ -59,6 +59,7 @@ def advance_block(stepper, times: np.ndarray, pos: np.ndarray, quat: np.ndarray,
     while i < n:
         j, explicit = _auto_run(stepper, times[i:], pos[i:], quat[i:], lin[i:], ang[i:])
         stepper._use(not explicit)
+        stepper._coarsest(stepper.t)
         block, switch = _advance(stepper, times[i:i + j], pos[i:i + j], quat[i:i + j],
                                  lin[i:i + j], ang[i:i + j], -1 if explicit else SWITCH_LEVEL)
         parts.append(block)
@@ -82,10 +83,12 @@ def advance_block(stepper, times: np.ndarray, pos: np.ndarray, quat: np.ndarray,
 def _auto_run(st, times, pos, quat, lin, ang) -> tuple[int, bool]:
     """``auto``: how many of the rows from the first go to one scheme, and whether it is the
     explicit one, the holds of the rows' knot jumps applied (scheme_choice, as
-    ``Stepper._choose`` a tick at a time)."""
+    ``Stepper._choose`` a tick at a time). An implicit run also ends where its coarsest step
+    level changes (SchemeChoice.coarsest_level), and at a knot that rings above the
+    threshold at the coarsest step (which holds the coarser steps)."""
     c = st.choice
     rings = c.kink_ring(st.knot_jumps(times, pos, quat, lin, ang))
-    flagged = np.flatnonzero(rings > c.threshold(st.t_scale))
+    flagged = np.flatnonzero(rings * 2.0 ** c.coarsest > c.threshold(st.t_scale))
     starts = np.concatenate([[st.t], times[:-1]])
     f = 0
 
@@ -93,13 +96,17 @@ def _auto_run(st, times, pos, quat, lin, ang) -> tuple[int, bool]:
         nonlocal f
         while f < len(flagged) and flagged[f] <= k:
             r = flagged[f]
-            c.hold("input's acceleration jump", float(starts[r]), float(rings[r]), st.t_scale)
+            c.hold("input's acceleration jump", float(starts[r]), float(rings[r]), st.t_scale,
+                   scales=True)
             f += 1
 
     holds_to(0)
     if not c.explicit_at(float(starts[0])):
         nxt = flagged[flagged > 0]
-        return (int(nxt[0]) if len(nxt) else len(times)), False
+        j = int(nxt[0]) if len(nxt) else len(times)
+        levels = c.coarsest_level(starts[:j])
+        changed = np.flatnonzero(levels != levels[0])
+        return (int(changed[0]) if len(changed) else j), False
     k = 0
     while True:                          # the first row past the hold, with the holds so far
         k = max(k + 1, int(np.searchsorted(starts, c.explicit_until * (1.0 - 1e-12) - 1e-9)))
@@ -131,7 +138,8 @@ def _advance(stepper, times, pos, quat, lin, ang, switch_level) -> tuple[Block, 
         2.0 ** p / (2.0 ** p - 1.0), 2.0 ** p, st.WINDOW, st.CHECK_INTERVAL, st.SNAP_CHANGE,
         st.MAX_LEVEL, st.r, st.v, a if have else np.empty_like(st.r), have, st.fl, st.flv,
         st.last_tension.copy(), st.t_scale, ictl, fctl, L.kernel_args(), st.nodes.ends, fair,
-        anch, wrench, ga, evals, st.integrator.implicit and st.spans, switch_level)
+        anch, wrench, ga, evals, st.integrator.implicit and st.spans, switch_level,
+        st.min_level, CHECK_STEPS if st.choice is not None and st.integrator.implicit else 0)
     st.level, st.accuracy_checks, st.accuracy_exceeded = (int(ictl[LEVEL]), int(ictl[CHECKS]),
                                                           int(ictl[EXCEEDED]))
     st.next_check, st.check_now = int(ictl[NEXT_CHECK]), bool(ictl[CHECK_NOW])

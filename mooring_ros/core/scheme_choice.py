@@ -24,6 +24,15 @@ a tick's error, not the dephasing of a ringing mode; docs/validation.md 5a). So:
   largest change of a fairlead tension). Without Rayleigh damping (beta = 0) they never decay:
   the run stays explicit.
 
+- **coarser where the error is small**: once the ringing has decayed below the tolerance for
+  the longer step too (sigma falls as 1/h^2: a step 2^k times longer waits 4^k times the hold,
+  and a knot's ring, dv = |da| h, grows with it), the step control may take the implicit step
+  up to 2^COARSEST times its start step where its error estimate is well below the tolerance
+  (:meth:`coarsest_level`); a coarse step that breaks down (a non-finite state) is halved and
+  redone. Only where no line lies on the seabed at the start (:attr:`coarsest`): with
+  lines on the bed (OC4) the longer steps' checks escalated within 10-50 s to a step the
+  explicit scheme had to take over (bench/results/auto.md), the taut TLP ran them clean.
+
 Systems the implicit scheme does not integrate (free points, rods, free bodies, viscoelastic
 lines) run central difference throughout; a fixed ``solver.dt`` runs central difference at or
 below its stable limit and generalised-alpha above it, without switching.
@@ -38,6 +47,12 @@ import numpy as np
 #: difference (at 2 halvings the implicit step is twice the explicit one, where the explicit
 #: scheme is the cheaper)
 SWITCH_LEVEL = 1
+#: the implicit step may grow to 2**COARSEST times its start step (the step level down to
+#: -COARSEST) where the step control finds its error well below the tolerance
+COARSEST = 2
+#: under ``auto``, the implicit scheme's ticks are checked at least every CHECK_STEPS of its
+#: steps (and at least every Stepper.CHECK_INTERVAL s; at every tick while refined or in a snap)
+CHECK_STEPS = 16
 
 
 class SchemeChoice:
@@ -58,6 +73,12 @@ class SchemeChoice:
         self.explicit_until = -math.inf
         #: what set the last hold: (cause, its time, the ringing amplitude N, the hold s)
         self.last_hold: tuple[str, float, float, float] | None = None
+        #: ``coarse_until[k]``: the implicit step may be 2^k times its start step from then
+        #: (k >= 1; [0] unused: explicit_until)
+        self.coarse_until = [-math.inf] * (COARSEST + 1)
+        #: the coarsest step 2^coarsest times the start step this system may take (set at
+        #: each start: 0 where a line lies on the seabed)
+        self.coarsest = COARSEST
         self.holds = 0          # excitations that held the explicit scheme
         self.switches = 0       # implicit ticks left to the explicit scheme by a snap
 
@@ -75,22 +96,47 @@ class SchemeChoice:
         return self.tolerance * float(np.min(t_scale))
 
     def hold(self, cause: str, t: float, ring: float, t_scale: np.ndarray,
-             least: bool = False) -> bool:
-        """An excitation at ``t`` ringing at ``ring`` N: the explicit scheme until it has
-        decayed below :meth:`threshold` (with ``least``, for one decay time 1/sigma at least:
-        a snap, which the implicit step could not take). Returns whether it holds the explicit
-        scheme."""
-        ratio = ring / self.threshold(t_scale)
-        if least:
-            ratio = max(ratio, math.e)
-        if not ratio > 1.0:
-            return False
-        until = t + (math.log(ratio) / self.sigma if self.sigma > 0.0 else math.inf)
-        if until > self.explicit_until:
-            self.explicit_until = until
-            self.last_hold = (cause, t, ring, until - t)
-            self.holds += 1
-        return True
+             least: bool = False, scales: bool = False) -> bool:
+        """An excitation at ``t`` ringing at ``ring`` N (at the start step; with ``scales``
+        a ring proportional to the step, a knot's): the explicit scheme until it has decayed
+        below :meth:`threshold` (with ``least``, for one decay time 1/sigma at least: a snap,
+        which the implicit step could not take), and the coarser implicit steps until it has
+        decayed below it at their own rate (:meth:`coarsest_level`). Returns whether it holds
+        the explicit scheme."""
+        thr = self.threshold(t_scale)
+        held = False
+        for k in range(COARSEST + 1):
+            ratio = ring * (2.0 ** k if scales else 1.0) / thr
+            if least:
+                ratio = max(ratio, math.e)
+            if not ratio > 1.0:
+                continue
+            sigma = self.sigma / 4.0 ** k
+            until = t + (math.log(ratio) / sigma if sigma > 0.0 else math.inf)
+            if k:
+                self.coarse_until[k] = max(self.coarse_until[k], until)
+                continue
+            held = True
+            if until > self.explicit_until:
+                self.explicit_until = until
+                self.last_hold = (cause, t, ring, until - t)
+                self.holds += 1
+        return held
+
+    def restart(self, on_seabed: bool) -> None:
+        """No excitation yet (a new start); ``on_seabed``: a line lies on the bed (no step
+        coarser than the start step)."""
+        self.explicit_until, self.last_hold = -math.inf, None
+        self.coarse_until = [-math.inf] * (COARSEST + 1)
+        self.coarsest = 0 if on_seabed else COARSEST
+
+    def coarsest_level(self, t) -> np.ndarray | int:
+        """The lowest step level (-k: 2^k times the start step) the implicit step may take in
+        a tick starting at ``t`` (s, or an array of starts)."""
+        level = np.zeros(np.shape(t), dtype=np.int64)
+        for k in range(1, self.coarsest + 1):
+            level -= np.asarray(t) >= self.coarse_until[k] * (1.0 - 1e-12) - 1e-9
+        return int(level) if np.ndim(t) == 0 else level
 
     def start_ring(self, velocities: np.ndarray) -> float:
         """The ringing of a start: the lines at rest, the fairleads at ``velocities`` (K, 3)."""
@@ -113,6 +159,8 @@ class SchemeChoice:
         if self.last_hold is None:
             return "auto: generalized_alpha (no excitation above the tolerance)"
         cause, t, ring, held = self.last_hold
+        coarse = (f" (steps up to {2 ** self.coarsest} times its start step from "
+                  f"t={self.coarse_until[self.coarsest]:.6g} s)" if self.coarsest else "")
         return (f"auto: central difference for {held:.3g} s after the {cause} at t={t:.6g} s "
                 f"(ringing {ring:.3g} N, decaying at {self.sigma:.3g} 1/s), then "
-                "generalized_alpha")
+                f"generalized_alpha{coarse}")

@@ -20,7 +20,7 @@ import numpy as np
 from . import integrators, kernel, viscoelastic
 from .kernel.implicit_tick import tick_generalized_alpha
 from .kernel.knots import body_knot_jumps
-from .scheme_choice import SWITCH_LEVEL, SchemeChoice
+from .scheme_choice import CHECK_STEPS, SWITCH_LEVEL, SchemeChoice
 from .kinematics import Hermite, Pose
 from .schema import MooringInputError
 from .substeps import advance
@@ -96,6 +96,9 @@ class Stepper:
         #: the two schemes' largest steps under ``auto`` (explicit, implicit)
         self._h_auto = (0.8 * dt_limit, 0.8 * dt_limit_implicit)
         self.level = 0                        # the step in use is h_max / 2**level
+        #: the lowest level the step control may take (below 0: coarser than h_max; only
+        #: ``auto``'s implicit scheme, scheme_choice.COARSEST)
+        self.min_level = 0
         self.error_estimate = 0.0             # latest relative error estimate of a tick
         self.accuracy_checks = 0
         self.accuracy_exceeded = 0            # checks whose estimate stayed above tolerance
@@ -109,6 +112,7 @@ class Stepper:
         self.r = np.zeros((lines.n_nodes, 3))
         self.v = np.zeros_like(self.r)
         self.fl = self.flv = self.acc = self.pose = None
+        self._broke_down = False              # the last one-call run ended non-finite
         self.t_scale = np.ones(lines.n_lines)
         self.last_tension = None
         self.check_now = True
@@ -155,16 +159,33 @@ class Stepper:
         self.integrator = integrators.create("generalized_alpha" if implicit
                                              else "central_difference")
         self.h_max = self._h_auto[1 if implicit else 0]
-        self.level = 0
+        self.level = self.min_level = 0
         self.check_now = True
+
+    def _coarsest(self, t_start: float) -> None:
+        """``auto``: the lowest step level of the implicit scheme's tick starting at
+        ``t_start`` (scheme_choice.SchemeChoice.coarsest_level), the level raised to it."""
+        if self.integrator.implicit:
+            self.min_level = self.choice.coarsest_level(t_start)
+            self.level = max(self.level, self.min_level)
+
+    @property
+    def check_interval(self) -> float:
+        """The simulated time between routine accuracy checks at the step in use, s: at least
+        CHECK_INTERVAL, and CHECK_STEPS implicit steps under ``auto``."""
+        if self.choice is not None and self.integrator.implicit:
+            return max(self.CHECK_INTERVAL, CHECK_STEPS * self.dt)
+        return self.CHECK_INTERVAL
 
     def _choose(self, t_start: float, jump: float) -> None:
         """``auto``: the scheme of the tick starting at ``t_start`` whose moving nodes'
         acceleration jumps by ``jump`` m/s^2 at its start."""
         c = self.choice
         if jump > 0.0:
-            c.hold("input's acceleration jump", t_start, c.kink_ring(jump), self.t_scale)
+            c.hold("input's acceleration jump", t_start, c.kink_ring(jump), self.t_scale,
+                   scales=True)
         self._use(not c.explicit_at(t_start))
+        self._coarsest(t_start)
 
     def knot_jumps(self, times, pos, quat, lin, ang) -> np.ndarray:
         """The moving nodes' acceleration jumps at the starts of the ticks to ``times`` of the
@@ -241,10 +262,12 @@ class Stepper:
         self.check_now = True
         if self.choice is not None and self.mode == "dynamic":
             c = self.choice
-            c.explicit_until, c.last_hold = -math.inf, None
+            sb = L.seabed
+            c.restart(bool(np.any(sb.free & (sb.K > 0.0)
+                                  & (self.r[:, 2] <= sb.contact_at(self.r) + 1e-6))))
             c.hold("start", self.t, c.start_ring(vel), self.t_scale)
             self._use(not c.explicit_at(self.t))
-            self.level = 0
+            self.level = self.min_level = 0
         return out
 
     # ------------------------------------------------------------------ the tick paths
@@ -345,7 +368,16 @@ class Stepper:
                         raise _NonFinite
                     return res, res[12]
 
-                res, tension = run(n)
+                while True:
+                    try:
+                        res, tension = run(n)
+                    except _NonFinite:
+                        if self.level >= 0 or not self._broke_down:
+                            raise
+                        self.level += 1           # (a coarse step that broke down: halved)
+                        n = max(1, int(math.ceil((tb - ta) / self.dt - 1e-9)), per)
+                        continue
+                    break
                 if self.tolerance > 0.0 and self._due_for_check(tension, tb):
                     res, tension = self._check_accuracy(run, tb, n, res, tension)
                 steps += res[0]
@@ -397,6 +429,7 @@ class Stepper:
                                                  (tb - t0) / (t1 - t0), r, v, a, have, *motion,
                                                  self.fl, self.flv, L.kernel_args(),
                                                  self.nodes.ends, None)
+        self._broke_down = res.status == kernel.TICK_NON_FINITE
         if res.status != kernel.TICK_DONE:
             return None
         return (k, r, v, a, L.seabed.p0.copy(), res.fl, res.vel, res.arm, res.acc, res.wrench,
@@ -478,7 +511,7 @@ class Stepper:
             return True
         # on a grid of simulated time from the initial state (robust to round-off in t, so that
         # the same inputs through another front end check the same ticks)
-        if t / self.CHECK_INTERVAL >= self.next_check - 1e-6:
+        if t / self.check_interval >= self.next_check - 1e-6:
             return True
         change = kernel.max_relative_change(tension, self.last_tension, self.t_scale)
         return change > self.SNAP_CHANGE
@@ -499,7 +532,6 @@ class Stepper:
         ``accuracy_exceeded`` when the estimate is above the tolerance).
         """
         self.accuracy_checks += 1
-        self.next_check = math.floor(t / self.CHECK_INTERVAL + 1e-6) + 1
         self.check_now = False
         p = self.integrator.order
         gain = 2.0 ** p / (2.0 ** p - 1.0)
@@ -514,6 +546,7 @@ class Stepper:
                 self.error_estimate = err
                 if err > self.tolerance:
                     self.accuracy_exceeded += 1
+                self._schedule_check(t)
                 return coarse, T_coarse
             if err > self.tolerance and self.level < self.MAX_LEVEL:
                 self.level += 1
@@ -522,9 +555,15 @@ class Stepper:
             self.error_estimate = err / 2.0 ** p          # of the finer result, kept
             if err > self.tolerance:
                 self.accuracy_exceeded += 1
-            elif self.level > 0 and err * 2.0 ** p < 0.5 * self.tolerance:
+            elif self.level > self.min_level and err * 2.0 ** p < 0.5 * self.tolerance:
                 self.level -= 1
+            self._schedule_check(t)
             return fine, T_fine
+
+    def _schedule_check(self, t: float) -> None:
+        """The next routine check after a check at ``t``: on a grid of :attr:`check_interval`
+        at the level the check left."""
+        self.next_check = math.floor(t / self.check_interval + 1e-6) + 1
 
     def _history(self, integrator: integrators.Integrator) -> integrators.Integrator:
         """An integrator as it is at the start of a window (its history), kept for a re-run."""

@@ -183,3 +183,44 @@ def test_a_fixed_step_runs_the_scheme_that_is_stable_at_it():
              for k in range(1, 11)]
         assert system.scheme == scheme and system.dt == dt
         assert T == pytest.approx([out.fairlead_tension[0]] * 10, rel=1e-6)   # (at rest)
+
+
+def test_a_taut_system_takes_coarser_implicit_steps_within_the_tolerance():
+    """The UMaine TLP (taut tendons, no line on the seabed), surge 3 m at 20 s ramped in over
+    20 s (no excitation above the tolerance): the step control takes the implicit step up to
+    2^COARSEST times its start step where its error is well below the tolerance, the same
+    doubles by the tick-by-tick path and the block path (the steps kept within a row); the
+    tensions within 0.1 % of converged central difference's largest value at every row."""
+    from mooring_ros.core.scheme_choice import COARSEST
+    cfg = load("umaine_tlp").with_solver(integrator="auto", tolerance=1e-3)
+    times = np.arange(0, 2501) * 0.01
+    kw = dict(amplitude=3.0, period=20.0, ramp=20.0)
+    T1, s1 = run_ticks(cfg, times, **kw)
+    T2, s2 = run_blocks(cfg, times, spans=False, rows=400, **kw)
+    for s in (s1, s2):
+        st = s.stepper
+        assert s.scheme == GA and st.choice.coarsest == COARSEST and st.min_level == -COARSEST
+        assert st.level < 0 and s.accuracy_exceeded == 0
+    assert np.array_equal(T1, T2)
+    ref = reference(cfg, times, **kw)
+    assert np.max(np.abs(T1 - ref)) < 1e-3 * ref.max()
+
+
+def test_lines_on_the_seabed_keep_the_start_step_and_routine_checks_are_steps_apart():
+    """OC4 (chains on the seabed): the implicit step stays at most its start step (no
+    coarser level, nothing about it in the report); the routine accuracy checks of the
+    implicit scheme come CHECK_STEPS of its steps apart (not every 0.1 s), the tensions still
+    within 1 % of converged central difference's largest value."""
+    from mooring_ros.core.scheme_choice import CHECK_STEPS
+    cfg = load("oc4_semisubmersible").with_solver(integrator="auto", tolerance=1e-3)
+    times = np.arange(0, 2001) * 0.01
+    kw = dict(amplitude=2.0, period=10.0, ramp=10.0)
+    T, system = run_blocks(cfg, times, **kw)
+    st = system.stepper
+    assert system.scheme == GA and st.choice.coarsest == 0 and st.min_level == 0
+    assert st.level >= 0 and "steps up to" not in system.start_report
+    interval = CHECK_STEPS * st.h_max
+    assert st.check_interval == pytest.approx(interval) and interval > 2 * st.CHECK_INTERVAL
+    assert system.accuracy_checks <= times[-1] / interval + 10
+    ref = reference(cfg, times, **kw)
+    assert np.max(np.abs(T - ref)) < 1e-2 * ref.max()

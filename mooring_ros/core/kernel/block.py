@@ -15,7 +15,8 @@ from numba import njit
 
 from .implicit_tick import tick_generalized_alpha
 from .span import interpolated_loads
-from .tick import TICK_DONE, max_relative_change, motion_ok, tick_central_difference
+from .tick import TICK_DONE, TICK_NON_FINITE, max_relative_change, motion_ok, \
+    tick_central_difference
 
 #: ``ictl`` (in and out): the step control's integers; SWITCH set when a row stopped the block
 #: because the implicit step would be refined beyond ``switch_level`` (``integrator: auto``,
@@ -66,10 +67,19 @@ def _error(T_coarse, T_fine, t_scale, gain):
 
 
 @njit(cache=True)
+def _interval(check_interval, check_steps, h_max, level):
+    """``Stepper.check_interval``: the routine checks' grid at the step level ``level``."""
+    if check_steps > 0:
+        return max(check_interval, check_steps * (h_max / 2.0 ** level))
+    return check_interval
+
+
+@njit(cache=True)
 def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, tol, fixed_dt,
                              gain, p2, window, check_interval, snap, max_level, r, v, a, have_a,
                              fl0, flv0, last_tension, t_scale, ictl, fctl, data, ends, fair_out,
-                             anch_out, wrench_out, ga, evals, span, switch_level):
+                             anch_out, wrench_out, ga, evals, span, switch_level,
+                             min_level=0, check_steps=0):
     """The rows ``times`` (after ``t_prev``; the body's motion ``pos``, ``quat``, ``lin``,
     ``ang`` a row each) from the state (r, v, a with ``have_a``; the body's points ``fl0``
     moving with ``flv0``), each as ``Stepper.one_call_tick`` does it: the tick in windows, a
@@ -90,7 +100,12 @@ def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, to
     the fault); and, with ``switch_level`` >= 0, at the first row whose step the control would
     refine beyond ``switch_level`` halvings (``ictl[SWITCH]`` set: the caller redoes it by the
     explicit scheme). Returns (rows done, r, v, a, whether a holds a history, the last row's
-    :class:`~.tick.TickResult`, steps taken, rows at a refined step)."""
+    :class:`~.tick.TickResult`, steps taken, rows at a refined step).
+
+    ``min_level`` < 0 (``integrator: auto``'s implicit scheme): the control may take the step
+    up to h_max * 2^-min_level where the error is well below the tolerance, and halves a step
+    above h_max that breaks down (a non-finite state) and redoes it; ``check_steps`` > 0: the
+    routine checks at least that many steps apart (``Stepper.check_interval``)."""
     sr, sv, sa = r.copy(), v.copy(), a.copy()              # the window's start
     kr, kv, ka = np.empty_like(r), np.empty_like(r), np.empty_like(r)   # its result kept
     fr, fv, fa = np.empty_like(r), np.empty_like(r), np.empty_like(r)   # the check's run
@@ -139,6 +154,11 @@ def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, to
             n = max(1, int(math.ceil((tb - ta) / (h_max / 2.0 ** level) - 1e-9)))
             res = _run(n, t0, t1, ta, tb, sr, sv, sa, have, sp0, p, q, w_lin, w_ang, fl_prev,
                        flv_prev, data, ends, kr, kv, ka, kp0, ga, evals)
+            while res.status == TICK_NON_FINITE and ictl[LEVEL] < 0:
+                ictl[LEVEL] += 1                # (a coarse step that broke down: halved)
+                n = max(1, int(math.ceil((tb - ta) / (h_max / 2.0 ** ictl[LEVEL]) - 1e-9)))
+                res = _run(n, t0, t1, ta, tb, sr, sv, sa, have, sp0, p, q, w_lin, w_ang,
+                           fl_prev, flv_prev, data, ends, kr, kv, ka, kp0, ga, evals)
             if res.status != TICK_DONE:
                 ok = False
                 break
@@ -148,13 +168,13 @@ def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, to
             if tol > 0.0:
                 if ictl[CHECK_NOW] != 0 or ictl[LEVEL] > 0:
                     due = True
-                elif tb / check_interval >= ictl[NEXT_CHECK] - 1e-6:
+                elif tb / _interval(check_interval, check_steps, h_max,
+                                    ictl[LEVEL]) >= ictl[NEXT_CHECK] - 1e-6:
                     due = True
                 else:
                     due = max_relative_change(tension, last_tension, t_scale) > snap
             if due:
                 ictl[CHECKS] += 1
-                ictl[NEXT_CHECK] = int(math.floor(tb / check_interval + 1e-6)) + 1
                 ictl[CHECK_NOW] = 0
                 while True:
                     fine = _run(2 * n, t0, t1, ta, tb, sr, sv, sa, have, sp0, p, q, w_lin,
@@ -184,7 +204,7 @@ def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, to
                         fctl[0] = err / p2
                         if err > tol:
                             ictl[EXCEEDED] += 1
-                        elif ictl[LEVEL] > 0 and err * p2 < 0.5 * tol:
+                        elif ictl[LEVEL] > min_level and err * p2 < 0.5 * tol:
                             ictl[LEVEL] -= 1
                         keep_fine = False
                     kr, fr = fr, kr
@@ -197,6 +217,9 @@ def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, to
                         break
                 if not ok:
                     break
+                ictl[NEXT_CHECK] = int(math.floor(
+                    tb / _interval(check_interval, check_steps, h_max, ictl[LEVEL])
+                    + 1e-6)) + 1
             steps += k_kept
             last_tension[:] = tension
             sr, kr = kr, sr
