@@ -16,7 +16,7 @@ real-time factor, best of ``--repeats`` interleaved rounds. ``--hour``: whole pr
 exec to exit) on one-hour cases (0.01 s output; OC4 on run.py's motion, the TLP on the bench's
 TLP motion, abrupt starts): ``simulate`` at its default (auto) and with central difference,
 against bench/moordyn_driver.py (MoorDyn RK4 at its largest stable step: 6 ms on OC4, 1 ms on
-the TLP), once each.
+the TLP), the least CPU of ``--hour-runs`` interleaved rounds.
 """
 from __future__ import annotations
 
@@ -92,9 +92,10 @@ def bench_case(name, quick, repeats):
     return [(label, b, a) for (label, _, _), b, a in zip(rows, best, acc)], note
 
 
-def hour(quick, case):
-    """CPU s of whole processes on a one-hour case of HOUR (see the module's doc), and each
-    one's peak fairlead tension after 20 s."""
+def hour(quick, case, runs=1):
+    """CPU s of whole processes on a one-hour case of HOUR (see the module's doc), the least
+    of ``runs`` interleaved rounds (the machine's speed drifts by tens of percent within
+    minutes), and each one's peak fairlead tension after 20 s."""
     import startup
     name, motion, md_dt = HOUR[case]
     cfg = config.load(ROOT / "config" / f"{name}.yaml")
@@ -108,19 +109,20 @@ def hour(quick, case):
                 ([*sim, "--integrator", CD, "--output", str(tmp / "c.csv")], tmp / "c.csv"),
             md: imp.moordyn_driver(cfg, args, tmp, md_dt)}
     out = {}
-    for label, (cmd, path) in cmds.items():
-        p = subprocess.Popen(cmd, cwd=ROOT, env=startup.tree_env(ROOT),
-                             stdout=subprocess.DEVNULL)
-        _, status, usage = os.wait4(p.pid, 0)
-        assert status == 0, cmd
-        with path.open() as fh:
-            head = fh.readline().strip().split(",")
-            cols = [i for i, h in enumerate(head) if h.endswith("fairlead_tension")]
-            peak = max(float(r.split(",")[i]) for r in list(fh)[2000:] if r.strip()
-                       for i in cols)
-        out[label] = (usage.ru_utime + usage.ru_stime, peak)
-        print(f"  {case} {label}: {out[label][0]:.1f} CPU s, peak {peak:.6g} N",
-              file=sys.stderr)
+    for _ in range(runs):
+        for label, (cmd, path) in cmds.items():
+            p = subprocess.Popen(cmd, cwd=ROOT, env=startup.tree_env(ROOT),
+                                 stdout=subprocess.DEVNULL)
+            _, status, usage = os.wait4(p.pid, 0)
+            assert status == 0, cmd
+            with path.open() as fh:
+                head = fh.readline().strip().split(",")
+                cols = [i for i, h in enumerate(head) if h.endswith("fairlead_tension")]
+                peak = max(float(r.split(",")[i]) for r in list(fh)[2000:] if r.strip()
+                           for i in cols)
+            cpu = usage.ru_utime + usage.ru_stime
+            out[label] = (min(cpu, out.get(label, (cpu,))[0]), peak)
+            print(f"  {case} {label}: {cpu:.1f} CPU s, peak {peak:.6g} N", file=sys.stderr)
     return out, md, float(args[1])
 
 
@@ -130,6 +132,7 @@ def main() -> int:
     ap.add_argument("--repeats", type=int, default=2)
     ap.add_argument("--cases", default="oc4,oc4r,tlp,tlpr,ecn")
     ap.add_argument("--hour", action="store_true")
+    ap.add_argument("--hour-runs", type=int, default=2)
     ap.add_argument("--out", default=str(ROOT / "bench" / "results"))
     args = ap.parse_args()
     lines = ["# integrator: auto (bench/auto.py)", "",
@@ -147,9 +150,10 @@ def main() -> int:
             lines.append(f"| {label} | {rtf:.1f} | {rtf / md:.2f} | {pk:+.3f} / {mn:+.3f} |")
         lines.append("")
     for case in (HOUR if args.hour else ()):
-        res, md_label, dur = hour(args.quick, case)
+        res, md_label, dur = hour(args.quick, case, args.hour_runs)
         md = res[md_label]
-        lines += [f"## Whole processes, {case}, {dur:.0f} s at 0.01 s output", "",
+        lines += [f"## Whole processes, {case}, {dur:.0f} s at 0.01 s output (least CPU of "
+                  f"{args.hour_runs} interleaved rounds)", "",
                   "| process | CPU s | x MoorDyn | peak after 20 s (N) | vs MoorDyn's peak |",
                   "|---|---|---|---|---|"]
         for name, (cpu, pk) in res.items():
