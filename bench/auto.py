@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import subprocess
 import sys
 import tempfile
 import time
@@ -111,16 +110,7 @@ def hour(quick, case, runs=1):
     out = {}
     for _ in range(runs):
         for label, (cmd, path) in cmds.items():
-            p = subprocess.Popen(cmd, cwd=ROOT, env=startup.tree_env(ROOT),
-                                 stdout=subprocess.DEVNULL)
-            _, status, usage = os.wait4(p.pid, 0)
-            assert status == 0, cmd
-            with path.open() as fh:
-                head = fh.readline().strip().split(",")
-                cols = [i for i, h in enumerate(head) if h.endswith("fairlead_tension")]
-                peak = max(float(r.split(",")[i]) for r in list(fh)[2000:] if r.strip()
-                           for i in cols)
-            cpu = usage.ru_utime + usage.ru_stime
+            cpu, peak = imp.process_cpu(cmd), imp.peak_after(path)
             out[label] = (min(cpu, out.get(label, (cpu,))[0]), peak)
             print(f"  {case} {label}: {cpu:.1f} CPU s, peak {peak:.6g} N", file=sys.stderr)
     return out, md, float(args[1])

@@ -190,8 +190,6 @@ def whole(runs: int, quick: bool):
     interleaved; and the same simulate at --duration 0.01 (start-up, statics, the first row:
     what a process pays before its stepping and output), and each run's peak fairlead tension
     after 20 s."""
-    import os
-    import subprocess
     import tempfile
     import startup
     cfg = config.load(ROOT / "config" / "oc4_semisubmersible.yaml")
@@ -217,22 +215,32 @@ def whole(runs: int, quick: bool):
     cpu = {n: [] for n in cmds}
     for _ in range(runs):
         for name, (cmd, _) in cmds.items():
-            p = subprocess.Popen(cmd, cwd=ROOT, env=startup.tree_env(ROOT),
-                                 stdout=subprocess.DEVNULL)
-            _, status, usage = os.wait4(p.pid, 0)
-            assert status == 0, cmd
-            cpu[name].append(usage.ru_utime + usage.ru_stime)
+            cpu[name].append(process_cpu(cmd))
             print(f"  {name}: {cpu[name][-1]:.2f} CPU s", file=sys.stderr)
-    peaks = {}
-    for name, (_, out) in cmds.items():
-        if out is None:
-            continue
-        with out.open() as fh:
-            head = fh.readline().strip().split(",")
-            cols = [i for i, h in enumerate(head) if h.endswith("fairlead_tension")]
-            rows = [line.split(",") for line in fh if line.strip()]
-        peaks[name] = max(float(r[i]) for r in rows[2000:] for i in cols)
+    peaks = {name: peak_after(out) for name, (_, out) in cmds.items() if out is not None}
     return {n: min(v) for n, v in cpu.items()}, peaks
+
+
+def process_cpu(cmd) -> float:
+    """CPU seconds (user + system, exec to exit) of the process ``cmd`` run in the tree as a
+    user's shell runs it (startup.tree_env); it must exit 0."""
+    import os
+    import subprocess
+    import startup
+    p = subprocess.Popen(cmd, cwd=ROOT, env=startup.tree_env(ROOT), stdout=subprocess.DEVNULL)
+    _, status, usage = os.wait4(p.pid, 0)
+    assert status == 0, cmd
+    return usage.ru_utime + usage.ru_stime
+
+
+def peak_after(path: Path, skip: int = 2000) -> float:
+    """The largest fairlead tension of a results CSV after its first ``skip`` rows (20 s at
+    0.01 s output)."""
+    with path.open() as fh:
+        head = fh.readline().strip().split(",")
+        cols = [i for i, h in enumerate(head) if h.endswith("fairlead_tension")]
+        rows = [line.split(",") for line in fh if line.strip()]
+    return max(float(r[i]) for r in rows[skip:] for i in cols)
 
 
 VALIDATION = ("oc4_semisubmersible", "oc3_hywind", "umaine_spar", "umaine_tlp", "ecn_conf1",
