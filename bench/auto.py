@@ -123,6 +123,7 @@ def main() -> int:
     ap.add_argument("--cases", default="oc4,oc4r,tlp,tlpr,ecn")
     ap.add_argument("--hour", action="store_true")
     ap.add_argument("--hour-runs", type=int, default=2)
+    ap.add_argument("--hour-cases", default=",".join(HOUR), help="of " + ", ".join(HOUR))
     ap.add_argument("--out", default=str(ROOT / "bench" / "results"))
     args = ap.parse_args()
     lines = ["# integrator: auto (bench/auto.py)", "",
@@ -139,7 +140,7 @@ def main() -> int:
         for label, rtf, (pk, mn) in rows:
             lines.append(f"| {label} | {rtf:.1f} | {rtf / md:.2f} | {pk:+.3f} / {mn:+.3f} |")
         lines.append("")
-    for case in (HOUR if args.hour else ()):
+    for case in (args.hour_cases.split(",") if args.hour else ()):
         res, md_label, dur = hour(args.quick, case, args.hour_runs)
         md = res[md_label]
         lines += [f"## Whole processes, {case}, {dur:.0f} s at 0.01 s output (least CPU of "

@@ -159,7 +159,7 @@ class GeneralizedAlpha(Integrator):
         self.parameters = np.array([self.alpha_m, self.alpha_f, self.beta, self.gamma])
         self._a = None
         #: force evaluations of the steps' Newton iterations so far (a diagnostic: one per
-        #: step where no segment turns taut or slack and no node touches or leaves the bed)
+        #: step where no segment turns taut or slack)
         self.newton_evaluations = 0
 
     def damped_factor(self, zeta):
