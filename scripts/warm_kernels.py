@@ -1,8 +1,10 @@
 """Compile the solver's numba kernels once into their on-disk cache (scripts/setup.sh runs it).
 
-numba compiles each kernel on its first call and keeps it next to the source (cache=True); on a
-fresh clone that first call costs tens of seconds of CPU in whichever process meets it first
-(the first test, the demo's node). This walks every kernel a shipped config reaches: each
+numba compiles each kernel on its first call and keeps it in the package's cache
+(cache=True, in mooring_ros/__pycache__/numba-<hash of the compiled sources>:
+mooring_ros/_numba_cache.py); on a fresh clone or after a change to a kernel that first call
+costs tens of seconds of CPU in whichever process meets it first (the first test, the demo's
+node). This walks every kernel a shipped config reaches: each
 integrator on a classic and a network config, the quasi-static catenary, waves on the lines,
 the lines in parallel, the node's plausibility checks, the implicit scheme, simulate's blocks
 of rows, and MoorDyn files' rods and free bodies, alone and with lines (the reference cases of
