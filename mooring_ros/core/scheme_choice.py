@@ -133,10 +133,11 @@ class SchemeChoice:
     def coarsest_level(self, t) -> np.ndarray | int:
         """The lowest step level (-k: 2^k times the start step) the implicit step may take in
         a tick starting at ``t`` (s, or an array of starts)."""
-        level = np.zeros(np.shape(t), dtype=np.int64)
+        t = np.asarray(t, dtype=float)
+        level = np.zeros(t.shape, dtype=np.int64)
         for k in range(1, self.coarsest + 1):
-            level -= np.asarray(t) >= self.coarse_until[k] * (1.0 - 1e-12) - 1e-9
-        return int(level) if np.ndim(t) == 0 else level
+            level -= t >= self.coarse_until[k] * (1.0 - 1e-12) - 1e-9
+        return int(level) if t.ndim == 0 else level
 
     def start_ring(self, velocities: np.ndarray) -> float:
         """The ringing of a start: the lines at rest, the fairleads at ``velocities`` (K, 3)."""

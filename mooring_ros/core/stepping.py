@@ -112,7 +112,6 @@ class Stepper:
         self.r = np.zeros((lines.n_nodes, 3))
         self.v = np.zeros_like(self.r)
         self.fl = self.flv = self.acc = self.pose = None
-        self._broke_down = False              # the last one-call run ended non-finite
         self.t_scale = np.ones(lines.n_lines)
         self.last_tension = None
         self.check_now = True
@@ -165,7 +164,7 @@ class Stepper:
     def _coarsest(self, t_start: float) -> None:
         """``auto``: the lowest step level of the implicit scheme's tick starting at
         ``t_start`` (scheme_choice.SchemeChoice.coarsest_level), the level raised to it."""
-        if self.integrator.implicit:
+        if self.integrator.implicit and self.choice.coarsest:   # (else 0, as _use set it)
             self.min_level = self.choice.coarsest_level(t_start)
             self.level = max(self.level, self.min_level)
 
@@ -364,15 +363,15 @@ class Stepper:
                 def run(k, state=state, ta=ta, tb=tb):
                     L.seabed.p0[:] = state[3]
                     res = self._one_call_run(k, state, t0, t1, ta, tb, motion)
-                    if res is None:
-                        raise _NonFinite
+                    if isinstance(res, int):
+                        raise _NonFinite(res)
                     return res, res[12]
 
                 while True:
                     try:
                         res, tension = run(n)
-                    except _NonFinite:
-                        if self.level >= 0 or not self._broke_down:
+                    except _NonFinite as e:
+                        if self.level >= 0 or e.args[0] != kernel.TICK_NON_FINITE:
                             raise
                         self.level += 1           # (a coarse step that broke down: halved)
                         n = max(1, int(math.ceil((tb - ta) / self.dt - 1e-9)), per)
@@ -409,8 +408,9 @@ class Stepper:
         ``k`` steps, in one compiled call; ``start`` is left as it was, the seabed's stick
         origins are not (the caller sets them). Returns (k, r, v, history, stick origins, the
         body's points, their velocities and offsets, their acceleration at tb, the outputs'
-        arrays, the segment tensions), or None when the state became non-finite or the motion
-        is not well formed (nothing changed then)."""
+        arrays, the segment tensions), or the kernel's status (an int: kernel.TICK_NON_FINITE,
+        TICK_BAD_MOTION) when the state became non-finite or the motion is not well formed
+        (nothing changed then)."""
         L = self.lines
         r, v = start[0].copy(), start[1].copy()
         a = start[2]
@@ -429,9 +429,8 @@ class Stepper:
                                                  (tb - t0) / (t1 - t0), r, v, a, have, *motion,
                                                  self.fl, self.flv, L.kernel_args(),
                                                  self.nodes.ends, None)
-        self._broke_down = res.status == kernel.TICK_NON_FINITE
         if res.status != kernel.TICK_DONE:
-            return None
+            return int(res.status)
         return (k, r, v, a, L.seabed.p0.copy(), res.fl, res.vel, res.arm, res.acc, res.wrench,
                 res.f_fair, res.f_anchor, res.fair_t, res.anch_t, res.anch_lt, res.fair_lt,
                 res.angle, res.vertical, res.uplift, res.T)
