@@ -16,7 +16,9 @@ real-time factor, best of ``--repeats`` interleaved rounds. ``--hour``: whole pr
 exec to exit) on one-hour cases (0.01 s output; OC4 on run.py's motion, the TLP on the bench's
 TLP motion, abrupt starts): ``simulate`` at its default (auto) and with central difference,
 against bench/moordyn_driver.py (MoorDyn RK4 at its largest stable step: 6 ms on OC4, 1 ms on
-the TLP), the least CPU of ``--hour-runs`` interleaved rounds.
+the TLP), the least CPU of ``--hour-runs`` interleaved rounds. Their peaks are not the same
+quantity (``fairlead_tension``, the end load, against MoorDyn's ``GetLineFairTen``, its last
+segment's tension): a sanity check, not the accuracy measure.
 """
 from __future__ import annotations
 
