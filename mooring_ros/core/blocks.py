@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .kernel.block import CHECK_NOW, CHECKS, EXCEEDED, LEVEL, NEXT_CHECK, SWITCH, \
+from .kernel.block import CHECK_NOW, CHECKS, EXCEEDED, LEVEL, NEXT_CHECK, SPAN_STEPS, SWITCH, \
     block_central_difference
 from .kinematics import Pose
 from .outputs import Outputs
@@ -138,7 +138,8 @@ def _advance(stepper, times, pos, quat, lin, ang, switch_level) -> tuple[Block, 
         2.0 ** p / (2.0 ** p - 1.0), 2.0 ** p, st.WINDOW, st.CHECK_INTERVAL, st.SNAP_CHANGE,
         st.MAX_LEVEL, st.r, st.v, a if have else np.empty_like(st.r), have, st.fl, st.flv,
         st.last_tension.copy(), st.t_scale, ictl, fctl, L.kernel_args(), st.nodes.ends, fair,
-        anch, wrench, ga, evals, st.integrator.implicit and st.spans, switch_level,
+        anch, wrench, ga, evals, SPAN_STEPS if st.integrator.implicit and st.spans else 0,
+        switch_level,
         st.min_level, CHECK_STEPS if st.choice is not None and st.integrator.implicit else 0)
     st.level, st.accuracy_checks, st.accuracy_exceeded = (int(ictl[LEVEL]), int(ictl[CHECKS]),
                                                           int(ictl[EXCEEDED]))

@@ -46,6 +46,17 @@ def _run(name, cfg, times, spans=True, block=50):
     return np.concatenate(rows), system
 
 
+def _errors(got, ref, times, lines):
+    """The rows after the ramp and their errors against ``ref`` relative to its largest value
+    of each column, once the peak and mean fairlead tensions are asserted within 1 %."""
+    after = times[1:] >= RAMP
+    peak, mean = ref[after, :lines].max(axis=0), ref[after, :lines].mean(axis=0)
+    assert np.all(np.abs(got[after, :lines].max(axis=0) / peak - 1.0) < 0.01)
+    assert np.all(np.abs(got[after, :lines].mean(axis=0) / mean - 1.0) < 0.01)
+    scale = np.abs(ref[after]).max(axis=0)
+    return after, np.abs(got - ref)[after] / np.maximum(scale, 1e-6 * scale.max())
+
+
 @pytest.mark.parametrize("name,dt,per_step", [
     ("oc4_semisubmersible", 0.02, 2),           # slack catenaries on the seabed, 2 rows a step
     ("umaine_tlp", 0.03, 3),                    # taut tendons, 3 rows a step
@@ -64,13 +75,7 @@ def test_steps_across_rows_keep_the_rows_right(name, dt, per_step):
         assert system.steps == 1 + math.ceil((rows - 1) / per_step)
     else:
         assert system.dt > 0.04 and system.steps < 0.5 * rows
-    after = times[1:] >= RAMP
-    lines = len(cfg.lines)
-    peak, mean = ref[after, :lines].max(axis=0), ref[after, :lines].mean(axis=0)
-    assert np.all(np.abs(got[after, :lines].max(axis=0) / peak - 1.0) < 0.01)
-    assert np.all(np.abs(got[after, :lines].mean(axis=0) / mean - 1.0) < 0.01)
-    scale = np.abs(ref[after]).max(axis=0)
-    err = np.abs(got - ref)[after] / np.maximum(scale, 1e-6 * scale.max())
+    after, err = _errors(got, ref, times, len(cfg.lines))
     if per_step:
         # the rows inside the steps as right as those at their ends (the scheme's own error)
         inside = np.arange(rows)[after] % per_step != 0
@@ -78,3 +83,32 @@ def test_steps_across_rows_keep_the_rows_right(name, dt, per_step):
               f"{err[~inside].max(axis=0)} of the largest value (tensions, force)")
         assert inside.any()
         assert np.all(err[inside].max(axis=0) <= 1.2 * err[~inside].max(axis=0) + 1e-6)
+
+
+def test_steps_end_between_rows_at_the_step_in_use():
+    """A 25 ms step over 10 ms rows: the ticks span five rows in two steps that end between
+    rows (at the rows' grid the step would be 20 ms: a fifth more steps), the body's points
+    there on the rows' own path. Against the converged reference (central difference at an
+    eighth of its stable step): the peak and mean within 1 %, the rows inside the ticks as right
+    as those at their ends (root mean square), and the error of the 25 ms steps that of 20 ms steps at the rows'
+    grid grown no more than h^2 (x 1.56) allows, with 15 % to spare."""
+    name = "oc4_semisubmersible"
+    cfg = load(name).with_segments(20)
+    times = np.arange(0, 1601) * 0.01
+    limit = MooringSystem(cfg.with_solver(integrator=CD)).dt_limit
+    ref, _ = _run(name, cfg.with_solver(integrator=CD, dt=limit / 8, tolerance=0.0), times)
+    got, system = _run(name, cfg.with_solver(integrator=GA, dt=0.025), times, block=len(times))
+    grid, _ = _run(name, cfg.with_solver(integrator=GA, dt=0.02), times, block=len(times))
+    # the first row on its own, then ticks of 5 rows in 2 steps; the last 4 rows: 2 x 20 ms
+    assert system.steps == 1 + 2 * (1595 // 5) + 2
+    after, err = _errors(got, ref, times, len(cfg.lines))
+    err_grid = _errors(grid, ref, times, len(cfg.lines))[1].max(axis=0)
+    inside = np.arange(len(times) - 1)[after] % 5 != 0
+    print(f"25 ms steps between rows: inside the ticks {err[inside].max(axis=0)}, at their "
+          f"ends {err[~inside].max(axis=0)}; 20 ms steps at the rows: {err_grid}")
+    # (root mean squares: the ends are a fifth of the rows, their maximum a coarser sample)
+    rms_in = np.sqrt((err[inside] ** 2).mean(axis=0))
+    rms_end = np.sqrt((err[~inside] ** 2).mean(axis=0))
+    print(f"rms inside {rms_in}, at the ends {rms_end}")
+    assert np.all(rms_in <= 1.2 * rms_end + 1e-6)
+    assert np.all(err.max(axis=0) <= 1.15 * 1.5625 * err_grid + 1e-6)

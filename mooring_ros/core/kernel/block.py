@@ -13,39 +13,54 @@ import math
 import numpy as np
 from numba import njit
 
-from .implicit_tick import tick_generalized_alpha
+from .implicit_tick import tick_generalized_alpha, tick_generalized_alpha_between
 from .span import interpolated_loads
-from .tick import TICK_DONE, TICK_NON_FINITE, max_relative_change, motion_ok, \
-    tick_central_difference
+from .tick import TICK_DONE, TICK_NON_FINITE, hermite_point, max_relative_change, motion_ok, \
+    rigid_points, tick_central_difference, whole_segment_forces
 
 #: ``ictl`` (in and out): the step control's integers; SWITCH set when a row stopped the block
 #: because the implicit step would be refined beyond ``switch_level`` (``integrator: auto``,
 #: scheme_choice), ``fctl[1]`` then that tick's largest change of a fairlead tension
 LEVEL, CHECKS, EXCEEDED, NEXT_CHECK, CHECK_NOW, SWITCH = 0, 1, 2, 3, 4, 5
+#: the implicit scheme's ticks in a block span rows up to SPAN_STEPS of its steps (the block's
+#: ``span``), which then end between rows (the step in use, not the rows' grid, sets them: at
+#: the rows' grid a 26 ms step over 10 ms rows was a 20 ms one)
+SPAN_STEPS = 4
 
 
 @njit(cache=True)
 def _run(k, t0, t1, ta, tb, r0, v0, a0, have, p00, pos, quat, lin, ang, fl0, flv0, data, ends,
-         r, v, a, p0, ga, evals):
+         r, v, a, p0, ga, evals, given, gfl, gvel, garm):
     """The window [ta, tb] of the tick [t0, t1] in ``k`` steps from (r0, v0, a0 with ``have``,
     the seabed's stick origins p00) into (r, v, a, p0): ``Stepper._one_call_run``; central
     difference, or generalised-alpha of parameters ``ga`` when it has any (its Newton
-    evaluations counted in ``evals[0]``)."""
+    evaluations counted in ``evals[0]``). ``given``: the window [t0, t1] ends between rows,
+    the body's points there ``gfl`` moving with ``gvel`` (offsets ``garm``) instead of the
+    pose (implicit only)."""
     data.p0[:, :] = p00
     r[:, :] = r0
     v[:, :] = v0
     if have:
         a[:, :] = a0
-    if ga.shape[0]:
+    if given:
+        res = tick_generalized_alpha_between(k, (t1 - t0) / k, t0, t1 - t0, r, v, a, have, gfl,
+                                             gvel, garm, fl0, flv0, data, ends, ga, evals, True)
+    elif ga.shape[0]:
         res = tick_generalized_alpha(k, (tb - ta) / k, t0, t1 - t0, ta, (tb - t0) / (t1 - t0),
                                      r, v, a, have, pos, quat, lin, ang, fl0, flv0, data, ends,
-                                     ga, evals)
+                                     ga, evals, True)
     else:
         res = tick_central_difference(k, (tb - ta) / k, t0, t1 - t0, ta, (tb - t0) / (t1 - t0),
                                       r, v, a, have, pos, quat, lin, ang, fl0, flv0, data, ends,
-                                      None)
+                                      None, True)
     p0[:, :] = data.p0
     return res
+
+
+@njit(cache=True)
+def _mean_step(span, h):
+    """The steps' length when ``span`` is taken in steps of at most ``h``."""
+    return span / max(1, int(math.ceil(span / h - 1e-9)))
 
 
 @njit(cache=True)
@@ -89,9 +104,12 @@ def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, to
     body's wrench go to ``fair_out[i]``, ``anch_out[i]``, ``wrench_out[i]``. The scheme is
     central difference, or generalised-alpha when ``ga`` holds its parameters (alpha_m,
     alpha_f, beta, gamma; its Newton evaluations counted in ``evals[0]``): the same step
-    control for both. With ``span`` (the implicit scheme) a step may end beyond the next row:
-    a tick then ends at the last row within the step in use (h_max / 2^level) after the last
-    tick's end, and the rows inside it are the loads of the state interpolated over it
+    control for both. With ``span`` > 0 (the implicit scheme) a step may end beyond the next
+    row: a tick then ends at the row within ``span`` steps in use (h_max / 2^level) after the
+    last tick's end where its equal steps are the longest (the first such), in windows of one
+    step each that end between rows (the body's points there on the rows' cubic Hermite path,
+    :func:`~.tick.hermite_point`; each window its own path from its start), and the rows
+    inside a window are the loads of the state interpolated over it
     (:func:`~.span.interpolated_loads`); without, each row is a tick.
 
     Stops at the first row whose tick is not done (a non-finite state, a motion that is not
@@ -113,6 +131,9 @@ def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, to
     sp0, kp0, fp0, rp0 = (data.p0.copy(), np.empty_like(data.p0), np.empty_like(data.p0),
                           np.empty_like(data.p0))
     fl_prev, flv_prev = fl0.copy(), flv0.copy()
+    wfl, wflv = fl0.copy(), flv0.copy()                    # a window's start points
+    gfl, gvel, garm = np.empty_like(fl0), np.empty_like(fl0), np.empty_like(fl0)
+    pfl, pvel, parm = np.empty_like(fl0), np.empty_like(fl0), np.empty_like(fl0)
     saved_tension = np.empty_like(last_tension)
     have = have_a
     # a typed result for "the last row" before the first (a refused motion changes nothing)
@@ -124,16 +145,28 @@ def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, to
     i = 0
     while i < times.shape[0]:
         j = i                       # the row this tick ends at (after i with ``span``)
-        if span and have:
-            h_now = h_max / 2.0 ** ictl[LEVEL]
-            while (j + 1 < times.shape[0] and times[j + 1] - t_last <= h_now * (1.0 + 1e-9)
-                   and motion_ok(pos[j], quat[j], lin[j], ang[j])
-                   and motion_ok(pos[j + 1], quat[j + 1], lin[j + 1], ang[j + 1])):
-                j += 1              # (a step ends before a row that is not well formed)
+        per_window = False          # windows of a step each, each its own path
+        h_now = h_max / 2.0 ** ictl[LEVEL]
+        if span > 0 and have:
+            # the row within ``span`` steps after which the steps are the longest (the first
+            # such); a step ends before a row that is not well formed
+            best = _mean_step(times[i] - t_last, h_now)
+            e = i
+            while (e + 1 < times.shape[0]
+                   and times[e + 1] - t_last <= span * h_now * (1.0 + 1e-9)
+                   and motion_ok(pos[e], quat[e], lin[e], ang[e])
+                   and motion_ok(pos[e + 1], quat[e + 1], lin[e + 1], ang[e + 1])):
+                e += 1
+                step = _mean_step(times[e] - t_last, h_now)
+                if step > best * (1.0 + 1e-9):
+                    best, j = step, e
+            per_window = j > i or times[j] - t_last <= h_now * (1.0 + 1e-9)
         t = times[j]
         t0, t1 = t_last - base, t - base
         m = 1
-        if tol > 0.0:
+        if per_window:
+            m = max(1, int(math.ceil((t1 - t0) / h_now - 1e-9)))
+        elif tol > 0.0:
             m = max(1, int(math.ceil(max(1, int(math.ceil((t1 - t0) / h_max - 1e-9)))
                                      / window)))
         s_level, s_checks, s_exc = ictl[LEVEL], ictl[CHECKS], ictl[EXCEEDED]
@@ -148,17 +181,38 @@ def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, to
         p, q, w_lin, w_ang = pos[j], quat[j], lin[j], ang[j]
         ta, steps, ok = t0, 0, True
         res = last
+        wfl[:, :] = fl_prev
+        wflv[:, :] = flv_prev
+        row = i                     # the next row inside the tick to output
         for w in range(1, m + 1):
             tb = t1 if w == m else t0 + (t1 - t0) * w / m
+            given = per_window and w < m
+            if given:               # the points at tb on the rows' path
+                k = row
+                while times[k] - base < tb:
+                    k += 1
+                if k == i:
+                    pfl[:, :] = fl_prev
+                    pvel[:, :] = flv_prev
+                    tk = t0
+                else:
+                    rigid_points(pos[k - 1], quat[k - 1], lin[k - 1], ang[k - 1], ends.local,
+                                 pfl, pvel, parm)
+                    tk = times[k - 1] - base
+                rigid_points(pos[k], quat[k], lin[k], ang[k], ends.local, gfl, gvel, garm)
+                hk = times[k] - base - tk
+                hermite_point(pfl, pvel, gfl, gvel, hk, (tb - tk) / hk, gfl, gvel)
+            wa, wb = (ta, tb) if per_window else (t0, t1)
             level = ictl[LEVEL]
             n = max(1, int(math.ceil((tb - ta) / (h_max / 2.0 ** level) - 1e-9)))
-            res = _run(n, t0, t1, ta, tb, sr, sv, sa, have, sp0, p, q, w_lin, w_ang, fl_prev,
-                       flv_prev, data, ends, kr, kv, ka, kp0, ga, evals)
+            res = _run(n, wa, wb, ta, tb, sr, sv, sa, have, sp0, p, q, w_lin, w_ang, wfl, wflv,
+                       data, ends, kr, kv, ka, kp0, ga, evals, given, gfl, gvel, garm)
             while res.status == TICK_NON_FINITE and ictl[LEVEL] < 0:
                 ictl[LEVEL] += 1                # (a coarse step that broke down: halved)
                 n = max(1, int(math.ceil((tb - ta) / (h_max / 2.0 ** ictl[LEVEL]) - 1e-9)))
-                res = _run(n, t0, t1, ta, tb, sr, sv, sa, have, sp0, p, q, w_lin, w_ang,
-                           fl_prev, flv_prev, data, ends, kr, kv, ka, kp0, ga, evals)
+                res = _run(n, wa, wb, ta, tb, sr, sv, sa, have, sp0, p, q, w_lin, w_ang, wfl,
+                           wflv, data, ends, kr, kv, ka, kp0, ga, evals, given, gfl, gvel,
+                           garm)
             if res.status != TICK_DONE:
                 ok = False
                 break
@@ -177,9 +231,9 @@ def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, to
                 ictl[CHECKS] += 1
                 ictl[CHECK_NOW] = 0
                 while True:
-                    fine = _run(2 * n, t0, t1, ta, tb, sr, sv, sa, have, sp0, p, q, w_lin,
-                                w_ang, fl_prev, flv_prev, data, ends, fr, fv, fa, fp0, ga,
-                                evals)
+                    fine = _run(2 * n, wa, wb, ta, tb, sr, sv, sa, have, sp0, p, q, w_lin,
+                                w_ang, wfl, wflv, data, ends, fr, fv, fa, fp0, ga, evals, given,
+                                gfl, gvel, garm)
                     if fine.status != TICK_DONE:
                         ok = False
                         break
@@ -222,6 +276,16 @@ def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, to
                     + 1e-6)) + 1
             steps += k_kept
             last_tension[:] = tension
+            if span > 0:            # the rows inside the window (span.interpolated_loads)
+                data.p0[:, :] = kp0
+                while row < j and times[row] - base <= tb + 1e-9 * (tb - ta):
+                    interpolated_loads((times[row] - base - ta) / (tb - ta), tb - ta, sr, sv,
+                                       sa, kr, kv, ka, pos[row], quat[row], lin[row], ang[row],
+                                       data, ends, fr, fv, fair_out[row], anch_out[row],
+                                       wrench_out[row])
+                    row += 1
+                wfl[:, :] = res.fl
+                wflv[:, :] = res.vel
             sr, kr = kr, sr
             sv, kv = kv, sv
             sa, ka = ka, sa
@@ -239,10 +303,6 @@ def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, to
             have = s_have
             break
         data.p0[:, :] = sp0
-        for k in range(i, j):       # the rows inside the step (span.interpolated_loads)
-            interpolated_loads((times[k] - base - t0) / (t1 - t0), t1 - t0, rr, rv, ra, sr, sv,
-                               sa, pos[k], quat[k], lin[k], ang[k], data, ends, fr, fv,
-                               fair_out[k], anch_out[k], wrench_out[k])
         fl_prev[:, :] = res.fl
         flv_prev[:, :] = res.vel
         last_tension[:] = res.fair_t
@@ -255,4 +315,6 @@ def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, to
         refined += (j - i + 1) * int(ictl[LEVEL] > 0)
         done += j - i + 1
         i = j + 1
+    if done:                        # (the rows' end loads took the end segments alone)
+        last = whole_segment_forces(last, sr, sv, data, ends)
     return done, sr, sv, sa, have, last, steps_total, refined

@@ -24,10 +24,13 @@ from .rigid import rigid_accel, rigid_kinematics
 def _line_forces(n0, n1, k0, k1, sel, r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp, weight_z, buoy,
                  dsub, Uf, Af, eta_f, rhoV, Lf, z_contact, K, D, free, friction, Kf, Cft, Cfn, p0,
                  F, am, q, T, f_bed, th, fmax_t, fmax_n, on, ct_n, cn_n, bed, tab, tab_ptr,
-                 seg_tab, EI, vis):
+                 seg_tab, EI, vis, kset=None):
     """:func:`nodal_forces` on the nodes n0..n1-1 and the segments k0..k1-1 (whole lines: their
-    segments join only their nodes), free points aside."""
-    for n in range(n0, n1):
+    segments join only their nodes), free points aside; with ``kset``, on the segments
+    ``kset`` and their nodes instead (:func:`_accel_ends`; no bending)."""
+    nk = k1 - k0 if kset is None else kset.shape[0]
+    for m in range(n1 - n0 if kset is None else 2 * nk):      # (kset: its segments' nodes)
+        n = n0 + m if kset is None else a_idx[kset[m // 2]] + m % 2
         F[n, 0] = 0.0
         F[n, 1] = 0.0
         F[n, 2] = 0.0
@@ -37,7 +40,8 @@ def _line_forces(n0, n1, k0, k1, sel, r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp
         q[n, 2] = 0.0
         ct_n[n] = 0.0
         cn_n[n] = 0.0
-    for k in range(k0, k1):
+    for m in range(nk):
+        k = k0 + m if kset is None else kset[m]
         i = a_idx[k]
         j = i + 1
         dx = r[j, 0] - r[i, 0]
@@ -82,7 +86,7 @@ def _line_forces(n0, n1, k0, k1, sel, r, v, a_idx, l0, EA, cEA, C2, C3, C4, comp
         q[j, 2] += tz
         am[i] += c4
         am[j] += c4
-    if EI.shape[0] > 0:                         # bending stiffness (:mod:`.bending`)
+    if EI.shape[0] > 0 and kset is None:        # bending stiffness (:mod:`.bending`)
         bending_forces(k0, k1, r, a_idx, EI, F)
     for m in range(sel.shape[0]):
         n = sel[m]
@@ -394,6 +398,39 @@ def _accel_sel(r, v, data, acc, sel):
                  sel, data.bed, data.tab, data.tab_ptr, data.seg_tab, data.EI, data.vis)
     solve_mass(F, am, q, mass, free, grp, g_ptr, g_nodes, g_mass, Fg, acc, sel)
     visco_rates(data.vis, acc)
+
+
+@njit(cache=True)
+def ends_only(data):
+    """Whether the line ends' loads may take :func:`_accel_ends` (no bending, no viscoelastic
+    segment, no free point): the same doubles at the ends as :func:`_accel_sel`."""
+    return data.EI.shape[0] == 0 and data.vis.shape[0] == 0 and data.g_ptr.shape[0] <= 1
+
+
+@njit(cache=True)
+def _accel_ends(r, v, data, acc, sel, first_seg, last_seg):
+    """:func:`_accel_sel` on the line ends ``sel`` from the lines' end segments alone
+    (``first_seg``, ``last_seg``; where :func:`ends_only`): a line end's node has one segment,
+    so its force, tangent and added mass are the same doubles as the whole pass's
+    (:func:`_line_forces` on those segments and their nodes); the other nodes' and segments'
+    values are left as they were."""
+    kset = np.empty(2 * first_seg.shape[0], dtype=np.int64)
+    nk = 0
+    for j in range(first_seg.shape[0]):
+        kset[nk] = first_seg[j]
+        nk += 1
+        if last_seg[j] != first_seg[j]:        # (a line of one segment: once)
+            kset[nk] = last_seg[j]
+            nk += 1
+    _line_forces(0, 0, 0, 0, sel, r, v, data.a_idx, data.l0, data.EA, data.cEA, data.C2,
+                 data.C3, data.C4, data.comp, data.weight_z, data.buoy, data.dsub, data.Uf,
+                 data.Af, data.eta_f, data.rhoV, data.Lf, data.z_contact, data.K, data.D,
+                 data.free, data.friction, data.Kf, data.Cft, data.Cfn, data.p0, data.F, data.am,
+                 data.q, data.T, data.f_bed, data.th, data.fmax_t, data.fmax_n, data.on,
+                 data.ct_n, data.cn_n, data.bed, data.tab, data.tab_ptr, data.seg_tab, data.EI,
+                 data.vis, kset[:nk])
+    solve_mass(data.F, data.am, data.q, data.mass, data.free, data.grp, data.g_ptr, data.g_nodes,
+               data.g_mass, data.Fg, acc, sel)
 
 
 @njit(cache=True, parallel=True)

@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from .forces import ends_only
 from .tick import assemble_ends, end_loads, rigid_points
 
 
@@ -20,14 +21,21 @@ def interpolated_loads(s, H, r0, v0, a0, r1, v1, a1, pos, quat, lin, ang, data, 
     state interpolated into (r, v) (see the module's doc), the path's acceleration of the
     moving nodes at ``s`` (``ends.C``: the step's Hermite path, as :func:`~.tick.tick_start`
     left it), the end loads (:func:`~.tick.end_loads`, :func:`~.tick.assemble_ends`) into the
-    fairlead and anchor tensions ``fair_t``, ``anch_t`` and the first body's ``wrench``."""
+    fairlead and anchor tensions ``fair_t``, ``anch_t`` and the first body's ``wrench``. Where
+    :func:`~.forces.ends_only`, only the lines' end segments are interpolated and evaluated
+    (the loads need no other node); ``r``, ``v`` elsewhere are then scratch."""
     s2, s3 = s * s, s * s * s
     h00, h10 = 2.0 * s3 - 3.0 * s2 + 1.0, (s3 - 2.0 * s2 + s) * H
     h01, h11 = 3.0 * s2 - 2.0 * s3, (s3 - s2) * H
-    for i in range(r.shape[0]):
-        for c in range(3):
-            r[i, c] = h00 * r0[i, c] + h10 * v0[i, c] + h01 * r1[i, c] + h11 * v1[i, c]
-            v[i, c] = h00 * v0[i, c] + h10 * a0[i, c] + h01 * v1[i, c] + h11 * a1[i, c]
+    quick = ends_only(data)
+    if quick:
+        for j in range(ends.first_seg.shape[0]):
+            for k in (ends.first_seg[j], ends.last_seg[j]):
+                for i in (data.a_idx[k], data.a_idx[k] + 1):
+                    _hermite_node(i, h00, h10, h01, h11, r0, v0, a0, r1, v1, a1, r, v)
+    else:
+        for i in range(r.shape[0]):
+            _hermite_node(i, h00, h10, h01, h11, r0, v0, a0, r1, v1, a1, r, v)
     K = ends.local.shape[0]
     fl, vel, arm, acc = np.empty((K, 3)), np.empty((K, 3)), np.empty((K, 3)), np.empty((K, 3))
     rigid_points(pos, quat, lin, ang, ends.local, fl, vel, arm)
@@ -46,7 +54,19 @@ def interpolated_loads(s, H, r0, v0, a0, r1, v1, a1, pos, quat, lin, ang, data, 
     nl = ends.first.shape[0]
     w = np.empty((ends.n_bodies, 6))
     f_fair, f_anchor = np.empty((nl, 3)), np.empty((nl, 3))
-    end_loads(r, v, data, ends.ends, ends.end_row, acc, ends.released, ends.acc, ends.f_end)
+    if quick:
+        end_loads(r, v, data, ends.ends, ends.end_row, acc, ends.released, ends.acc, ends.f_end,
+                  ends.first_seg, ends.last_seg)
+    else:
+        end_loads(r, v, data, ends.ends, ends.end_row, acc, ends.released, ends.acc, ends.f_end)
     assemble_ends(ends.f_end, arm, ends.end_row, ends.end_body, ends.rest, ends.w_first, w,
                   f_fair, f_anchor, fair_t, anch_t)
     wrench[:] = w[0]
+
+
+@njit(cache=True, inline="always")
+def _hermite_node(i, h00, h10, h01, h11, r0, v0, a0, r1, v1, a1, r, v):
+    """Node i's position and velocity on the step's cubic Hermite."""
+    for c in range(3):
+        r[i, c] = h00 * r0[i, c] + h10 * v0[i, c] + h01 * r1[i, c] + h11 * v1[i, c]
+        v[i, c] = h00 * v0[i, c] + h10 * a0[i, c] + h01 * v1[i, c] + h11 * a1[i, c]

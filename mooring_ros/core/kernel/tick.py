@@ -10,7 +10,7 @@ from collections import namedtuple
 import numpy as np
 from numba import njit
 
-from .forces import _accel_sel
+from .forces import _accel_ends, _accel_sel, ends_only
 from .schemes import advance_central_difference
 
 
@@ -72,15 +72,22 @@ def motion_ok(pos, quat, lin, ang):
 
 
 @njit(cache=True)
-def end_loads(r, v, data, ends, end_row, acc_moving, released, acc, out):
+def end_loads(r, v, data, ends, end_row, acc_moving, released, acc, out, first_seg=None,
+              last_seg=None):
     """Force of every line end on what holds it, for the state (r, v), in one call: the nodal
     forces and accelerations (:func:`_accel`), then F_n - M_n a_n of each end node
     n = ``ends[e]`` (its own mass block) with the end's acceleration: the moving node's
     prescribed one (``acc_moving[end_row[e]]``, row >= 0), zero on a fixed node, the node's own
     on a free one. Released ends (``released[e]``) carry none. The segment forces are left in
     ``data.T`` (the kernel's buffers). Only the ends get their own loads (``sel`` of
-    :func:`nodal_forces`): the other nodes' forces and accelerations are not needed here."""
-    _accel_sel(r, v, data, acc, ends)
+    :func:`nodal_forces`): the other nodes' forces and accelerations are not needed here.
+    With the lines' end segments ``first_seg``, ``last_seg`` (where :func:`~.forces.ends_only`)
+    only those segments are evaluated (:func:`~.forces._accel_ends`, the same doubles at the
+    ends; the other segments' forces in ``data.T`` are then left as they were)."""
+    if first_seg is None:
+        _accel_sel(r, v, data, acc, ends)
+    else:
+        _accel_ends(r, v, data, acc, ends, first_seg, last_seg)
     F, am, q, free = data.F, data.am, data.q, data.free
     mass = data.mass
     for e in range(ends.shape[0]):
@@ -158,7 +165,7 @@ def line_ends(T, nodes, first, first_seg, last_seg, released, on_seabed, toleran
 
 @njit(cache=True)
 def tick_central_difference(n, h, t0, H, ta, s, r, v, a, have_a, pos, quat, lin, ang, fl0, flv0,
-                            data, ends, lines):
+                            data, ends, lines, quick=False):
     """One output step (or one window of it) of a single body in still water in one call, as
     MooringSystem.step's general path does it in pieces: the body's points at the new pose
     (:func:`rigid_points` of ``ends.local``: ``fl``, ``vel``, ``arm``), their cubic Hermite path
@@ -172,14 +179,14 @@ def tick_central_difference(n, h, t0, H, ta, s, r, v, a, have_a, pos, quat, lin,
     TICK_NON_FINITE when the state became non-finite (the outputs are then meaningless), or
     TICK_BAD_MOTION, with nothing changed, when the motion is not finite or the quaternion's
     norm is not 1 within 1e-3 (:func:`motion_ok`: the caller's kinematics.check_motion then
-    names the field)."""
+    names the field). ``quick``: see :func:`tick_end`."""
     fl, vel, arm, acc, status = tick_start(pos, quat, lin, ang, fl0, flv0, H, s, ends)
     if status == TICK_DONE:
         C = ends.C
         advance_central_difference(n, h, ta, r, v, a, have_a, C[0], C[1], C[2], C[3], t0, H,
                                    ends.fair, ends.anch, ends.anchor_pos, data, False, _NO_COEF,
                                    0.0, 1.0, lines)
-    return tick_end(status, r, v, data, ends, fl, vel, arm, acc)
+    return tick_end(status, r, v, data, ends, fl, vel, arm, acc, quick)
 
 
 @njit(cache=True)
@@ -194,7 +201,15 @@ def tick_start(pos, quat, lin, ang, fl0, flv0, H, s, ends):
     if not motion_ok(pos, quat, lin, ang):
         return fl, vel, arm, acc, TICK_BAD_MOTION
     rigid_points(pos, quat, lin, ang, ends.local, fl, vel, arm)
-    C = ends.C
+    hermite_path(fl0, flv0, fl, vel, H, s, ends.C, acc)
+    return fl, vel, arm, acc, TICK_DONE
+
+
+@njit(cache=True)
+def hermite_path(fl0, flv0, fl, vel, H, s, C, acc):
+    """The moving nodes' cubic Hermite path from the points ``fl0`` moving with ``flv0`` to
+    ``fl`` moving with ``vel`` over a span of ``H`` (its coefficients c0..c3 into ``C``,
+    kinematics.Hermite's arithmetic) and its acceleration at the fraction ``s`` (``acc``)."""
     c0, c1, c2, c3 = C[0], C[1], C[2], C[3]
     for j in range(fl.shape[0]):
         for c in range(3):
@@ -204,14 +219,34 @@ def tick_start(pos, quat, lin, ang, fl0, flv0, H, s, ends):
             c2[j, c] = 3 * (p1 - p0) - H * (2 * v0 + v1)
             c3[j, c] = 2 * (p0 - p1) + H * (v0 + v1)
             acc[j, c] = (2 * c2[j, c] + 6 * s * c3[j, c]) / (H * H)
-    return fl, vel, arm, acc, TICK_DONE
 
 
 @njit(cache=True)
-def tick_end(status, r, v, data, ends, fl, vel, arm, acc):
+def hermite_point(fl0, flv0, fl1, flv1, H, u, out_pos, out_vel):
+    """The points' cubic Hermite from (``fl0``, ``flv0``) to (``fl1``, ``flv1``) over a span of
+    ``H``, at its fraction ``u``: their positions and velocities (:func:`hermite_path`'s
+    cubic)."""
+    u2, u3 = u * u, u * u * u
+    h00, h10 = 2 * u3 - 3 * u2 + 1, (u3 - 2 * u2 + u) * H
+    h01, h11 = 3 * u2 - 2 * u3, (u3 - u2) * H
+    d00, d10 = (6 * u2 - 6 * u) / H, 3 * u2 - 4 * u + 1
+    d01, d11 = (6 * u - 6 * u2) / H, 3 * u2 - 2 * u
+    for j in range(fl0.shape[0]):
+        for c in range(3):
+            p0, p1, v0, v1 = fl0[j, c], fl1[j, c], flv0[j, c], flv1[j, c]
+            out_pos[j, c] = h00 * p0 + h10 * v0 + h01 * p1 + h11 * v1
+            out_vel[j, c] = d00 * p0 + d10 * v0 + d01 * p1 + d11 * v1
+
+
+@njit(cache=True)
+def tick_end(status, r, v, data, ends, fl, vel, arm, acc, quick=False):
     """The last part of a one-call tick: whether the state (r, v) is finite (else
     TICK_NON_FINITE), then its loads (:func:`end_loads`, :func:`assemble_ends`,
-    :func:`line_ends`) with the path's acceleration ``acc``; the :class:`TickResult`."""
+    :func:`line_ends`) with the path's acceleration ``acc``; the :class:`TickResult`.
+    ``quick`` (a block's rows, kernel/block.py): the end loads from the lines' end segments
+    alone where :func:`~.forces.ends_only` (the same doubles), the result's segment forces
+    ``T`` then the last evaluation's inside the lines (the block gives its last row the
+    whole pass's, :func:`whole_segment_forces`)."""
     nl = ends.first.shape[0]
     wrench = np.empty((ends.n_bodies, 6))
     f_fair, f_anchor = np.empty((nl, 3)), np.empty((nl, 3))
@@ -225,14 +260,30 @@ def tick_end(status, r, v, data, ends, fl, vel, arm, acc):
         if not math.isfinite(total):
             status = TICK_NON_FINITE
         else:
-            end_loads(r, v, data, ends.ends, ends.end_row, acc, ends.released, ends.acc,
-                      ends.f_end)
+            if quick and ends_only(data):
+                end_loads(r, v, data, ends.ends, ends.end_row, acc, ends.released, ends.acc,
+                          ends.f_end, ends.first_seg, ends.last_seg)
+            else:
+                end_loads(r, v, data, ends.ends, ends.end_row, acc, ends.released, ends.acc,
+                          ends.f_end)
             assemble_ends(ends.f_end, arm, ends.end_row, ends.end_body, ends.rest, ends.w_first,
                           wrench, f_fair, f_anchor, fair_t, anch_t)
             line_ends(data.T, r, ends.first, ends.first_seg, ends.last_seg, ends.released2,
                       ends.on_seabed, ends.tolerance, anch_lt, fair_lt, angle, vertical, uplift)
     return TickResult(status, fl, vel, arm, acc, wrench, f_fair, f_anchor, fair_t, anch_t,
                       anch_lt, fair_lt, angle, vertical, uplift, data.T.copy())
+
+
+@njit(cache=True)
+def whole_segment_forces(res, r, v, data, ends):
+    """``res`` (a quick :func:`tick_end`'s :class:`TickResult` of the state (r, v)) with the
+    segment forces of the whole pass (:func:`end_loads` over every segment)."""
+    if res.status != TICK_DONE:
+        return res
+    end_loads(r, v, data, ends.ends, ends.end_row, res.acc, ends.released, ends.acc, ends.f_end)
+    return TickResult(res.status, res.fl, res.vel, res.arm, res.acc, res.wrench, res.f_fair,
+                      res.f_anchor, res.fair_t, res.anch_t, res.anch_lt, res.fair_lt, res.angle,
+                      res.vertical, res.uplift, data.T.copy())
 
 
 @njit(cache=True)
