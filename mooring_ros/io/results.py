@@ -12,6 +12,7 @@ import numpy as np
 
 from ..core.schema import MooringInputError
 from ..core.system import MooringSystem, Outputs
+from . import csv_text
 from .run_blocks import BlockRunner
 
 WRENCH_COLUMNS = ("force_x", "force_y", "force_z", "moment_x", "moment_y", "moment_z")
@@ -177,14 +178,14 @@ class CsvSink:
 
     def _emit(self, block: np.ndarray) -> None:
         self._on_grid(block)
-        rows = block.tolist()
         if any(s is not None for s in self._stamps):
+            rows = block.tolist()
             for r, s in zip(rows, self._stamps):
                 if s is not None:
                     r[0] = s
-        # csv.writer's bytes (repr of each float, ',' and '\r\n'; no field here needs quotes)
-        # without its cost per field
-        self._f.write("".join([",".join(map(str, r)) + "\r\n" for r in rows]))
+            self._f.write(csv_text.python_text(rows))
+        else:
+            self._f.write(csv_text.rows_text(block))
         self._f.flush()
 
     def _on_grid(self, block: np.ndarray) -> None:
