@@ -76,7 +76,8 @@ class Stepper:
         self.choice = None
         self.auto_note = ""
         if name == "auto":
-            name, self.auto_note = self._auto(cfg, lines, dt_limit, dt_limit_implicit)
+            name, self.auto_note = self._auto(cfg, lines, dt_limit, dt_limit_implicit,
+                                              fluid_varies, threads)
         self.integrator = integrators.create(name)
         if self.integrator.implicit and (lines.free_points or lines.rigid is not None):
             raise MooringInputError(
@@ -128,7 +129,8 @@ class Stepper:
         #: progress(t) after each window of a tick (MooringSystem.set_step_progress), or None
         self.progress = None
 
-    def _auto(self, cfg, lines, dt_limit, dt_limit_implicit) -> tuple[str, str]:
+    def _auto(self, cfg, lines, dt_limit, dt_limit_implicit, fluid_varies,
+              threads) -> tuple[str, str]:
         """``integrator: auto``: the scheme to start with and what the start's report says of
         the choice (scheme_choice's module doc)."""
         if lines.free_points or lines.rigid is not None or lines.n_vis:
@@ -136,6 +138,16 @@ class Stepper:
                     if lines.rigid is not None else "viscoelastic lines")
             return "central_difference", (f"auto: central difference throughout (the implicit "
                                           f"scheme does not integrate {what})")
+        if cfg.solver.dt <= 0.0 and self.mode == "dynamic" and (
+                fluid_varies or not self.nodes.one_call or (lines.n_lines > 1 and threads > 1)):
+            # (the general path ticks: auto's implicit scheme runs in the one-call tick and
+            # the blocks only)
+            what = ("a sea's kinematics (waves or a current profile)" if fluid_varies else
+                    "several bodies or coupled points" if not self.nodes.one_call else
+                    "the lines' forces in parallel threads (solver.threads)")
+            return "central_difference", (f"auto: central difference throughout (the implicit "
+                                          f"scheme runs in the one-call tick and the blocks "
+                                          f"only, not with {what})")
         if cfg.solver.dt <= 0.0 and cfg.solver.tolerance <= 0.0:
             return "central_difference", ("auto: central difference at its stable step (no "
                                           "step control: solver.tolerance 0)")

@@ -6,10 +6,12 @@ the tick-by-tick path against the block path (the same choice, to the last bit, 
 implicit steps kept within a row); closed forms for what rings the lines (a velocity step on a
 string: dT = sqrt(EA gamma) dv)."""
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
 
+from mooring_ros.core import config
 from mooring_ros.core.kinematics import Pose, Twist
 from mooring_ros.core.system import MooringSystem
 from support import load
@@ -171,6 +173,24 @@ def test_systems_the_implicit_scheme_does_not_integrate_run_central_difference()
     assert system.scheme == CD and system.stepper.choice is None
     assert "central difference throughout (the implicit scheme does not integrate free " \
            "points)" in system.start_report
+
+
+@pytest.mark.parametrize("name,sea,what", [
+    ("oc4_semisubmersible", True, "a sea's kinematics"),
+    ("shared_line", False, "several bodies or coupled points")])
+def test_the_general_path_says_it_runs_central_difference(name, sea, what):
+    """Where the ticks take the general path (a sea's kinematics, several bodies), auto runs
+    central difference throughout, and the start's report says so (it once said "then
+    generalized_alpha" in a JONSWAP sea, where every tick ran central difference)."""
+    cfg = load(name).with_solver(integrator="auto", dt=0.0)
+    if sea:
+        cfg = replace(cfg, environment=replace(cfg.environment, waves=config.Waves(
+            type="jonswap", hs=6.0, tp=10.0, components=20, ramp=5.0)))
+    system = MooringSystem(cfg)
+    system.step(0.0, Pose.from_euler(*cfg.bodies[0].initial_pose))
+    assert system.scheme == CD and system.stepper.choice is None
+    assert f"central difference throughout (the implicit scheme runs in the one-call tick and " \
+           f"the blocks only, not with {what}" in system.start_report
 
 
 def test_a_fixed_step_runs_the_scheme_that_is_stable_at_it():
