@@ -36,8 +36,9 @@ a tick's error, not the dephasing of a ringing mode; docs/validation.md 5a). So:
 Systems the implicit scheme does not integrate (free points, rods, free bodies, viscoelastic
 lines) and those whose ticks take the general path (a sea's kinematics, several bodies or
 coupled points, the lines' forces in parallel threads: the implicit scheme runs in the one-call
-tick and the blocks only) run central difference throughout; a fixed ``solver.dt`` runs central difference at or
-below its stable limit and generalised-alpha above it, without switching.
+tick and the blocks only) run central difference throughout; a fixed ``solver.dt`` runs
+central difference at or below its stable limit and generalised-alpha above it, without
+switching.
 """
 from __future__ import annotations
 
