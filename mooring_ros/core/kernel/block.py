@@ -58,9 +58,9 @@ def _run(k, t0, t1, ta, tb, r0, v0, a0, have, p00, pos, quat, lin, ang, fl0, flv
 
 
 @njit(cache=True)
-def _mean_step(span, h):
-    """The steps' length when ``span`` is taken in steps of at most ``h``."""
-    return span / max(1, int(math.ceil(span / h - 1e-9)))
+def _steps(span, h):
+    """The number of steps of at most ``h`` (to round-off) that ``span`` takes."""
+    return max(1, int(math.ceil(span / h - 1e-9)))
 
 
 @njit(cache=True)
@@ -150,14 +150,14 @@ def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, to
         if span > 0 and have:
             # the row within ``span`` steps after which the steps are the longest (the first
             # such); a step ends before a row that is not well formed
-            best = _mean_step(times[i] - t_last, h_now)
+            best = (times[i] - t_last) / _steps(times[i] - t_last, h_now)
             e = i
             while (e + 1 < times.shape[0]
                    and times[e + 1] - t_last <= span * h_now * (1.0 + 1e-9)
                    and motion_ok(pos[e], quat[e], lin[e], ang[e])
                    and motion_ok(pos[e + 1], quat[e + 1], lin[e + 1], ang[e + 1])):
                 e += 1
-                step = _mean_step(times[e] - t_last, h_now)
+                step = (times[e] - t_last) / _steps(times[e] - t_last, h_now)
                 if step > best * (1.0 + 1e-9):
                     best, j = step, e
             per_window = j > i or times[j] - t_last <= h_now * (1.0 + 1e-9)
@@ -165,7 +165,7 @@ def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, to
         t0, t1 = t_last - base, t - base
         m = 1
         if per_window:
-            m = max(1, int(math.ceil((t1 - t0) / h_now - 1e-9)))
+            m = _steps(t1 - t0, h_now)
         elif tol > 0.0:
             m = max(1, int(math.ceil(max(1, int(math.ceil((t1 - t0) / h_max - 1e-9)))
                                      / window)))
@@ -191,25 +191,21 @@ def block_central_difference(times, pos, quat, lin, ang, t_prev, base, h_max, to
                 k = row
                 while times[k] - base < tb:
                     k += 1
-                if k == i:
-                    pfl[:, :] = fl_prev
-                    pvel[:, :] = flv_prev
-                    tk = t0
-                else:
+                x0, v0, tk = fl_prev, flv_prev, t0     # (the tick's start: row i - 1)
+                if k > i:
                     rigid_points(pos[k - 1], quat[k - 1], lin[k - 1], ang[k - 1], ends.local,
                                  pfl, pvel, parm)
-                    tk = times[k - 1] - base
+                    x0, v0, tk = pfl, pvel, times[k - 1] - base
                 rigid_points(pos[k], quat[k], lin[k], ang[k], ends.local, gfl, gvel, garm)
                 hk = times[k] - base - tk
-                hermite_point(pfl, pvel, gfl, gvel, hk, (tb - tk) / hk, gfl, gvel)
+                hermite_point(x0, v0, gfl, gvel, hk, (tb - tk) / hk, gfl, gvel)
             wa, wb = (ta, tb) if per_window else (t0, t1)
-            level = ictl[LEVEL]
-            n = max(1, int(math.ceil((tb - ta) / (h_max / 2.0 ** level) - 1e-9)))
+            n = _steps(tb - ta, h_max / 2.0 ** ictl[LEVEL])
             res = _run(n, wa, wb, ta, tb, sr, sv, sa, have, sp0, p, q, w_lin, w_ang, wfl, wflv,
                        data, ends, kr, kv, ka, kp0, ga, evals, given, gfl, gvel, garm)
             while res.status == TICK_NON_FINITE and ictl[LEVEL] < 0:
                 ictl[LEVEL] += 1                # (a coarse step that broke down: halved)
-                n = max(1, int(math.ceil((tb - ta) / (h_max / 2.0 ** ictl[LEVEL]) - 1e-9)))
+                n = _steps(tb - ta, h_max / 2.0 ** ictl[LEVEL])
                 res = _run(n, wa, wb, ta, tb, sr, sv, sa, have, sp0, p, q, w_lin, w_ang, wfl,
                            wflv, data, ends, kr, kv, ka, kp0, ga, evals, given, gfl, gvel,
                            garm)

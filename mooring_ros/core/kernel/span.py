@@ -10,7 +10,7 @@ import numpy as np
 from numba import njit
 
 from .forces import ends_only
-from .tick import assemble_ends, end_loads, rigid_points
+from .tick import assemble_ends, end_loads, hermite_basis, rigid_points
 
 
 @njit(cache=True)
@@ -24,9 +24,7 @@ def interpolated_loads(s, H, r0, v0, a0, r1, v1, a1, pos, quat, lin, ang, data, 
     fairlead and anchor tensions ``fair_t``, ``anch_t`` and the first body's ``wrench``. Where
     :func:`~.forces.ends_only`, only the lines' end segments are interpolated and evaluated
     (the loads need no other node); ``r``, ``v`` elsewhere are then scratch."""
-    s2, s3 = s * s, s * s * s
-    h00, h10 = 2.0 * s3 - 3.0 * s2 + 1.0, (s3 - 2.0 * s2 + s) * H
-    h01, h11 = 3.0 * s2 - 2.0 * s3, (s3 - s2) * H
+    h00, h10, h01, h11 = hermite_basis(s, H)
     quick = ends_only(data)
     if quick:
         for j in range(ends.first_seg.shape[0]):

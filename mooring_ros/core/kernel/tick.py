@@ -222,13 +222,21 @@ def hermite_path(fl0, flv0, fl, vel, H, s, C, acc):
 
 
 @njit(cache=True)
+def hermite_basis(u, H):
+    """The cubic Hermite's weights at the fraction ``u`` of a span of ``H`` (h00, h10 H, h01,
+    h11 H): p(u) = h00 p0 + h10 H v0 + h01 p1 + h11 H v1."""
+    u2, u3 = u * u, u * u * u
+    return (2.0 * u3 - 3.0 * u2 + 1.0, (u3 - 2.0 * u2 + u) * H, 3.0 * u2 - 2.0 * u3,
+            (u3 - u2) * H)
+
+
+@njit(cache=True)
 def hermite_point(fl0, flv0, fl1, flv1, H, u, out_pos, out_vel):
     """The points' cubic Hermite from (``fl0``, ``flv0``) to (``fl1``, ``flv1``) over a span of
     ``H``, at its fraction ``u``: their positions and velocities (:func:`hermite_path`'s
     cubic)."""
-    u2, u3 = u * u, u * u * u
-    h00, h10 = 2 * u3 - 3 * u2 + 1, (u3 - 2 * u2 + u) * H
-    h01, h11 = 3 * u2 - 2 * u3, (u3 - u2) * H
+    h00, h10, h01, h11 = hermite_basis(u, H)
+    u2 = u * u
     d00, d10 = (6 * u2 - 6 * u) / H, 3 * u2 - 4 * u + 1
     d01, d11 = (6 * u - 6 * u2) / H, 3 * u2 - 2 * u
     for j in range(fl0.shape[0]):
