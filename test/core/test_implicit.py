@@ -186,3 +186,59 @@ def test_simulate_refuses_free_points_with_exit_2(tmp_path, capsys):
     err = capsys.readouterr().err
     assert code == 2
     assert "solver.integrator: generalized_alpha" in err and "Traceback" not in err
+
+
+def test_the_step_matrix_is_the_stiffness_and_damping_by_finite_differences():
+    """The implicit step's matrix (kernel.implicit._assemble, written from each symmetric
+    block's six entries) against an independent reference: the stiffness -dF/dx and damping
+    -dF/dv of the nodal forces (thesis eqs. 4.4-4.6, the seabed's 4.80-4.82) by central
+    differences, on OC4's lines displaced from rest (taut segments, nodes pressed into the
+    seabed, the rest hanging), the fluid still and the nodes at rest (the drag's terms are
+    zero there); the mass blocks (1 - alpha_m)(m I + m_a (I - q q^T)) (eq. 4.11)."""
+    from mooring_ros.core.kernel.forces import _accel
+    from mooring_ros.core.kernel.implicit import _assemble
+    system = MooringSystem(load("oc4_semisubmersible"))
+    system.step(0.0, Pose.from_euler(3.0, 1.0, 0.5, 0.0, 0.02, 0.0), None)
+    lines = system.stepper.lines
+    r = system.stepper.r.copy()
+    v = np.zeros_like(r)
+    data = lines.kernel_args()
+    free = np.asarray(lines.free, dtype=bool)
+    N = r.shape[0]
+
+    def forces(x, u):
+        return lines._evaluate(x, u, False)[0].copy()
+
+    def assembled(ck, cc, mfac):
+        _accel(r, v, data, np.empty_like(r))          # tensions and mass blocks at (r, v)
+        A, B, y = np.empty((N, 3, 3)), np.empty((N, 3, 3)), np.empty_like(r)
+        _assemble(r, v, np.zeros_like(r), np.zeros_like(r), data, ck, cc, mfac, A, B, y)
+        return A, B
+
+    def by_differences(wrt_velocity):
+        J = np.zeros((N, 3, N, 3))
+        for n in np.flatnonzero(free):
+            for c in range(3):
+                d = 1e-6 if wrt_velocity else 1e-7 * float(np.min(lines.l0))
+                xp, xm, up, um = r.copy(), r.copy(), v.copy(), v.copy()
+                (up if wrt_velocity else xp)[n, c] += d
+                (um if wrt_velocity else xm)[n, c] -= d
+                J[:, :, n, c] = -(forces(xp, up) - forces(xm, um)) / (2 * d)
+        return J
+
+    K, C = by_differences(False), by_differences(True)
+    _, am, q, _, f_bed, *_ = lines._buffers()        # (the arrays the kernel's data holds)
+    assert np.count_nonzero(f_bed[free] > 0) > 10 and np.count_nonzero(f_bed[free] == 0) > 10
+    for J, coef in ((K, (1.0, 0.0, 0.0)), (C, (0.0, 1.0, 0.0))):
+        A, B = assembled(*coef)
+        scale = max(np.max(np.abs(A[free])), 1.0)
+        for n in np.flatnonzero(free):
+            assert np.max(np.abs(A[n] - J[n, :, n, :])) < 1e-5 * scale, n
+            if n + 1 < N and free[n + 1]:
+                assert np.max(np.abs(B[n] - J[n, :, n + 1, :])) < 1e-5 * scale, n
+                assert np.allclose(B[n], B[n].T, rtol=0, atol=1e-12 * scale)
+    A, _ = assembled(0.0, 0.0, 0.6)
+    for n in np.flatnonzero(free):
+        M = lines.mass[n] * np.eye(3) + am[n] * (np.eye(3) - np.outer(q[n], q[n]))
+        assert np.allclose(A[n], 0.6 * M, rtol=1e-12, atol=0)
+    assert all(np.array_equal(A[n], np.eye(3)) for n in np.flatnonzero(~free))

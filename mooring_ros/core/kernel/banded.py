@@ -13,22 +13,23 @@ from numba import njit
 
 
 @njit(cache=True, error_model="numpy")
-def _inv3(M, out):
-    """out = M^-1 of the 3x3 block M (cofactors)."""
-    a, b, c = M[0, 0], M[0, 1], M[0, 2]
-    d, e, f = M[1, 0], M[1, 1], M[1, 2]
-    g, h, k = M[2, 0], M[2, 1], M[2, 2]
+def _inv3(M, n, out):
+    """out[n] = M[n]^-1 of the 3x3 block M[n] (cofactors; indexed in place: a block's view
+    costs more than its arithmetic in numba)."""
+    a, b, c = M[n, 0, 0], M[n, 0, 1], M[n, 0, 2]
+    d, e, f = M[n, 1, 0], M[n, 1, 1], M[n, 1, 2]
+    g, h, k = M[n, 2, 0], M[n, 2, 1], M[n, 2, 2]
     c00, c01, c02 = e * k - f * h, f * g - d * k, d * h - e * g
     idet = 1.0 / (a * c00 + b * c01 + c * c02)
-    out[0, 0] = c00 * idet
-    out[1, 0] = c01 * idet
-    out[2, 0] = c02 * idet
-    out[0, 1] = (c * h - b * k) * idet
-    out[1, 1] = (a * k - c * g) * idet
-    out[2, 1] = (b * g - a * h) * idet
-    out[0, 2] = (b * f - c * e) * idet
-    out[1, 2] = (c * d - a * f) * idet
-    out[2, 2] = (a * e - b * d) * idet
+    out[n, 0, 0] = c00 * idet
+    out[n, 1, 0] = c01 * idet
+    out[n, 2, 0] = c02 * idet
+    out[n, 0, 1] = (c * h - b * k) * idet
+    out[n, 1, 1] = (a * k - c * g) * idet
+    out[n, 2, 1] = (b * g - a * h) * idet
+    out[n, 0, 2] = (b * f - c * e) * idet
+    out[n, 1, 2] = (c * d - a * f) * idet
+    out[n, 2, 2] = (a * e - b * d) * idet
 
 
 @njit(cache=True, error_model="numpy")
@@ -42,30 +43,28 @@ def block_tridiagonal_solve(A, B, y, x, Dinv, W):
     ``W`` (N, 3, 3) are scratch (D^-1 and B_{n-1} D_{n-1}^-1).
     """
     N = A.shape[0]
-    _inv3(A[0], Dinv[0])
+    _inv3(A, 0, Dinv)
     for n in range(1, N):
-        Bp, Dp, Wn = B[n - 1], Dinv[n - 1], W[n]
-        nonzero = False
-        for i in range(3):
-            for j in range(3):
-                if Bp[i, j] != 0.0:
-                    nonzero = True
-        if nonzero:
+        m = n - 1
+        if (B[m, 0, 0] != 0.0 or B[m, 1, 1] != 0.0 or B[m, 2, 2] != 0.0 or B[m, 0, 1] != 0.0
+                or B[m, 0, 2] != 0.0 or B[m, 1, 2] != 0.0 or B[m, 1, 0] != 0.0
+                or B[m, 2, 0] != 0.0 or B[m, 2, 1] != 0.0):
             for i in range(3):
                 for j in range(3):
-                    Wn[i, j] = Bp[i, 0] * Dp[0, j] + Bp[i, 1] * Dp[1, j] + Bp[i, 2] * Dp[2, j]
+                    W[n, i, j] = (B[m, i, 0] * Dinv[m, 0, j] + B[m, i, 1] * Dinv[m, 1, j]
+                                  + B[m, i, 2] * Dinv[m, 2, j])
             for i in range(3):
                 for j in range(3):
-                    A[n, i, j] -= Wn[i, 0] * Bp[0, j] + Wn[i, 1] * Bp[1, j] + Wn[i, 2] * Bp[2, j]
-                y[n, i] -= Wn[i, 0] * y[n - 1, 0] + Wn[i, 1] * y[n - 1, 1] + Wn[i, 2] * y[n - 1, 2]
-        _inv3(A[n], Dinv[n])
+                    A[n, i, j] -= (W[n, i, 0] * B[m, 0, j] + W[n, i, 1] * B[m, 1, j]
+                                   + W[n, i, 2] * B[m, 2, j])
+                y[n, i] -= W[n, i, 0] * y[m, 0] + W[n, i, 1] * y[m, 1] + W[n, i, 2] * y[m, 2]
+        _inv3(A, n, Dinv)
     for n in range(N - 1, -1, -1):
         z0, z1, z2 = y[n, 0], y[n, 1], y[n, 2]
         if n < N - 1:
-            Bn = B[n]
-            z0 -= Bn[0, 0] * x[n + 1, 0] + Bn[0, 1] * x[n + 1, 1] + Bn[0, 2] * x[n + 1, 2]
-            z1 -= Bn[1, 0] * x[n + 1, 0] + Bn[1, 1] * x[n + 1, 1] + Bn[1, 2] * x[n + 1, 2]
-            z2 -= Bn[2, 0] * x[n + 1, 0] + Bn[2, 1] * x[n + 1, 1] + Bn[2, 2] * x[n + 1, 2]
-        Di = Dinv[n]
+            x0, x1, x2 = x[n + 1, 0], x[n + 1, 1], x[n + 1, 2]
+            z0 -= B[n, 0, 0] * x0 + B[n, 0, 1] * x1 + B[n, 0, 2] * x2
+            z1 -= B[n, 1, 0] * x0 + B[n, 1, 1] * x1 + B[n, 1, 2] * x2
+            z2 -= B[n, 2, 0] * x0 + B[n, 2, 1] * x1 + B[n, 2, 2] * x2
         for i in range(3):
-            x[n, i] = Di[i, 0] * z0 + Di[i, 1] * z1 + Di[i, 2] * z2
+            x[n, i] = Dinv[n, i, 0] * z0 + Dinv[n, i, 1] * z1 + Dinv[n, i, 2] * z2

@@ -58,52 +58,83 @@ def _table_slopes(k, eps, eps_dot, tab, ptr, st, EA, cEA, comp):
     return max(ke, 0.0), max(kv, 0.0)
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def _put(M, n, xx, yy, zz, xy, xz, yz, add):
+    """Block n of M set to (or, with ``add``, increased by) the symmetric 3x3 of these entries
+    (indexed in place: a block's view costs more than its arithmetic in numba)."""
+    if not add:
+        M[n, 0, 0], M[n, 1, 1], M[n, 2, 2] = 0.0, 0.0, 0.0
+        M[n, 0, 1], M[n, 1, 0], M[n, 0, 2], M[n, 2, 0], M[n, 1, 2], M[n, 2, 1] = (0.0,) * 6
+    M[n, 0, 0] += xx
+    M[n, 1, 1] += yy
+    M[n, 2, 2] += zz
+    M[n, 0, 1] += xy
+    M[n, 1, 0] += xy
+    M[n, 0, 2] += xz
+    M[n, 2, 0] += xz
+    M[n, 1, 2] += yz
+    M[n, 2, 1] += yz
+
+
 @njit(cache=True, error_model="numpy")
 def _assemble(r, v, acc, a, data, ck, cc, mfac, A, B, y):
     """The step's system (see the module's doc) at the state (r, v) the forces ``acc`` were
     evaluated at: ``A`` the diagonal blocks, ``B`` the couplings (n, n + 1), ``y`` the right-hand
     side M (acc - a), ``a`` the iterate's (1 - alpha_m) A_{n+1} + alpha_m A_n; ``ck`` =
-    (1 - alpha_f) beta h^2, ``cc`` = (1 - alpha_f) gamma h, ``mfac`` = 1 - alpha_m."""
+    (1 - alpha_f) beta h^2, ``cc`` = (1 - alpha_f) gamma h, ``mfac`` = 1 - alpha_m.
+
+    The blocks are symmetric: each is written from its six distinct entries (a segment's
+    c1 t t^T + c0 I, c1 = ck (EA / l0 - T / l) + cc cEA / l0, c0 = ck T / l)."""
     N = r.shape[0]
     mass, am, q, free = data.mass, data.am, data.q, data.free
     for n in range(N):
         mt = mass[n] + am[n]
+        qx, qy, qz = q[n, 0], q[n, 1], q[n, 2]
+        c = am[n]
+        axx = mfac * (mt - c * qx * qx)
+        ayy = mfac * (mt - c * qy * qy)
+        azz = mfac * (mt - c * qz * qz)
+        axy = -mfac * (c * qx * qy)
+        axz = -mfac * (c * qx * qz)
+        ayz = -mfac * (c * qy * qz)
+        _put(A, n, axx, ayy, azz, axy, axz, ayz, False)
         for i in range(3):
             for j in range(3):
-                m = (mt if i == j else 0.0) - am[n] * q[n, i] * q[n, j]
-                A[n, i, j] = mfac * m
                 B[n, i, j] = 0.0
-        qd = 0.0
-        for i in range(3):
-            qd += q[n, i] * (acc[n, i] - a[n, i])
-        for i in range(3):
-            y[n, i] = mt * (acc[n, i] - a[n, i]) - am[n] * q[n, i] * qd
-    t = np.empty(3)
+        dx, dy, dz = acc[n, 0] - a[n, 0], acc[n, 1] - a[n, 1], acc[n, 2] - a[n, 2]
+        qd = qx * dx + qy * dy + qz * dz
+        y[n, 0] = mt * dx - c * qx * qd
+        y[n, 1] = mt * dy - c * qy * qd
+        y[n, 2] = mt * dz - c * qz * qd
     a_idx, l0, T = data.a_idx, data.l0, data.T
     EA, cEA, comp = data.EA, data.cEA, data.comp
     tab, ptr, st = data.tab, data.tab_ptr, data.seg_tab
     tables = st.shape[0] > 0
+    t = np.empty(3)
     for k in range(a_idx.shape[0]):
         i = a_idx[k]
         j = i + 1
         ln = segment_tangent(r, i, j, t)
+        tx, ty, tz = t[0], t[1], t[2]
         eps = ln / l0[k] - 1.0
-        eps_dot = (t[0] * (v[j, 0] - v[i, 0]) + t[1] * (v[j, 1] - v[i, 1])
-                   + t[2] * (v[j, 2] - v[i, 2])) / l0[k]
+        eps_dot = (tx * (v[j, 0] - v[i, 0]) + ty * (v[j, 1] - v[i, 1])
+                   + tz * (v[j, 2] - v[i, 2])) / l0[k]
         if tables:
             ke, kv = _table_slopes(k, eps, eps_dot, tab, ptr, st, EA, cEA, comp)
         else:                                   # EA and cEA where the segment carries strain
             ke, kv = (EA[k] if (comp[k] or eps > 0.0) else 0.0), cEA[k]
         geo = max(T[k], 0.0) / ln               # geometric stiffness across the tangent
-        mat = ke / l0[k]
-        dmp = kv / l0[k]
-        for p in range(3):
-            for s in range(3):
-                x = (ck * ((mat - geo) * t[p] * t[s] + (geo if p == s else 0.0))
-                     + cc * dmp * t[p] * t[s])
-                A[i, p, s] += x
-                A[j, p, s] += x
-                B[i, p, s] -= x
+        c1 = ck * (ke / l0[k] - geo) + cc * (kv / l0[k])
+        c0 = ck * geo
+        xxy = c1 * tx * ty
+        xxz = c1 * tx * tz
+        xyz = c1 * ty * tz
+        xxx = c1 * tx * tx + c0
+        xyy = c1 * ty * ty + c0
+        xzz = c1 * tz * tz + c0
+        _put(A, i, xxx, xyy, xzz, xxy, xxz, xyz, True)
+        _put(A, j, xxx, xyy, xzz, xxy, xxz, xyz, True)
+        _put(B, i, -xxx, -xyy, -xzz, -xxy, -xxz, -xyz, False)   # (one segment starts at i)
     _node_terms(r, v, data, ck, cc, A)
     for n in range(N):
         if not free[n]:                         # prescribed: Delta a = 0, decoupled
