@@ -207,7 +207,7 @@ def test_the_step_matrix_is_the_stiffness_and_damping_by_finite_differences():
     N = r.shape[0]
 
     def forces(x, u):
-        return lines._evaluate(x, u, False)[0].copy()
+        return lines.forces(x, u, False)[0]
 
     def assembled(ck, cc, mfac):
         _accel(r, v, data, np.empty_like(r))          # tensions and mass blocks at (r, v)
@@ -227,8 +227,9 @@ def test_the_step_matrix_is_the_stiffness_and_damping_by_finite_differences():
         return J
 
     K, C = by_differences(False), by_differences(True)
-    _, am, q, _, f_bed, *_ = lines._buffers()        # (the arrays the kernel's data holds)
-    assert np.count_nonzero(f_bed[free] > 0) > 10 and np.count_nonzero(f_bed[free] == 0) > 10
+    _, am, q, _ = lines.forces(r, v, False)
+    pressed = r[:, 2] < np.asarray(lines.seabed.z_contact)     # into the seabed
+    assert np.count_nonzero(pressed[free]) > 10 and np.count_nonzero(~pressed[free]) > 10
     for J, coef in ((K, (1.0, 0.0, 0.0)), (C, (0.0, 1.0, 0.0))):
         A, B = assembled(*coef)
         scale = max(np.max(np.abs(A[free])), 1.0)
